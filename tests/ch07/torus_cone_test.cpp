@@ -243,7 +243,7 @@ TEST_CASE("scene files hold cylinders, cones and tori", "[ch07]") {
   CHECK_FALSE(scene.shapes[2].shape->intersect({{0, 5, 0}, {0, -1, 0}}, Interval::in_front()).has_value());
   // Without chapter 07's kinds the same file is refused by name.
   CHECK_THROWS_WITH(parse_json_scene(scene_with(R"({ "torus": { "centre": [0, 0, 0] }, "material": "m" })"), "more.json"),
-                    Catch::Contains("expected exactly one of sphere, plane, triangle or mesh"));
+                    rt::test::contains("expected exactly one of sphere, plane, triangle or mesh"));
 }
 
 TEST_CASE("a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line naming where and what was expected", "[ch07]") {

@@ -3,3 +3,18 @@ rt_test_executable(test_common LABEL common
           floating_point_test.cpp todo_test.cpp progress_report_test.cpp
           mesh_test.cpp basis_test.cpp exact_test.cpp
   LINK rt_common rt_progress_report)
+
+# Tests reach Catch2 only through tests/support/rt_test.h (Catch2 2 and 3 differ).
+add_test(NAME "common: tests reach Catch2 only through rt_test.h"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/tests
+                 "-DSKIP=support|common/catch2_api_fixtures"
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_catch2_api.cmake)
+# ... and the check can fail: a fixture with one version-specific name per line is flagged.
+add_test(NAME "common: the Catch2 check flags each version-specific name"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/catch2_api_fixtures
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_catch2_api.cmake)
+set_tests_properties("common: tests reach Catch2 only through rt_test.h"
+                     PROPERTIES LABELS "common;framework")
+set_tests_properties("common: the Catch2 check flags each version-specific name"
+                     PROPERTIES LABELS "common;framework"
+                     PASS_REGULAR_EXPRESSION "names_catch2_directly.cpp:3:.*names_catch2_directly.cpp:7:.*names_catch2_directly.cpp:8:.*names_catch2_directly.cpp:9:.*names_catch2_directly.cpp:10:.*5 line")

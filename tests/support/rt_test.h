@@ -1,12 +1,16 @@
 #pragma once
-// rt_test.h: what every test file includes. It hides the difference between Catch2 v2
-// (Debian 12) and v3 (most other systems), and gives vectors a readable printout.
+// rt_test.h: what every test file includes, and the only place that names a Catch2 header
+// or a Catch2 API that differs between Catch2 2 (Debian 12) and Catch2 3 (most other
+// systems): tests use the macros (TEST_CASE, CHECK, INFO, ...) and the matchers below.
+// The check "common: tests reach Catch2 only through rt_test.h" (cmake/check_catch2_api.cmake)
+// fails when a test names Catch::, Approx or a version's own header or matcher directly.
 #if RT_CATCH2_MAJOR >= 3
 #include <catch2/catch_all.hpp>
 #else
 #include <catch2/catch.hpp>
 #endif
 
+#include <sstream>
 #include <string>
 
 #include "rt/random.h"
@@ -21,8 +25,55 @@ struct StringMaker<rt::vec3> {
 
 namespace rt::test {
 
+// --- Matchers, for CHECK_THAT and CHECK_THROWS_WITH ------------------------------------
+// Catch2 2 spells them Catch::Contains, Catch::StartsWith, ...; Catch2 3
+// Catch::Matchers::ContainsSubstring, StartsWith, ... in other headers.
+#if RT_CATCH2_MAJOR >= 3
+inline auto contains(const std::string& text) { return Catch::Matchers::ContainsSubstring(text); }
+inline auto starts_with(const std::string& text) { return Catch::Matchers::StartsWith(text); }
+inline auto ends_with(const std::string& text) { return Catch::Matchers::EndsWith(text); }
+inline auto matches_regex(const std::string& regex) { return Catch::Matchers::Matches(regex); }
+#else
+inline auto contains(const std::string& text) { return Catch::Contains(text); }
+inline auto starts_with(const std::string& text) { return Catch::StartsWith(text); }
+inline auto ends_with(const std::string& text) { return Catch::EndsWith(text); }
+inline auto matches_regex(const std::string& regex) { return Catch::Matches(regex); }
+#endif
+
 using rt::Random;  // fixed seeds: rt/random.h
 
+// Numbers in full precision, so that a case can be pasted back: %.17g.
 std::string str(const vec3& v);
+std::string num(real x);
+
+// --- Many cases, one message ------------------------------------------------------------
+// A property checked over many cases fails once: how many cases fail, and the worst one in
+// full, with its hint. record() keeps the case with the largest `badness`.
+class Failures {
+ public:
+  explicit Failures(std::string property) : property_(std::move(property)) {}
+  // One case; `describe` is called only for a failing case that is the worst so far, and
+  // returns what was asked, what came back and the hint of the mistake it shows.
+  template <class Describe>
+  void record(bool ok, real badness, Describe&& describe) {
+    ++cases_;
+    if (ok) return;
+    ++failed_;
+    if (failed_ == 1 || badness > worst_badness_) {
+      worst_badness_ = badness;
+      worst_ = describe();
+    }
+  }
+  bool none() const { return failed_ == 0; }
+  int failed() const { return failed_; }
+  // "<property>: 37 of 2000 cases fail; the worst:\n<its description>"
+  std::string report() const;
+
+ private:
+  std::string property_;
+  int cases_ = 0, failed_ = 0;
+  real worst_badness_ = 0;
+  std::string worst_;
+};
 
 }  // namespace rt::test

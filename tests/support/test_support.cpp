@@ -20,6 +20,19 @@ std::string str(const vec3& v) {
   return buffer;
 }
 
+std::string num(real x) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+std::string Failures::report() const {
+  std::ostringstream out;
+  out << property_ << ": " << failed_ << " of " << cases_ << " cases fail";
+  if (failed_ > 0) out << "; the worst:\n" << worst_;
+  return out.str();
+}
+
 }  // namespace rt::test
 
 std::string Catch::StringMaker<rt::vec3>::convert(const rt::vec3& v) { return rt::test::str(v); }
