@@ -27,9 +27,17 @@ inline constexpr real k_max_coordinate = 1e150;
 //  - A hit has the point on the surface, the outward unit normal, and front_face = true
 //    when the ray enters the sphere there (false when it leaves: a ray that starts inside
 //    hits the far side from within).
-//  - A ray tangent to the sphere hits it once; the direction need not be unit length.
+//  - A ray tangent to the sphere hits it once.
+//  - The whole range of double: the direction may have any length and the sphere any size,
+//    as long as the sum of the absolute coordinates of origin, direction and centre and the
+//    radius stays below k_max_coordinate (a direction 1e-300 long and a radius of 1e-300
+//    are valid; so are a direction 1e140 long and a radius of 1e140). Products such as
+//    |d|^2 r^2 leave double's range long before a coordinate does: scale by powers of two
+//    (docs/02_sphere.md, "(d) The whole range of double").
 //  - Degenerate input is a miss, never a NaN: a radius that is not a positive finite number,
-//    NaN or infinite components, a zero direction, or coordinates beyond k_max_coordinate.
+//    NaN or infinite components, a zero direction, coordinates beyond k_max_coordinate, and
+//    a hit whose t is beyond the largest double (1.8e308, a direction far too short for the
+//    distance).
 HitResult intersect(const Ray& ray, const Sphere& sphere, const Interval& interval);
 
 }  // namespace rt

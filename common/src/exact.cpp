@@ -113,16 +113,19 @@ real triple_product_adaptive(const vec3& d, const vec3& b, const vec3& c) {
   return triple_product_exact(d, b, c);
 }
 
-real power_of_point(const vec3& p, const vec3& q, real r) {
+real power_of_point(const vec3& p, const vec3& q, real r, int exponent) {
   // p - q = d + e exactly, per component; then |d + e|^2 = sum d^2 + 2 d e + e^2, where
-  // e^2 is below the precision we keep.
+  // e^2 is below the precision we keep. Scaling d, e and r by 2^exponent is exact.
   AccurateSum s;
   for (int i = 0; i < 3; ++i) {
-    const Expansion d = two_sum(p[i], -q[i]);
-    s.add(two_product(d.hi, d.hi));
-    s.add(2 * d.hi * d.lo);
+    const Expansion exact = two_sum(p[i], -q[i]);
+    const real d = exponent == 0 ? exact.hi : std::ldexp(exact.hi, exponent);
+    const real e = exponent == 0 ? exact.lo : std::ldexp(exact.lo, exponent);
+    s.add(two_product(d, d));
+    s.add(2 * d * e);
   }
-  const Expansion r2 = two_product(r, r);
+  const real r_scaled = exponent == 0 ? r : std::ldexp(r, exponent);
+  const Expansion r2 = two_product(r_scaled, r_scaled);
   s.add(-r2.hi);
   s.add(-r2.lo);
   return s.value();

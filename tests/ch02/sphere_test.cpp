@@ -1,6 +1,7 @@
 // Chapter 02: ray-sphere. Regular cases first, then the hard cases, each run against the
 // textbook formula too, which must really fail it (otherwise the case is not hard).
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "rt_test.h"
@@ -8,6 +9,8 @@
 #include "sphere_cases.h"
 
 using namespace rt;
+using rt::test::Failures;
+using rt::test::num;
 using rt::test::str;
 
 namespace {
@@ -223,7 +226,7 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
       {good, {{0, 0, 0}, -1}},                  {good, {{0, 0, 0}, nan}},
       {good, {{0, 0, 0}, inf}},                 {good, {{nan, 0, 0}, 1}},
       {good, {{0, 0, -inf}, 1}},                {{{0, 0, 5}, {0, 0, -1e200}}, unit},
-      {{{0, 0, 1e300}, {0, 0, -1}}, unit},      {{{0, 0, 5}, {0, 0, -1e-200}}, unit},
+      {{{0, 0, 1e300}, {0, 0, -1}}, unit},      {good, {{0, 0, 0}, 1e151}},
   };
   INFO("hint: check the input first (radius > 0, finite numbers, d.d > 0), and that t is finite");
   for (const auto& [ray, sphere] : bad)
@@ -265,4 +268,131 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
     CHECK(hit->front_face == (exact.t_near > 0));
   }
   CHECK(hits > 5000);
+}
+
+// --- The whole range of double ---------------------------------------------------------------
+// The contract allows any direction length and any size below k_max_coordinate. The same
+// scenes as at unit size, scaled by powers of two (exactly), must give the same answers
+// scaled: t by 2^(m - k) for the scene scaled by 2^m and the direction by 2^k.
+
+namespace {
+
+// The stable formula of the page in plain double, without scaling: the model of the mistake
+// this test looks for (a r^2 = |d|^2 r^2 leaves double's range).
+HitResult unscaled_model(const Ray& ray, const Sphere& sphere) {
+  const vec3 f = ray.origin - sphere.center, d = ray.direction;
+  const real a = glm::dot(d, d), b = glm::dot(f, d), r = sphere.radius;
+  const vec3 l = f - (b / a) * d;
+  const real l_length = glm::length(l);
+  const real discriminant = a * ((r - l_length) * (r + l_length));
+  if (!(a > 0) || !(discriminant >= 0)) return std::nullopt;
+  const real q = -(b + std::copysign(std::sqrt(discriminant), b));
+  real t1 = q / a, t2 = q != 0 ? (glm::dot(f, f) - r * r) / q : t1;
+  if (t1 > t2) std::swap(t1, t2);
+  const real t = t1 > 0 ? t1 : t2;
+  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+  return Hit{t, ray.origin + t * d, vec3(0), t1 > 0};
+}
+
+// Unit-sized scenes of every kind the chapter has: outside and hitting, outside and missing,
+// inside, and a hair (1e-9 r) off the surface, where c cancels. Radii and directions of
+// general length, no axis-aligned rays.
+std::vector<SphereCase> unit_sized_cases(Random& rng) {
+  std::vector<SphereCase> cases;
+  for (int i = 0; i < 60; ++i) {
+    const Sphere sphere{rng.in_cube(3), rng.uniform(0.3, 2)};
+    const vec3 outside = sphere.center + sphere.radius * rng.uniform(1.5, 6) * rng.unit_vector();
+    const real impact = i % 3 == 2 ? rng.uniform(1.05, 1.5) : rng.uniform(0, 0.95);
+    Ray ray = ray_with_impact(outside, sphere, impact * sphere.radius, rng);
+    ray.direction *= rng.uniform(0.3, 3) / glm::length(ray.direction);
+    cases.push_back(reference_case(ray, sphere));
+    const vec3 inside = sphere.center + sphere.radius * rng.uniform(0, 0.9) * rng.unit_vector();
+    cases.push_back(reference_case({inside, rng.uniform(0.3, 3) * rng.unit_vector()}, sphere));
+  }
+  const auto near_surface = near_surface_cases(1, 1e-9, 40, 0x02ba3);
+  cases.insert(cases.end(), near_surface.begin(), near_surface.end());
+  return cases;
+}
+
+// t relative to the reference, and the normal: what double gives at unit size, with room.
+constexpr real k_range_t_tolerance = 1e-12;
+constexpr real k_range_normal_tolerance = 1e-12;
+
+}  // namespace
+
+TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size",
+          "[exercise][ch02]") {
+  Random rng(0x02e10);
+  const std::vector<SphereCase> unit_cases = unit_sized_cases(rng);
+  // 2^478 = 7.8e143 and 2^-478: coordinates of up to 10 stay below k_max_coordinate = 1e150.
+  const int scene_exponents[] = {-478, -332, -100, 0, 100, 332, 478};
+  const int direction_exponents[] = {-1000, -332, -100, 0, 100, 332, 468};
+  Failures failures("the same scene at another scale gives the same hit, scaled");
+  for (const int m : scene_exponents)
+    for (const int k : direction_exponents) {
+      if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
+      for (const SphereCase& unit : unit_cases) {
+        const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m), std::ldexp(unit.sphere.radius, m)};
+        const Ray ray{scale_by_power_of_two(unit.ray.origin, m), scale_by_power_of_two(unit.ray.direction, k)};
+        const bool expected = unit.hit && (unit.t_near > 0 || unit.t_far > 0);
+        const real t_unit = unit.t_near > 0 ? unit.t_near : unit.t_far;
+        const real t_expected = std::ldexp(t_unit, m - k);
+        const vec3 normal_expected =
+            expected ? (unit.ray.origin + t_unit * unit.ray.direction - unit.sphere.center) / unit.sphere.radius : vec3(0);
+        const HitResult hit = intersect(ray, sphere, Interval::in_front());
+        real badness = 0;
+        if (hit.has_value() != expected) {
+          badness = k_infinity;
+        } else if (hit) {
+          const real t_error = std::abs(hit->t - t_expected) / t_expected;
+          const real normal_error = glm::length(hit->normal - normal_expected);
+          badness = std::isnan(t_error + normal_error) ? k_infinity : std::max(t_error, normal_error);
+          if (hit->front_face != (unit.t_near > 0)) badness = k_infinity;
+        }
+        const bool ok = badness <= k_range_t_tolerance && badness <= k_range_normal_tolerance;
+        failures.record(ok, badness, [&] {
+          std::ostringstream out;
+          out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray " << str(ray.origin) << " + t "
+              << str(ray.direction) << ", sphere " << str(sphere.center) << " r " << num(sphere.radius) << "\n";
+          out << "  expected " << (expected ? "a hit at t = " + num(t_expected) : std::string("a miss"));
+          if (expected) out << (unit.t_near > 0 ? " (entering)" : " (leaving)") << ", n = " << str(normal_expected);
+          out << "\n  got      " << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal) : std::string("a miss"))
+              << "\n";
+          const HitResult model = unscaled_model(ray, sphere);
+          const bool same_as_model = model.has_value() == hit.has_value() &&
+                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          const real power = hit && expected ? std::log2(hit->t / t_expected) : 0;
+          if (std::isfinite(power) && std::abs(power) >= 1 && std::abs(power - std::round(power)) < 1e-9)
+            out << "hint: your t is 2^" << std::round(power) << " times the right one: the scaled problem's t'? "
+                   "After solving with f' = f 2^-m, r' = r 2^-m and d' = d 2^-k, t = t' 2^(m - k)";
+          else if (same_as_model)
+            out << "hint: your answer is what the page's formula gives unscaled: a (r - |l|)(r + |l|) is about "
+                   "|d|^2 r^2 = 2^" << 2 * (m + k) << ", beyond double's range (2^-1074 to 2^1024). Solve with f, r and d "
+                   "scaled by powers of two (std::ilogb, std::ldexp: exact), then t = t' 2^(m - k); see "
+                   "docs/02_sphere.md#d-the-whole-range-of-double";
+          else
+            out << "hint: at unit size this case passes; something in your computation depends on the scale. "
+                   "See docs/02_sphere.md#d-the-whole-range-of-double";
+          return out.str();
+        });
+      }
+    }
+  INFO(failures.report());
+  CHECK(failures.none());
+}
+
+TEST_CASE("a hit farther than the largest double is a miss, and a short direction still hits", "[exercise][ch02]") {
+  const Sphere sphere{{0.25, -0.5, -4}, 1.5};
+  const Ray towards{{0, 0, 0}, glm::normalize(vec3(0.06, -0.12, -1))};
+  const HitResult unit = intersect(towards, sphere, Interval::in_front());
+  REQUIRE(unit.has_value());
+  // |d| = 1e-200: t = 2.5e200 is a double, and the hit is the same point.
+  const HitResult short_direction = intersect({towards.origin, 1e-200 * towards.direction}, sphere, Interval::in_front());
+  INFO("a direction 1e-200 long: d.d = 1e-400 underflows to 0 in the page's formula; hint: scale d by a power of two");
+  REQUIRE(short_direction.has_value());
+  CHECK(std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t);
+  // |d| = 1e-320 (a subnormal): t would be 4e320, beyond the largest double (1.8e308).
+  const HitResult beyond = intersect({towards.origin, 1e-320 * towards.direction}, sphere, Interval::in_front());
+  INFO("hint: a t that is not a finite double is a miss (contract in sphere.h)");
+  CHECK_FALSE(beyond.has_value());
 }

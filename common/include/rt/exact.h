@@ -65,6 +65,8 @@ real triple_product_adaptive(const vec3& d, const vec3& b, const vec3& c);
 // radius r: positive outside, zero on the surface, negative inside), accurate to a few ulps
 // of the result even when p lies close to the surface, where the plain formula subtracts
 // two nearly equal numbers. The difference p - q is carried exactly, too.
-real power_of_point(const vec3& p, const vec3& q, real r);
+// With exponent e the scene is scaled by 2^e first (exactly: only powers of two), and the
+// result is (|p - q|^2 - r^2) 4^e: for a sphere whose size squared would leave double's range.
+real power_of_point(const vec3& p, const vec3& q, real r, int exponent = 0);
 
 }  // namespace rt
