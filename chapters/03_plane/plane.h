@@ -28,8 +28,12 @@ Plane plane_through(const vec3& point, const vec3& normal);
 //  - A hit has the point, the plane's unit normal (the side n points to, whichever side the
 //    ray comes from) and front_face = true when the ray arrives on that side.
 //  - A ray parallel to the plane misses it, also one that lies in the plane (0 / 0).
+//  - The whole range of double: the normal and the direction may have any length (1e-300
+//    and 1e300 alike; scale them by powers of two, docs/03_plane.md "Tiny and huge normals
+//    and directions"), coordinates up to 1e150 as everywhere in the course. A t beyond the
+//    largest double is a miss.
 //  - Degenerate input is a miss, never a NaN: a zero or non-finite normal or distance, NaN
-//    or infinite ray components, a zero direction. The normal may be tiny or huge.
+//    or infinite ray components, a zero direction.
 HitResult intersect(const Ray& ray, const Plane& plane, const Interval& interval);
 
 }  // namespace rt

@@ -1,6 +1,7 @@
 // Chapter 03: ray-plane. Regular cases first, then the hard cases, each also run with the
 // plain division, which must really fail it.
 #include <cmath>
+#include <sstream>
 #include <vector>
 
 #include "plane.h"
@@ -8,6 +9,8 @@
 #include "rt_test.h"
 
 using namespace rt;
+using rt::test::Failures;
+using rt::test::num;
 using rt::test::str;
 
 namespace {
@@ -209,4 +212,67 @@ TEST_CASE("random rays at every scale: hits lie on the plane, the normal is unit
     CHECK(hit->front_face == (glm::dot(ray.direction, unit_normal) < 0));
   }
   CHECK(hits > 5000);
+}
+
+TEST_CASE("a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does", "[exercise][ch03]") {
+  // Unit-sized planes and rays (general directions, some from behind, some missing), scaled
+  // exactly: the scene by 2^m, the normal by 2^j, the direction by 2^k. The same ray then
+  // hits the same plane at t 2^(m - k), with the same unit normal and side.
+  Random rng(0x03e10);
+  struct UnitCase {
+    Ray ray;
+    Plane plane;
+    real t;  // reference, double-double rounded; 0 for a miss
+  };
+  std::vector<UnitCase> unit_cases;
+  while (unit_cases.size() < 60) {
+    const vec3 normal = rng.unit_vector() * rng.uniform(0.4, 2.5);
+    const Plane plane{normal, glm::dot(normal, rng.in_cube(3))};
+    const Ray ray{rng.in_cube(6), rng.unit_vector() * rng.uniform(0.3, 3)};
+    if (std::abs(glm::dot(glm::normalize(normal), glm::normalize(ray.direction))) < 0.05) continue;  // not grazing
+    const auto exact = reference_plane_t(ray, plane);
+    unit_cases.push_back({ray, plane, exact && real(*exact) > 0 ? real(*exact) : 0});
+  }
+  Failures failures("the same ray and plane at another scale give the same hit, scaled");
+  for (const int m : {-400, -100, 0, 100, 400})
+    for (const int j : {-1000, -330, 0, 330, 1000})
+      for (const int k : {-1000, -830, -330, 0, 330}) {
+        // t = t' 2^(m - k) and the distance d 2^(m + j) must stay normal doubles.
+        if (std::abs(m - k) > 1000 || std::abs(m + j) > 1000) continue;
+        for (const UnitCase& unit : unit_cases) {
+          const Plane plane{scale_by_power_of_two(unit.plane.normal, j), std::ldexp(unit.plane.distance, m + j)};
+          const Ray ray{scale_by_power_of_two(unit.ray.origin, m), scale_by_power_of_two(unit.ray.direction, k)};
+          const bool expected = unit.t > 0;
+          const real t_expected = std::ldexp(unit.t, m - k);
+          const vec3 unit_normal = glm::normalize(unit.plane.normal);
+          const HitResult hit = intersect(ray, plane, Interval::in_front());
+          real badness = 0;
+          if (hit.has_value() != expected) {
+            badness = k_infinity;
+          } else if (hit) {
+            badness = std::max(std::abs(hit->t - t_expected) / t_expected, glm::length(hit->normal - unit_normal));
+            if (std::isnan(badness) || hit->front_face != (glm::dot(unit.ray.direction, unit_normal) < 0)) badness = k_infinity;
+          }
+          constexpr real k_tolerance = 1e-12;  // t and the normal, as at unit size, with room
+          failures.record(badness <= k_tolerance, badness, [&] {
+            std::ostringstream out;
+            out << "  scene scaled by 2^" << m << ", normal by 2^" << j << ", direction by 2^" << k << ": ray "
+                << str(ray.origin) << " + t " << str(ray.direction) << ", plane " << str(plane.normal) << " . x = "
+                << num(plane.distance) << "\n  expected " << (expected ? "a hit at t = " + num(t_expected) : std::string("a miss"))
+                << "\n  got      " << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal) : std::string("a miss"))
+                << "\n";
+            const real plain_approach = glm::dot(plane.normal, ray.direction);
+            if (expected && !hit && plain_approach == 0)
+              out << "hint: n . dir = " << num(plain_approach) << " underflows in plain double (|n| |dir| is about 2^"
+                  << j + k << "): scale the direction by a power of two too, dir' = dir 2^-k, then t = t' 2^-k; see "
+                     "docs/03_plane.md#d-tiny-and-huge-normals-and-directions-normalize-under--and-overflows";
+            else
+              out << "hint: at unit size this case passes; something in your computation depends on the scale. See "
+                     "docs/03_plane.md#d-tiny-and-huge-normals-and-directions-normalize-under--and-overflows";
+            return out.str();
+          });
+        }
+      }
+  INFO(failures.report());
+  CHECK(failures.none());
 }
