@@ -46,12 +46,15 @@ if(RT_FUZZ)
 endif()
 
 # --- The tour: every chapter renders its images into one folder --------------------------
+# It builds only what it runs: the chapters' executables (not the tests, not the mistakes).
 get_property(rt_tour_commands GLOBAL PROPERTY RT_TOUR_COMMANDS)
+get_property(rt_chapter_executables GLOBAL PROPERTY RT_CHAPTER_EXECUTABLES)
 add_custom_target(tour
   ${rt_tour_commands}
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
   COMMENT "The tour: every chapter renders into ${RT_IMAGE_DIR}"
   VERBATIM)
+add_dependencies(tour ${rt_chapter_executables})
 
 # The pictures in docs/ are written by the chapters themselves, never by hand.
 get_property(rt_docs_commands GLOBAL PROPERTY RT_DOCS_COMMANDS)
@@ -61,12 +64,33 @@ add_custom_target(docs-images
   COMMENT "Regenerating the images in docs/images from the chapters"
   VERBATIM)
 
-# A student's progress: per chapter, how many exercise tests pass and what is left.
+# A student's progress: per chapter, how many exercise tests pass and what is left. It builds
+# first every executable that "all" builds (the tests and the programs they run), so that it
+# reports the code on disk, not the last build.
+function(rt_executables_in_all directory out_var)
+  set(found "")
+  get_property(targets DIRECTORY "${directory}" PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(target IN LISTS targets)
+    get_target_property(type ${target} TYPE)
+    get_target_property(excluded ${target} EXCLUDE_FROM_ALL)
+    if(type STREQUAL "EXECUTABLE" AND NOT excluded)
+      list(APPEND found ${target})
+    endif()
+  endforeach()
+  get_property(subdirectories DIRECTORY "${directory}" PROPERTY SUBDIRECTORIES)
+  foreach(subdirectory IN LISTS subdirectories)
+    rt_executables_in_all("${subdirectory}" more)
+    list(APPEND found ${more})
+  endforeach()
+  set(${out_var} ${found} PARENT_SCOPE)
+endfunction()
+rt_executables_in_all("${CMAKE_CURRENT_SOURCE_DIR}" rt_all_executables)
 add_custom_target(progress
   COMMAND rt_progress --build-dir "${CMAKE_BINARY_DIR}"
   WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
   USES_TERMINAL
   VERBATIM)
+add_dependencies(progress ${rt_all_executables})
 
 message(STATUS "intersect: chapters from ${rt_edition_summary}")
 

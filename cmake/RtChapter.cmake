@@ -78,6 +78,7 @@ function(rt_chapter)
 
   add_executable(${exe} main.cpp)
   target_link_libraries(${exe} PRIVATE ${lib})
+  set_property(GLOBAL APPEND PROPERTY RT_CHAPTER_EXECUTABLES ${exe})  # what the tour runs
 
   set_property(GLOBAL APPEND PROPERTY RT_TOUR_COMMANDS
                COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DOUT=${RT_IMAGE_DIR} "-DARGS=${run_args}"

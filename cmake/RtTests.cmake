@@ -1,3 +1,7 @@
+# A command-line test that stops at an unfinished exercise prints this line
+# (cmake/expect_command.cmake): ctest then reports it as skipped, waiting for the exercise.
+set(RT_WAITING_FOR_EXERCISE "\\[rt-progress\\] NOT IMPLEMENTED")
+
 # rt_test_executable(NAME LABEL SOURCES... LINK libs...)
 #
 # One Catch2 executable; every TEST_CASE becomes one ctest test named "LABEL: <name>".
@@ -38,6 +42,7 @@ endfunction()
 function(rt_chapter_tests number)
   add_library(test_ch${number}_objects OBJECT ${ARGN})
   target_link_libraries(test_ch${number}_objects PUBLIC rt_test_support rt_ch${number})
+  target_compile_definitions(test_ch${number}_objects PRIVATE RT_TEST_CHAPTER="${number}")
   rt_test_executable(test_ch${number} LABEL ch${number}
                      SOURCES $<TARGET_OBJECTS:test_ch${number}_objects>
                      LINK rt_ch${number})
@@ -50,6 +55,10 @@ endfunction()
 # linked against the edited code, must fail the named test with a message matching HINT.
 # The edit must apply to the solution as it is, so a mistake never drifts out of date.
 # Only in a build with that chapter's solution and RT_MISTAKES on (label "mistakes").
+# Every typical-mistake program: built by the test workflow (build preset "reference"), not
+# by "all", so that the tour and a student's build do not compile some fifty programs.
+add_custom_target(mistakes)
+
 function(rt_mistake)
   cmake_parse_arguments(PARSE_ARGV 0 m "" "CHAPTER;NAME;FILE;TEST;HINT" "REPLACE")
   rt_chapter_uses_solution(${m_CHAPTER} solved)
@@ -84,12 +93,14 @@ function(rt_mistake)
       list(APPEND lib_sources "${dir}/solution/${source}")
     endif()
   endforeach()
+  # Not in "all": the test workflow builds them (target mistakes), the tour does not.
   set(lib rt_ch${m_CHAPTER}_mistake_${m_NAME})
-  add_library(${lib} STATIC ${lib_sources} ${framework})
+  add_library(${lib} STATIC EXCLUDE_FROM_ALL ${lib_sources} ${framework})
   target_compile_options(${lib} PRIVATE -w)  # a mistake may well leave a variable unused
   target_include_directories(${lib} PUBLIC "${dir}")
   target_link_libraries(${lib} PUBLIC rt_common ${depends})
-  add_executable(test_ch${m_CHAPTER}_mistake_${m_NAME} $<TARGET_OBJECTS:test_ch${m_CHAPTER}_objects>)
+  add_executable(test_ch${m_CHAPTER}_mistake_${m_NAME} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:test_ch${m_CHAPTER}_objects>)
+  add_dependencies(mistakes test_ch${m_CHAPTER}_mistake_${m_NAME})
   target_link_libraries(test_ch${m_CHAPTER}_mistake_${m_NAME} PRIVATE rt_test_support ${lib})
   set(test "ch${m_CHAPTER} mistake ${m_NAME}: a test fails and names it")
   string(REPLACE "," "\\," selector "${m_TEST}")  # a comma separates Catch2 test specs

@@ -21,7 +21,7 @@ function(rt_cli_test)
     list(APPEND args "-DNO_FILE=${t_NO_FILE}")
   endif()
   add_test(NAME "${t_NAME}" COMMAND ${CMAKE_COMMAND} ${args} -P "${PROJECT_SOURCE_DIR}/cmake/expect_command.cmake")
-  set_tests_properties("${t_NAME}" PROPERTIES LABELS "${t_LABELS}")
+  set_tests_properties("${t_NAME}" PROPERTIES LABELS "${t_LABELS}" SKIP_REGULAR_EXPRESSION "${RT_WAITING_FOR_EXERCISE}")
 endfunction()
 
 set(rt_cli_scratch "${CMAKE_CURRENT_BINARY_DIR}/cli_scratch")  # nothing may appear in here

@@ -81,7 +81,9 @@ int main(int argc, char** argv) {
       const auto counts = rt::progress::count_failures(t.output);
       for (const auto& u : rt::progress::find_not_implemented(t.output))
         if (std::find(c.missing.begin(), c.missing.end(), u) == c.missing.end()) c.missing.push_back(u);
-      if (counts.failed == 0 || counts.failed > counts.not_implemented) c.wrong.push_back(t.name);
+      // A test stops at the first NOT IMPLEMENTED (tests/support/test_support.cpp); a failed
+      // check before it, or a failure without one, is a wrong result.
+      if (counts.not_implemented == 0 || counts.failed > 0) c.wrong.push_back(t.name);
     }
 
     std::printf("intersect: progress in %s\n\n", build_dir.c_str());
@@ -90,14 +92,18 @@ int main(int argc, char** argv) {
       total += c.tests;
       passed += c.passed;
       wrong += int(c.wrong.size());
-      missing += int(c.missing.size());
+      missing += int(std::count_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == name; }));
       constexpr int k_bar = 20;
       const int filled = c.tests ? c.passed * k_bar / c.tests : 0;
       std::printf("  %-5s %3d of %3d exercise tests pass  [%s%s]%s\n", name.c_str(), c.passed, c.tests,
                   std::string(filled, '#').c_str(), std::string(k_bar - filled, '.').c_str(),
                   c.passed == c.tests ? "  done" : "");
-      for (const auto& u : c.missing)
-        std::printf("        NOT IMPLEMENTED  %-50s read %s\n", u.function.c_str(), u.section.c_str());
+      for (const auto& u : c.missing) {
+        if ("ch" + u.chapter == name)
+          std::printf("        NOT IMPLEMENTED  %-50s read %s\n", u.function.c_str(), u.section.c_str());
+        else  // a test of this chapter that uses an earlier chapter's exercise
+          std::printf("        waiting for      %-50s (chapter %s's exercise)\n", u.function.c_str(), u.chapter.c_str());
+      }
       for (const auto& w : c.wrong) std::printf("        failing          %s\n", w.c_str());
     }
     int framework_failed = 0;
@@ -109,6 +115,16 @@ int main(int argc, char** argv) {
     std::printf("\n  %d of %d exercise tests pass; %d exercises not implemented; %d tests failing on results\n",
                 passed, total, missing, wrong);
     if (wrong) std::printf("  see why: ctest --test-dir %s --output-on-failure -L exercise\n", build_dir.c_str());
+    // What to do next: the first chapter that is not done, and its first unfinished exercise.
+    for (const auto& [name, c] : chapters) {
+      if (c.passed == c.tests) continue;
+      std::printf("  next: %s", name.c_str());
+      const auto own = std::find_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == name; });
+      if (own != c.missing.end())
+        std::printf(", write %s (read %s)", own->function.c_str(), own->section.c_str());
+      std::printf("; then: ctest --test-dir %s -L %s\n", build_dir.c_str(), name.c_str());
+      break;
+    }
 
     if (!check_student) return 0;
     // CI: an untouched student edition.

@@ -15,5 +15,6 @@ if(RT_BUILD_TESTS)
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:tracer>|${bad}/torus_without_hole.json|--png|${CMAKE_CURRENT_BINARY_DIR}/never.png"
                    -DEXIT=1 "-DSTDERR_REGEX=torus_without_hole.json: objects.0..torus.minor_radius: is not below major_radius"
                    "-DNO_FILE=${CMAKE_CURRENT_BINARY_DIR}/never.png" -P "${PROJECT_SOURCE_DIR}/cmake/expect_command.cmake")
-  set_tests_properties("ch07: tracer refuses a torus without a hole and writes no picture" PROPERTIES LABELS "ch07;cli")
+  set_tests_properties("ch07: tracer refuses a torus without a hole and writes no picture" PROPERTIES LABELS "ch07;cli"
+                     SKIP_REGULAR_EXPRESSION "${RT_WAITING_FOR_EXERCISE}")
 endif()

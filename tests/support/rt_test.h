@@ -42,6 +42,14 @@ inline auto matches_regex(const std::string& regex) { return Catch::Matches(rege
 
 using rt::Random;  // fixed seeds: rt/random.h
 
+// The chapter whose tests this executable holds ("05"), from RT_TEST_CHAPTER (set by
+// rt_chapter_tests); empty for the tests of common/.
+std::string& test_chapter();
+bool set_test_chapter(const char* chapter);
+#ifdef RT_TEST_CHAPTER
+inline const bool k_test_chapter_known = set_test_chapter(RT_TEST_CHAPTER);
+#endif
+
 // Numbers in full precision, so that a case can be pasted back: %.17g.
 std::string str(const vec3& v);
 std::string num(real x);

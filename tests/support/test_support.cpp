@@ -1,18 +1,37 @@
 #include "rt_test.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 
+#include "rt/cli.h"
 #include "rt/todo.h"
 
-// An unfinished exercise: besides Catch2's report (which wraps long lines), one line on
-// standard output exactly as thrown, which tools/rt_progress reads.
+// An unfinished exercise: one line on standard output exactly as thrown, which
+// tools/rt_progress reads, and the test ends there. (ctest runs one test case per process; a
+// test that checks 2000 rays would otherwise print the same NOT IMPLEMENTED 2000 times.) A
+// test of chapter 05 that stops at chapter 04's exercise says it waits for it.
 CATCH_TRANSLATE_EXCEPTION(const rt::not_implemented& e) {
-  std::cout << "[rt-progress] " << e.what() << std::endl;
-  return e.what();
+  std::cout << "[rt-progress] " << e.what() << "\n";
+  const std::string& chapter = rt::test::test_chapter();
+  if (!chapter.empty() && chapter != e.chapter())
+    std::cout << "waiting: this chapter " << chapter << " test uses chapter " << e.chapter()
+              << "'s exercise, and runs once that is written\n";
+  std::cout << std::flush;
+  std::_Exit(rt::k_exit_not_implemented);
 }
 
 namespace rt::test {
+
+std::string& test_chapter() {
+  static std::string chapter;
+  return chapter;
+}
+
+bool set_test_chapter(const char* chapter) {
+  test_chapter() = chapter;
+  return true;
+}
 
 std::string str(const vec3& v) {
   char buffer[128];
