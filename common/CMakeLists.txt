@@ -5,6 +5,7 @@ add_library(rt_common STATIC
   src/exact.cpp
   src/file.cpp
   src/image.cpp
+  src/machine.cpp
   src/mesh.cpp
   src/progress.cpp
   src/todo.cpp)
@@ -12,4 +13,6 @@ if(RT_STB_COMPILE_IMPLEMENTATION)
   target_sources(rt_common PRIVATE src/stb_implementation.cpp)
 endif()
 target_include_directories(rt_common PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+# The chapters' programs write their pictures into the build tree, not the current folder.
+target_compile_definitions(rt_common PUBLIC RT_DEFAULT_IMAGE_DIR="${RT_IMAGE_DIR}")
 target_link_libraries(rt_common PUBLIC glm::glm PRIVATE rt_stb)

@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   return rt::run_main("ch01_rays", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     rt::CameraSpec spec;  // at the origin, looking down -z, y up, 60 degrees
     spec.width = 320;
     spec.height = 240;

@@ -5,6 +5,7 @@
 
 #include "render.h"
 #include "rt/cli.h"
+#include "rt/machine.h"
 #include "rt/timer.h"
 #include "sphere.h"
 #include "sphere_cases.h"
@@ -63,7 +64,7 @@ void print_hard_cases(Intersect&& solution) {
 
 int main(int argc, char** argv) {
   return rt::run_main("ch02_sphere", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     int width = 400, height = 300;
     rt::CommandLine cli("ch02_sphere", "Chapter 02: ray-sphere intersection, and where the textbook formula breaks.");
     cli.picture_options(out_dir, width, height);
@@ -128,8 +129,9 @@ int main(int argc, char** argv) {
                 far_size, far_size, wrong_textbook, wrong_stable);
     print_hard_cases(intersect);
     std::printf("  cost: %.1f ns per ray-sphere test textbook, %.1f ns stable (ratio %.2f; median of 7 runs "
-                "over %zu tests; a noisy 2-core VM)\n",
-                textbook_ns, stable_ns, stable_ns / textbook_ns, rays.size() * k_scene.size());
+                "over %zu tests; on %s)\n",
+                textbook_ns, stable_ns, stable_ns / textbook_ns, rays.size() * k_scene.size(),
+                rt::machine_description().c_str());
     std::printf("ch02_sphere: %zu spheres, %d x %d rays, colour and normals -> %s, %s in %.0f ms\n", k_scene.size(),
                 width, height, colour_path.c_str(), normals_path.c_str(), render_ms);
     return 0;

@@ -9,6 +9,7 @@
 #include "render.h"
 #include "rt/basis.h"
 #include "rt/cli.h"
+#include "rt/machine.h"
 #include "rt/timer.h"
 #include "sphere.h"
 
@@ -49,7 +50,7 @@ std::optional<SceneHit> nearest(const rt::Ray& ray) {
 
 int main(int argc, char** argv) {
   return rt::run_main("ch03_plane", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     int width = 400, height = 300;
     rt::CommandLine cli("ch03_plane", "Chapter 03: ray-plane intersection; spheres on a checkered plane, and depth.");
     cli.picture_options(out_dir, width, height);
@@ -101,7 +102,8 @@ int main(int argc, char** argv) {
     };
     const double plain_ns = cost_ns(rt::intersect_plain), guarded_ns = cost_ns(guarded);
     std::printf("  cost: %.1f ns per ray-plane test plain, %.1f ns guarded (ratio %.2f; median of 7 runs over %zu "
-                "tests; a noisy 2-core VM)\n", plain_ns, guarded_ns, guarded_ns / plain_ns, rays.size());
+                "tests; on %s)\n", plain_ns, guarded_ns, guarded_ns / plain_ns, rays.size(),
+                rt::machine_description().c_str());
     std::printf("ch03_plane: %zu spheres on a plane, %d x %d rays -> %s, %s in %.0f ms\n", k_spheres.size(), width,
                 height, colour_path.c_str(), depth_path.c_str(), render_ms);
     return 0;

@@ -13,7 +13,7 @@
 
 int main(int argc, char** argv) {
   return rt::run_main("ch04_triangle_implicit", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     int width = 320, height = 240;
     rt::CommandLine cli("ch04_triangle_implicit", "Chapter 04: ray-triangle, the implicit way: closed meshes and their seams.");
     cli.picture_options(out_dir, width, height);

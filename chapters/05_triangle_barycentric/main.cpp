@@ -7,6 +7,7 @@
 #include "moller_trumbore.h"
 #include "render.h"
 #include "rt/cli.h"
+#include "rt/machine.h"
 #include "rt/mesh.h"
 #include "rt/timer.h"
 #include "triangle_barycentric.h"
@@ -14,7 +15,7 @@
 
 int main(int argc, char** argv) {
   return rt::run_main("ch05_triangle_barycentric", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     int width = 320, height = 240;
     rt::CommandLine cli("ch05_triangle_barycentric", "Chapter 05: barycentric coordinates and Cramer's rule.");
     cli.picture_options(out_dir, width, height);
@@ -67,8 +68,9 @@ int main(int argc, char** argv) {
     };
     const double mt_ns = cost_ns(rt::intersect_moller_trumbore), cramer_ns = cost_ns(cramer), implicit_ns = cost_ns(implicit);
     std::printf("  cost: ns per ray-triangle test: Moller-Trumbore %.1f, Cramer (ours) %.1f, implicit (chapter 04) %.1f; "
-                "implicit / Cramer %.2f (median of 7 runs over %zu tests; a noisy 2-core VM)\n",
-                mt_ns, cramer_ns, implicit_ns, implicit_ns / cramer_ns, rays.size() * mesh.triangles.size());
+                "implicit / Cramer %.2f (median of 7 runs over %zu tests; on %s)\n",
+                mt_ns, cramer_ns, implicit_ns, implicit_ns / cramer_ns, rays.size() * mesh.triangles.size(),
+                rt::machine_description().c_str());
     std::printf("ch05_triangle_barycentric: one triangle, %d x %d rays, colours blended by barycentric weights -> %s in %.0f ms\n",
                 width, height, path.c_str(), render_ms);
     return 0;

@@ -24,6 +24,12 @@ if(RT_BUILD_TESTS)
   if(solved)
     rt_command_test("minimal_tracer prints test1.double.ap byte for byte" "ch06;cli"
       "-DCOMMAND=$<TARGET_FILE:minimal_tracer>|${scenes}/contest/test1.h" -DEXIT=0 "-DSTDOUT_FILE=${scenes}/contest/test1.double.ap")
+    rt_command_test("minimal_tracer --png FILE --ap prints test1.double.ap too" "ch06;cli"
+      "-DCOMMAND=$<TARGET_FILE:minimal_tracer>|${scenes}/contest/test1.h|--png|${CMAKE_CURRENT_BINARY_DIR}/cli_png_ap.png|--ap"
+      -DEXIT=0 "-DSTDOUT_FILE=${scenes}/contest/test1.double.ap")
+    rt_command_test("minimal_tracer --png FILE writes the PNG and prints nothing" "ch06;cli"
+      "-DCOMMAND=$<TARGET_FILE:minimal_tracer>|${scenes}/contest/test1.h|--png|${CMAKE_CURRENT_BINARY_DIR}/cli_png_only.png"
+      -DEXIT=0 "-DSTDOUT_REGEX=^$")
     rt_command_test("tracer --ap prints test1.double.ap byte for byte" "ch06;cli"
       "-DCOMMAND=$<TARGET_FILE:tracer>|${scenes}/contest/test1.h|--ap" -DEXIT=0 "-DSTDOUT_FILE=${scenes}/contest/test1.double.ap")
   endif()

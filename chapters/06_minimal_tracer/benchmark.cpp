@@ -7,6 +7,7 @@
 #include "command_lines.h"
 #include "minimal_tracer.h"
 #include "rt/cli.h"
+#include "rt/machine.h"
 #include "rt/timer.h"
 #include "tracer.h"
 
@@ -41,7 +42,8 @@ int main(int argc, char** argv) {
                   threads == 1 ? " " : "s", seconds, seconds * 1e9 / pixels, seconds * 1e9 / double(c.total()),
                   (unsigned long long)c.total());
     };
-    std::printf("ch06_benchmark: test1 at %d x %d, median of %d runs; a noisy %d-core VM\n", size, size, runs, hardware);
+    std::printf("ch06_benchmark: test1 at %d x %d, median of %d runs; on %s\n", size, size, runs,
+                rt::machine_description().c_str());
     line("minimal tracer", minimal, minimal_counts, 1);
     line("course tracer", one, one_counts, 1);
     line("course tracer", all, all_counts, hardware);

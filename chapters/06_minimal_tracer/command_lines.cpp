@@ -10,7 +10,8 @@ CommandLine minimal_tracer_command_line(MinimalTracerArgs& args) {
                   "Renders a scene header of Heckbert's 1987 minimal ray tracer contest and prints the picture\n"
                   "in the contest's ASCII format (\"xsize ysize\", then \"r g b\" per pixel).");
   cli.positional(args.scene, "SCENE.h");
-  cli.option("--png", args.png, "FILE", "also write the picture as a PNG");
+  cli.option("--png", args.png, "FILE", "write the picture as a PNG instead of printing it");
+  cli.flag("--ap", args.ap, "with --png: print the ASCII picture too");
   cli.option("--size", args.size, "N", "render N x N pixels instead of the scene's SIZE", 1, k_max_square_side);
   return cli;
 }
@@ -28,7 +29,7 @@ CommandLine tracer_command_line(TracerArgs& args) {
   cli.option("--threads", args.threads, "N", "threads to render with (default: all)", 1, 1024);
   cli.option("--size", args.size, "N", "render a contest scene at N x N instead of its SIZE", 1, k_max_square_side);
   cli.flag("--compare", args.compare, "render a contest scene with the minimal tracer too and compare");
-  cli.option("--diff", args.diff, "FILE", "with --compare: where to write the difference picture (default difference.png)");
+  cli.option("--diff", args.diff, "FILE", "with --compare: where to write the difference picture (default " + rt::k_default_image_dir + "/difference.png)");
   cli.check([&args] {
     if (!args.diff.empty() && !args.compare) throw usage_error("--diff: only with --compare; expected --compare --diff FILE");
   });

@@ -14,6 +14,7 @@ struct MinimalTracerArgs {
   std::string scene;  // SCENE.h, required
   std::string png;    // empty: no PNG
   int size = 0;       // 0: the scene's SIZE; else 1..k_max_square_side
+  bool ap = false;    // print the ASCII picture also when a PNG is written
 };
 CommandLine minimal_tracer_command_line(MinimalTracerArgs& args);
 
@@ -22,7 +23,7 @@ struct TracerArgs {
   std::string png;    // empty: no PNG
   std::string effects = "auto";  // auto or all
   std::string shading = "full";  // colour, diffuse, specular or full
-  std::string diff;    // with --compare; empty: difference.png
+  std::string diff;    // with --compare; empty: difference.png in rt::k_default_image_dir
   int threads = 0;  // 0: all; else 1..1024
   int size = 0;     // 0: the scene's SIZE; else 1..k_max_square_side
   bool ap = false, compare = false, stats = false;

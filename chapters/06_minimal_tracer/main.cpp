@@ -16,9 +16,9 @@ double largest_difference(const rt::AsciiPicture& a, const rt::AsciiPicture& b) 
 
 int main(int argc, char** argv) {
   return rt::run_main("ch06_minimal_tracer", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     rt::CommandLine cli("ch06_minimal_tracer", "Chapter 06: the minimal tracer, the course tracer, and effects only where needed.");
-    cli.option("--out", out_dir, "DIR", "folder for the images (default: images)");
+    cli.option("--out", out_dir, "DIR", "folder for the images (default: " + out_dir + ")");
     if (!cli.parse(argc, argv)) return 0;
     const std::string scenes = RT_CH06_SCENE_DIR;
     const std::string test1_png = rt::prepare_output_path(out_dir, "06_test1.png");

@@ -1,5 +1,6 @@
-// minimal_tracer SCENE.h [--png FILE] [--size N]: renders a contest scene header and prints
-// the picture to standard output in the contest's ASCII format.
+// minimal_tracer SCENE.h [--png FILE [--ap]] [--size N]: renders a contest scene header and
+// prints the picture to standard output in the contest's ASCII format, or writes it as a PNG
+// (and prints it too with --ap).
 #include <cstdio>
 #include <string>
 
@@ -25,8 +26,10 @@ int main(int argc, char** argv) {
     if (!png.empty()) png = rt::prepare_output_path(png);
     rt::RayCounts counts;
     const rt::ContestPicture picture = rt::render_minimal(scene, counts);
-    const std::string text = rt::to_ascii_picture(picture);
-    std::fwrite(text.data(), 1, text.size(), stdout);
+    if (png.empty() || args.ap) {
+      const std::string text = rt::to_ascii_picture(picture);
+      std::fwrite(text.data(), 1, text.size(), stdout);
+    }
     if (!png.empty()) {
       rt::Image image(picture.size, picture.size);
       for (std::size_t i = 0; i < picture.values.size(); ++i) image.pixels()[i] = rt::to_color(picture.values[i] / 255.0);

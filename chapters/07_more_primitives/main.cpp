@@ -26,7 +26,7 @@ rt::color normal_colour(const rt::HitResult& hit) {
 
 int main(int argc, char** argv) {
   return rt::run_main("ch07_more_primitives", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     int width = 320, height = 240;
     rt::CommandLine cli("ch07_more_primitives", "Chapter 07: cylinders, cones and tori.");
     cli.picture_options(out_dir, width, height);

@@ -11,6 +11,7 @@
 #include "rt/cli.h"
 #include "rt/file.h"
 #include "rt/image.h"
+#include "rt/machine.h"
 #include "rt/timer.h"
 #include "study.h"
 #include "whole_render.h"
@@ -51,11 +52,11 @@ struct Row {
 
 int main(int argc, char** argv) {
   return run_main("accuracy_vs_time", [&] {
-    std::string out_dir = "images";
+    std::string out_dir = rt::k_default_image_dir;
     bool quick = false;
     int runs = 0;
     CommandLine cli("accuracy_vs_time", "Chapter 08: what accuracy costs in time, measured.");
-    cli.option("--out", out_dir, "DIR", "where the CSV files, plots and pictures go (default: images)");
+    cli.option("--out", out_dir, "DIR", "where the CSV files, plots and pictures go (default: " + out_dir + ")");
     cli.flag("--quick", quick, "smaller sets and fewer runs: under 30 seconds (the tour runs this)");
     cli.option("--runs", runs, "N", "timing runs per variant, the median is reported (default 7, quick 3)", 1, 101);
     if (!cli.parse(argc, argv)) return 0;
@@ -74,8 +75,8 @@ int main(int argc, char** argv) {
 
     report("# accuracy_vs_time%s: %d cases per set, %d timing runs (median, with the fastest and slowest run)\n\n",
                 quick ? " --quick" : "", cases, runs);
-    report("Built with %s; every target has -ffp-contract=off and no -ffast-math. Machine: a noisy 2-core VM.\n\n",
-                RT_BUILD_FLAGS);
+    report("Built with %s; every target has -ffp-contract=off and no -ffast-math. Machine: %s.\n\n",
+                RT_BUILD_FLAGS, rt::machine_description().c_str());
     const MachineRates m = measure_machine(runs);
     report("Scalar rates measured here (ns per operation, 12 independent chains, median of %d runs): double add or "
                 "multiply %.3f, divide %.3f, square root %.3f; float add or multiply %.3f, divide %.3f, square root %.3f\n\n",

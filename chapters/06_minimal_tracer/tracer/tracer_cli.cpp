@@ -28,7 +28,7 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
 
     // Before anything is read or written: --png scene.h would replace the scene with a picture.
     rt::require_distinct_files({{scene_path, "the scene file"}},
-                               {{png, "--png"}, {compare ? (diff.empty() ? "difference.png" : diff) : "", "--diff"}});
+                               {{png, "--png"}, {compare ? (diff.empty() ? rt::k_default_image_dir + "/difference.png" : diff) : "", "--diff"}});
     rt::Scene scene = rt::read_scene(scene_path, more);
     if (size) {
       if (!scene.contest_size) throw rt::usage_error("--size works for contest scenes; a JSON scene sets camera.width and height");
@@ -37,7 +37,7 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
     if (!png.empty()) png = rt::prepare_output_path(png);
     if (compare) {
       if (!scene.contest_size) throw rt::usage_error("--compare needs a contest scene (.h): the minimal tracer reads only those");
-      diff = rt::prepare_output_path(diff.empty() ? "difference.png" : diff);
+      diff = diff.empty() ? rt::prepare_output_path(rt::k_default_image_dir, "difference.png") : rt::prepare_output_path(diff);
     }
 
     rt::RenderOptions options;

@@ -76,4 +76,12 @@ int run_main(const char* program, const std::function<int()>& body);
 inline constexpr int k_exit_error = 1;
 inline constexpr int k_exit_not_implemented = 3;
 
+// Where the chapters' programs write their pictures unless told otherwise (--out): the build
+// tree's images/ folder (RT_DEFAULT_IMAGE_DIR, set by common/CMakeLists.txt), never the
+// folder they happen to be run from.
+#ifndef RT_DEFAULT_IMAGE_DIR
+#define RT_DEFAULT_IMAGE_DIR "images"
+#endif
+inline const std::string k_default_image_dir = RT_DEFAULT_IMAGE_DIR;
+
 }  // namespace rt
