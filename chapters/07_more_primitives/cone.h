@@ -21,6 +21,8 @@ struct Cone {
 // is the outward unit normal (at the apex itself, where the side has none, the axis away from
 // the base); front_face = true when the ray arrives from outside. Degenerate input (radius
 // not positive and finite, apex == base, NaN or infinite components, zero direction) is a miss.
+// The whole range of double, as for every quadric (quadric.h): any size and any direction
+// length, coordinates and radius up to k_max_coordinate (1e150), t a finite double.
 HitResult intersect(const Ray& ray, const Cone& cone, const Interval& interval);
 
 }  // namespace rt

@@ -34,6 +34,13 @@ inline constexpr real k_rim_ulps = 8;
 //    the normal points to).
 //  - A ray along the axis hits only the caps (an open tube: nothing); a ray aimed at a rim
 //    hits (side or cap), never slips through; from inside the nearest wall is hit from within.
+//  - The whole range of double, as for chapter 02's sphere: any size and any direction length,
+//    with coordinates (of origin, direction, base and top) and radius each below
+//    k_max_coordinate (1e150, sphere.h) and a t that is a finite double (a cylinder 1e-300
+//    small and a direction 1e149 long are valid). |top - base|^2 and r^2 leave double's range
+//    long before a coordinate does, and the projected ray's coordinates may sum to more than
+//    chapter 02 takes: scale by powers of two
+//    (docs/07_more_primitives.md#the-whole-range-of-double).
 //  - Degenerate input is a miss, never a NaN: a radius that is not a positive finite number,
 //    base == top, NaN or infinite components, a zero direction.
 HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& interval);

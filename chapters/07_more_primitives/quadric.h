@@ -30,7 +30,8 @@ struct Quadric {
 Quadric paraboloid(const vec3& vertex, const vec3& top_centre, real top_radius, bool capped);
 
 // A hyperboloid of one sheet with its waist (radius waist_radius) at centre and its two ends
-// (radius end_radius > waist_radius) at centre -+ (end - centre).
+// (radius end_radius > waist_radius) at centre -+ (end - centre). c = waist_radius^2: a waist
+// below k_min_length makes it subnormal (see intersect).
 Quadric hyperboloid(const vec3& centre, const vec3& end, real waist_radius, real end_radius, bool capped);
 
 // The cone as a quadric: apex at z = 0, rho^2 = k^2 z^2 up to the base at z = height.
@@ -40,6 +41,14 @@ Quadric quadric_of(const Cone& cone);
 // normal (the gradient's direction; where the gradient is 0, as at a cone's apex, -u);
 // front_face = true when the ray arrives from outside. Degenerate input (a zero or non-finite
 // axis, non-finite coefficients, z_min > z_max, NaN or infinite rays, a zero direction) is a miss.
+//
+// The whole range of double: a direction of any length and a quadric of any size, with
+// coordinates, heights and radii up to k_max_coordinate (1e150, sphere.h) and a t that is a
+// finite double; the problem is solved scaled by powers of two where products of lengths
+// would leave double's range (docs/07_more_primitives.md#the-whole-range-of-double). One floor:
+// c is stored as an area, so a hyperboloid's waist radius must be at least k_min_length
+// (1e-150, real.h), where c = w^2 is still a normal double; the builders keep every other
+// coefficient in range at any size.
 HitResult intersect(const Ray& ray, const Quadric& quadric, const Interval& interval);
 
 }  // namespace rt

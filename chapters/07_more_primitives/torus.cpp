@@ -47,9 +47,11 @@ vec3 local_normal(const vec3& p, real R) {
   return unit_vector_of(from_circle);
 }
 
-HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R) {
+// The hit from the local point and R as solved, in units of 2^size: the normal is formed there
+// (at world scale R p.x underflowed for R below 1e-154 and tilted it), the point scaled back.
+HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R, int size) {
   const vec3 normal = frame.to_world(local_normal(local_point, R));
-  const vec3 point = frame.center + frame.to_world(local_point);
+  const vec3 point = frame.center + frame.to_world(scale_by_power_of_two(local_point, size));
   if (!std::isfinite(t) || !is_finite(point) || !is_finite(normal)) return std::nullopt;
   return Hit{t, point, normal, glm::dot(ray.direction, normal) < 0};
 }
@@ -103,7 +105,7 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
       s = next;
     }
     const real t = std::ldexp((s0 + s) / length, size - steep);
-    if (interval.contains(t)) return make_hit(frame, ray, t, scale_by_power_of_two(o + s * d, size), torus.major_radius);
+    if (interval.contains(t)) return make_hit(frame, ray, t, o + s * d, R, size);
   }
   return std::nullopt;
 }
@@ -116,7 +118,7 @@ HitResult intersect_closed_form(const Ray& ray, const Torus& torus, const Interv
   const PolynomialRoots roots = quartic_roots_ferrari(torus_quartic(o, d, R, r));
   for (int i = 0; i < roots.count; ++i) {
     const real t = roots.roots[std::size_t(i)];
-    if (interval.contains(t)) return make_hit(frame, ray, t, o + t * d, R);
+    if (interval.contains(t)) return make_hit(frame, ray, t, o + t * d, R, 0);
   }
   return std::nullopt;
 }

@@ -31,7 +31,10 @@ struct Torus {
 // is the outward unit normal; front_face = true when the ray arrives from outside the tube.
 // A ray that grazes the tube (a double root) hits it once. Degenerate input (radii not
 // positive and finite, r >= R, r < k_min_tube_ratio R, a zero axis or direction, NaN or
-// infinite components) is a miss. Any size works: the solver scales by a power of two.
+// infinite components) is a miss. The whole range of double: a torus of any size (radii and
+// coordinates from 1e-290 to k_max_coordinate, 1e150, sphere.h) and a direction of any length,
+// with t a finite double: the solver scales lengths and the direction by powers of two and
+// forms t, the point and the normal from the scaled problem.
 //
 // How it keeps its digits (the page shows the closed form losing them): the ray is moved to
 // the torus's frame and its origin slid along it to the point nearest the centre, where the

@@ -4,8 +4,11 @@
 #include <limits>
 
 #include "cylinder.h"
+#include "every_scale.h"
+#include "plane.h"
 #include "rt/basis.h"
 #include "rt_test.h"
+#include "sphere.h"
 
 using namespace rt;
 
@@ -290,4 +293,100 @@ TEST_CASE("a cylinder a billion times longer than wide, seen from afar, has side
     CHECK(std::abs(glm::length(h->normal) - 1) <= 4 * k_eps);
   }
   CHECK(side_hits == 500);
+}
+
+// --- The whole range of double ---------------------------------------------------------------
+// The contract allows any size and any direction length (cylinder.h): the same scenes as at
+// unit size, scaled by powers of two (exactly), must give the same answers scaled: t by
+// 2^(m - k) for the scene scaled by 2^m and the direction by 2^k.
+
+namespace {
+
+// The page's cylinder without scaling: the model of the mistakes this test looks for. The
+// height |top - base| and r^2 underflow below 1e-154 (1e-308 squared), and chapter 02's sphere
+// refuses a projected ray whose coordinates sum to more than k_max_coordinate.
+HitResult unscaled_model(const Ray& ray, const Cylinder& c) {
+  const vec3 axis = c.top - c.base;
+  const real height = glm::length(axis), r = c.radius;
+  const vec3 u = axis / height;
+  const vec3 f = ray.origin - c.base;
+  const real f_along = glm::dot(f, u), d_along = glm::dot(ray.direction, u);
+  const Ray across{f - f_along * u, ray.direction - d_along * u};
+  const auto on_side = [&](real t) { return f_along + t * d_along >= 0 && f_along + t * d_along <= height; };
+  HitResult best;
+  if (const HitResult near = intersect(across, Sphere{vec3(0), r}, Interval::in_front())) {
+    if (on_side(near->t)) best = near;
+    else if (const HitResult far = intersect(across, Sphere{vec3(0), r}, Interval::open(near->t, k_infinity)))
+      if (on_side(far->t)) best = far;
+  }
+  if (c.capped)
+    for (const auto& [centre, outward] : {std::pair{c.base, -u}, std::pair{c.top, u}})
+      if (const HitResult h = intersect(ray, plane_through(centre, outward), Interval::in_front())) {
+        const vec3 from_axis = across.origin + h->t * across.direction;
+        if (glm::dot(from_axis, from_axis) <= r * r && (!best || h->t < best->t)) best = h;
+      }
+  return best;
+}
+
+// Unit-sized, tilted cylinders, capped and open, and rays at each: from outside aimed at a
+// point of the axis (they hit), aimed anywhere near (some miss), and from a point inside.
+std::vector<rt::test::UnitCase<Cylinder>> unit_sized_cylinders(Random& rng) {
+  std::vector<rt::test::UnitCase<Cylinder>> cases;
+  for (int i = 0; i < 40; ++i) {
+    Cylinder c{rng.in_cube(1), {}, rng.uniform(0.3, 1), i % 2 == 0};
+    c.top = c.base + rng.uniform(0.6, 1.8) * rng.unit_vector();
+    const vec3 inside = c.base + rng.uniform(0.1, 0.9) * (c.top - c.base);
+    const vec3 centre = (c.base + c.top) / real(2);
+    for (const vec3& aim : {inside, centre + rng.in_cube(1.5)}) {
+      const vec3 origin = centre + rng.uniform(2.5, 5) * rng.unit_vector();
+      cases.push_back({c, {origin, rng.uniform(0.3, 3) * glm::normalize(aim - origin)}});
+    }
+    cases.push_back({c, {inside, rng.uniform(0.3, 3) * rng.unit_vector()}});
+  }
+  return cases;
+}
+
+}  // namespace
+
+TEST_CASE("a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size",
+          "[exercise][ch07]") {
+  using namespace rt::test;
+  Random rng(0x07a13);
+  const std::vector<UnitCase<Cylinder>> unit = unit_sized_cylinders(rng);
+  int hits = 0;
+  for (const auto& c : unit) hits += intersect(c.ray, c.shape, Interval::in_front()).has_value();
+  CHECK(hits > int(unit.size()) / 2);
+  CHECK(hits < int(unit.size()));
+  std::vector<int> scenes = k_scene_exponents;
+  scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
+  std::vector<int> directions = k_direction_exponents;
+  directions.push_back(k_longest_direction_exponent);
+  const auto intersect_cylinder = [](const Ray& ray, const Cylinder& c) { return intersect(ray, c, Interval::in_front()); };
+  const auto scale = [](const Cylinder& c, int m) {
+    return Cylinder{scale_by_power_of_two(c.base, m), scale_by_power_of_two(c.top, m), std::ldexp(c.radius, m), c.capped};
+  };
+  const auto describe = [](const Cylinder& c) {
+    return std::string(c.capped ? "capped" : "open") + " cylinder " + str(c.base) + " to " + str(c.top) + " r " + num(c.radius);
+  };
+  const auto hint = [](const ScaledRun<Cylinder>& run) {
+    const HitResult model = unscaled_model(run.ray, run.shape);
+    const bool same_as_model = model.has_value() == run.got.has_value() &&
+                               (!model || std::abs(model->t - run.got->t) <= 1e-9 * std::abs(run.got->t));
+    if (!same_as_model)
+      return std::string("hint: at unit size this case passes; something in your computation depends on the scale. See "
+                         "docs/07_more_primitives.md#the-whole-range-of-double");
+    const real size = std::min(largest_coordinate(run.shape.top - run.shape.base), run.shape.radius);
+    std::string why = size < 1e-150 ? "|top - base|^2 and r^2 are subnormal or 0 at this size (the square of a length below "
+                                      "1.5e-154 is below the smallest normal double, 2.2e-308): take the unit axis with unit_vector_of (rt/basis.h) and the "
+                                      "height as dot(axis, u), and test the cap's radius in units of 2^ilogb(r)"
+                                    : "the projected ray's coordinates sum to more than k_max_coordinate, which chapter 02's "
+                                      "sphere refuses: scale f_across, d_across and r by one power of two before calling it "
+                                      "(std::ilogb, std::ldexp: exact, and t stays as it is)";
+    return "hint: your answer is what the page's cylinder gives unscaled: " + why +
+           "; see docs/07_more_primitives.md#the-whole-range-of-double";
+  };
+  Failures failures("the same cylinder at another scale gives the same hit, scaled");
+  check_every_scale(failures, unit, scenes, directions, intersect_cylinder, scale, describe, hint);
+  INFO(failures.report());
+  CHECK(failures.none());
 }

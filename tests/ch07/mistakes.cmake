@@ -9,7 +9,7 @@ rt_mistake(CHAPTER 07 NAME far_root_never_tried FILE cylinder.cpp
   TEST "looking into an open tube from above, the ray hits the far wall inside"
   HINT "try the far root")
 rt_mistake(CHAPTER 07 NAME axis_assumed_z FILE cylinder.cpp
-  REPLACE "const vec3 u = axis / height;" "const vec3 u = vec3(0, 0, 1);"
+  REPLACE "const vec3 u = unit_vector_of(axis);" "const vec3 u = vec3(0, 0, 1);"
   TEST "a cylinder along x is hit where its own axis says"
   HINT "do not assume it is z")
 rt_mistake(CHAPTER 07 NAME side_normal_with_axial_part FILE cylinder.cpp
@@ -20,14 +20,22 @@ rt_mistake(CHAPTER 07 NAME side_normal_with_axial_part FILE cylinder.cpp
 rt_mistake(CHAPTER 07 NAME no_rim_allowance FILE cylinder.cpp
   REPLACE "return s >= -slack && s <= height + slack;" "return s >= 0 && s <= height + 0 * slack;"
           "if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);" "if (glm::dot(from_axis, from_axis) <= r * r + 0 * rim_slack) keep(*h);"
+          "if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);" "if (glm::dot(from, from) <= rs * rs + 0 * rim_slack) keep(*h);"
   TEST "rays aimed at a cap's rim never slip through"
   HINT "allow k_rim_ulps")
 rt_mistake(CHAPTER 07 NAME circle_about_the_base FILE cylinder.cpp
-  REPLACE "const Ray across{f_across, d_across};" "const Ray across{cylinder.base + f_across, d_across};"
-          "const Sphere circle{vec3(0), r};" "const Sphere circle{cylinder.base, r};"
+  REPLACE "m == 0 ? Ray{f_across, d_across}" "m == 0 ? Ray{cylinder.base + f_across, d_across}"
+          "const Sphere circle{vec3(0)," "const Sphere circle{m == 0 ? cylinder.base : vec3(0),"
   TEST "a thin tube far from the origin: lines that pass inside it hit, lines beside it miss"
   HINT "solve the circle about 0")
 rt_mistake(CHAPTER 07 NAME side_normal_not_reprojected FILE cylinder.cpp
   REPLACE "const vec3 normal = unit_vector_of(h.normal - glm::dot(h.normal, u) * u);" "const vec3 normal = h.normal;"
   TEST "a cylinder a billion times longer than wide, seen from afar, has side normals perpendicular to its axis"
   HINT "take what rounding left along the axis")
+rt_mistake(CHAPTER 07 NAME no_scaling FILE cylinder.cpp
+  REPLACE "const vec3 u = unit_vector_of(axis);" "const vec3 u = axis / glm::length(axis);"
+          "const real height = glm::dot(axis, u);" "const real height = glm::length(axis);"
+          "const int m = largest < k_ordinary_max ? 0 : std::ilogb(largest);" "const int m = 0 * std::ilogb(largest);"
+          "const bool ordinary = m == 0 &&" "const bool ordinary = true ||"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "what the page's cylinder gives unscaled")

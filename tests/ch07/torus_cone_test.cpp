@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cone.h"
+#include "every_scale.h"
 #include "more_primitives.h"
 #include "primitive_cases.h"
 #include "quadric.h"
@@ -16,6 +17,17 @@
 #include "torus.h"
 
 using namespace rt;
+using rt::test::check_every_scale;
+using rt::test::Failures;
+using rt::test::num;
+using rt::test::ScaledRun;
+using rt::test::str;
+using rt::test::UnitCase;
+using rt::test::k_direction_exponents;
+using rt::test::k_every_scale_t_tolerance;
+using rt::test::k_longest_direction_exponent;
+using rt::test::k_scene_exponents;
+using rt::test::k_tiny_scene_exponents;
 
 namespace {
 
@@ -473,4 +485,140 @@ TEST_CASE("a torus thinner than k_min_tube_ratio is degenerate: a miss, and the 
   CHECK(error_of(R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1, "minor_radius": 1e-7 }, "material": "m" })") ==
         "more.json: objects[0].torus.minor_radius: is thinner than 1e-06 major_radius; expected a tube the torus solver "
         "resolves (see torus.h)");
+}
+
+// --- The whole range of double -----------------------------------------------------------------
+// The contracts promise any size and any direction length (quadric.h, cone.h, torus.h): the
+// same unit-sized scenes, scaled by 2^m and their directions by 2^k, give the same hits.
+
+namespace {
+
+// A quadric as the scene reader makes it, from points and radii, so that scaling it scales
+// what the builders get: kind 0 a cone (apex p0, base p1), 1 a paraboloid (vertex p0, top p1),
+// 2 a hyperboloid (centre p0, end p1, waist r0, end radius r1).
+struct QuadricSpec {
+  int kind = 0;
+  vec3 p0, p1;
+  real r0 = 1, r1 = 1;
+  bool capped = true;
+};
+
+QuadricSpec scaled_spec(const QuadricSpec& s, int m) {
+  return {s.kind, scale_by_power_of_two(s.p0, m), scale_by_power_of_two(s.p1, m), std::ldexp(s.r0, m), std::ldexp(s.r1, m), s.capped};
+}
+
+HitResult intersect_spec(const Ray& ray, const QuadricSpec& s) {
+  if (s.kind == 0) return intersect(ray, Cone{s.p0, s.p1, s.r0, s.capped}, Interval::in_front());
+  if (s.kind == 1) return intersect(ray, paraboloid(s.p0, s.p1, s.r0, s.capped), Interval::in_front());
+  return intersect(ray, hyperboloid(s.p0, s.p1, s.r0, s.r1, s.capped), Interval::in_front());
+}
+
+std::string describe_spec(const QuadricSpec& s) {
+  const char* names[] = {"cone apex ", "paraboloid vertex ", "hyperboloid centre "};
+  std::string text = names[s.kind] + str(s.p0) + (s.kind == 0 ? " base " : s.kind == 1 ? " top " : " end ") + str(s.p1) +
+                     (s.kind == 2 ? " waist " + num(s.r0) + " end radius " + num(s.r1) : " radius " + num(s.r0));
+  return text + (s.capped ? ", capped" : ", open");
+}
+
+// Unit-sized, tilted quadrics of one kind, and rays at each: from outside aimed at a point of
+// the axis inside the solid (they hit), from outside aimed anywhere near (some miss), and from
+// a point inside (they hit the wall from within, or leave through an open end).
+std::vector<UnitCase<QuadricSpec>> quadric_cases(int kind, bool capped, Random& rng) {
+  std::vector<UnitCase<QuadricSpec>> cases;
+  for (int i = 0; i < 20; ++i) {
+    QuadricSpec s{kind, rng.in_cube(1), {}, rng.uniform(0.3, 1), 1, capped};
+    s.p1 = s.p0 + rng.uniform(0.6, 1.5) * rng.unit_vector();
+    if (kind == 2) s.r0 = rng.uniform(0.1, 0.4), s.r1 = rng.uniform(0.5, 1);
+    const vec3 axis = s.p1 - s.p0;
+    const vec3 inside = s.p0 + (kind == 2 ? rng.uniform(-0.8, 0.8) : rng.uniform(0.3, 0.9)) * axis;
+    const vec3 centre = kind == 2 ? s.p0 : s.p0 + 0.5 * axis;
+    for (const vec3& aim : {inside, centre + rng.in_cube(1.5)}) {
+      const vec3 origin = centre + rng.uniform(2.5, 5) * rng.unit_vector();
+      cases.push_back({s, {origin, rng.uniform(0.3, 3) * glm::normalize(aim - origin)}});
+    }
+    cases.push_back({s, {inside, rng.uniform(0.3, 3) * rng.unit_vector()}});
+  }
+  return cases;
+}
+
+std::string framework_hint(const char* where) {
+  return std::string("hint: at unit size this case passes; something in ") + where +
+         " depends on the scale (a product of lengths that overflows or underflows): solve it scaled by powers of two, "
+         "as torus.cpp does; see docs/07_more_primitives.md#the-whole-range-of-double";
+}
+
+void check_quadrics_at_every_scale(bool capped) {
+  Random rng(capped ? 0x07a10 : 0x07a11);
+  Failures failures(std::string("the same ") + (capped ? "capped" : "open") +
+                    " quadric at another scale gives the same hit, scaled");
+  int hits = 0, cases = 0;
+  for (const int kind : {0, 1, 2}) {
+    const std::vector<UnitCase<QuadricSpec>> unit = quadric_cases(kind, capped, rng);
+    for (const auto& c : unit) hits += intersect_spec(c.ray, c.shape).has_value(), ++cases;
+    // The hyperboloid keeps c = w^2: its waist must be at least k_min_length (quadric.h), so no
+    // tinier scenes for it.
+    std::vector<int> scenes = k_scene_exponents;
+    if (kind != 2) scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
+    std::vector<int> directions = k_direction_exponents;
+    directions.push_back(k_longest_direction_exponent);
+    check_every_scale(failures, unit, scenes, directions, intersect_spec, scaled_spec, describe_spec,
+                      [](const ScaledRun<QuadricSpec>&) { return framework_hint("quadric.cpp"); });
+  }
+  INFO(failures.report());
+  CHECK(failures.none());
+  CHECK(hits > cases / 2);  // the scenes have both hits and misses
+  CHECK(hits < cases);
+}
+
+}  // namespace
+
+TEST_CASE("open cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up to 1e149 long or 1e-301 short, are hit as at unit size",
+          "[ch07]") {
+  check_quadrics_at_every_scale(false);
+}
+
+TEST_CASE("capped cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up to 1e149 long or 1e-301 short, are hit as at unit size",
+          "[exercise][ch07]") {
+  check_quadrics_at_every_scale(true);
+}
+
+TEST_CASE("a torus 1e144 large or 1e-271 small, along directions up to 1e149 long or 1e-301 short, is hit as at unit size, with the same normal",
+          "[ch07]") {
+  Random rng(0x07a12);
+  std::vector<UnitCase<Torus>> unit;
+  for (int i = 0; i < 30; ++i) {
+    const real R = rng.uniform(0.8, 1.5);
+    const Torus torus{rng.in_cube(1), rng.unit_vector() * rng.uniform(0.5, 2), R, R * rng.uniform(0.15, 0.6)};
+    const Basis frame = orthonormal_basis(glm::normalize(torus.axis));
+    const real phi = rng.uniform(0, 2 * k_pi);
+    // A point of the tube's centre circle: aimed at from outside (a hit), and a start inside.
+    const vec3 in_tube = torus.center + R * (std::cos(phi) * frame.tangent + std::sin(phi) * frame.bitangent);
+    for (const vec3& aim : {in_tube, torus.center + rng.in_cube(2)}) {
+      const vec3 origin = torus.center + rng.uniform(3, 6) * rng.unit_vector();
+      unit.push_back({torus, {origin, rng.uniform(0.3, 3) * glm::normalize(aim - origin)}});
+    }
+    unit.push_back({torus, {in_tube, rng.uniform(0.3, 3) * rng.unit_vector()}});
+  }
+  const auto intersect_torus = [](const Ray& ray, const Torus& t) { return intersect(ray, t, Interval::in_front()); };
+  const auto scale = [](const Torus& t, int m) {
+    return Torus{scale_by_power_of_two(t.center, m), scale_by_power_of_two(t.axis, m), std::ldexp(t.major_radius, m),
+                 std::ldexp(t.minor_radius, m)};
+  };
+  const auto describe = [](const Torus& t) {
+    return "torus centre " + str(t.center) + " axis " + str(t.axis) + " R " + num(t.major_radius) + " r " + num(t.minor_radius);
+  };
+  std::vector<int> scenes = k_scene_exponents;
+  scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
+  std::vector<int> directions = k_direction_exponents;
+  directions.push_back(k_longest_direction_exponent);
+  Failures failures("the same torus at another scale gives the same hit, scaled");
+  check_every_scale(failures, unit, scenes, directions, intersect_torus, scale, describe, [](const ScaledRun<Torus>& run) {
+    return run.got && run.expected && std::abs(run.got->t - run.expected->t) <= k_every_scale_t_tolerance * run.expected->t
+               ? std::string("hint: t is right, the normal is not: form it from the scaled local point and the scaled R "
+                             "(R p.x underflows at world scale below R = 1e-154); see "
+                             "docs/07_more_primitives.md#the-whole-range-of-double")
+               : framework_hint("torus.cpp");
+  });
+  INFO(failures.report());
+  CHECK(failures.none());
 }

@@ -14,6 +14,12 @@ namespace {
 
 constexpr real k_eps = std::numeric_limits<real>::epsilon();
 
+// Within these sizes (|f_across|, |d_across|, r and |d|) the projected problem is solved as it
+// is: r^2 and the rim allowance stay normal doubles, and sums of coordinates far below chapter
+// 02's k_max_coordinate.
+constexpr real k_ordinary_min = 0x1p-120;
+constexpr real k_ordinary_max = 0x1p120;
+
 }  // namespace
 
 HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& interval) {
@@ -22,9 +28,12 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
       !is_finite(ray.direction))
     return std::nullopt;
   const vec3 axis = cylinder.top - cylinder.base;
-  const real height = glm::length(axis);
+  // The unit axis from the axis scaled by a power of two (unit_vector_of: |axis|^2 underflowed
+  // for a cylinder 1e-160 tall), and the height along it, never squared.
+  const vec3 u = unit_vector_of(axis);
+  if (!is_finite(u)) return std::nullopt;  // base == top
+  const real height = glm::dot(axis, u);
   if (!(height > 0) || !std::isfinite(height)) return std::nullopt;
-  const vec3 u = axis / height;
 
   // Split origin and direction into the part along the axis and the part across it.
   const vec3 f = ray.origin - cylinder.base;
@@ -48,8 +57,14 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
   // t. A ray along the axis has d_across = 0: that test calls it a miss, as it should. The
   // circle is centred at 0, not at the base: base + f_across would round f_across to the
   // spacing of the base's coordinates (1.5e-8 at 1e8, more than a thin tube's radius).
-  const Ray across{f_across, d_across};
-  const Sphere circle{vec3(0), r};
+  //
+  // Chapter 02 takes any size, but only sums of coordinates below k_max_coordinate: a projected
+  // ray or circle beyond ordinary sizes is scaled down by one power of two, which is exact and
+  // keeps t as it is (|f + t d| = r is |f' + t d'| = r' for f' = f 2^-m, d' = d 2^-m, r' = r 2^-m).
+  const real largest = std::max({largest_coordinate(f_across), largest_coordinate(d_across), r});
+  const int m = largest < k_ordinary_max ? 0 : std::ilogb(largest);
+  const Ray across = m == 0 ? Ray{f_across, d_across} : Ray{scale_by_power_of_two(f_across, -m), scale_by_power_of_two(d_across, -m)};
+  const Sphere circle{vec3(0), m == 0 ? r : std::ldexp(r, -m)};
   const auto side_hit = [&](const Hit& h) {
     const real s = along(h.t);
     // Across the axis once more: what the projections above left along it (eps times the
@@ -72,13 +87,27 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
   }
 
   // The caps: chapter 03's planes through base and top, each a disc of radius r.
+  // r^2 and the rim allowance as written are normal doubles for ordinary sizes only.
+  const bool ordinary = m == 0 && r > k_ordinary_min && largest_coordinate(ray.direction) > k_ordinary_min;
   if (cylinder.capped) {
     for (const auto& [centre, outward] : {std::pair{cylinder.base, -u}, std::pair{cylinder.top, u}}) {
       const HitResult h = intersect(ray, plane_through(centre, outward), window);
       if (!h) continue;
       const vec3 from_axis = f_across + h->t * d_across;
-      const real rim_slack = k_rim_ulps * k_eps * r * (glm::length(f_across) + std::abs(h->t) * glm::length(d_across) + r);
-      if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);
+      if (ordinary) {
+        const real rim_slack = k_rim_ulps * k_eps * r * (glm::length(f_across) + std::abs(h->t) * glm::length(d_across) + r);
+        if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);
+      } else {
+        // r^2 underflows below r = 1e-154 (and overflows above 1e154): compare in units of
+        // 2^ilogb(r), exactly, where r is about 1.
+        const int e = std::ilogb(r);
+        const vec3 from = scale_by_power_of_two(from_axis, -e);
+        const real rs = std::ldexp(r, -e);
+        const real rim_slack = k_rim_ulps * k_eps * rs *
+                               (glm::length(scale_by_power_of_two(f_across, -e)) +
+                                glm::length(scale_by_power_of_two(h->t * d_across, -e)) + rs);
+        if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);
+      }
     }
   }
   return best;
