@@ -55,6 +55,11 @@ endfunction()
 # linked against the edited code, must fail the named test with a message matching HINT.
 # The edit must apply to the solution as it is, so a mistake never drifts out of date.
 # Only in a build with that chapter's solution and RT_MISTAKES on (label "mistakes").
+# A failing test is read by a student: it stops after its third failed check (--abortx 3,
+# also in ctest's command lines), and a typical mistake's test must say it all in this many
+# lines, Catch2's own header included.
+set(RT_MAX_FAILURE_LINES 60)
+
 # Every typical-mistake program: built by the test workflow (build preset "reference"), not
 # by "all", so that the tour and a student's build do not compile some fifty programs.
 add_custom_target(mistakes)
@@ -104,11 +109,9 @@ function(rt_mistake)
   target_link_libraries(test_ch${m_CHAPTER}_mistake_${m_NAME} PRIVATE rt_test_support ${lib})
   set(test "ch${m_CHAPTER} mistake ${m_NAME}: a test fails and names it")
   string(REPLACE "," "\\," selector "${m_TEST}")  # a comma separates Catch2 test specs
-  add_test(NAME "${test}" COMMAND test_ch${m_CHAPTER}_mistake_${m_NAME} "${selector}")
-  # Catch2 wraps long messages, also after a hyphen: a space in HINT matches any run of
-  # white space, and a hyphen may be followed by one.
-  string(REPLACE " " "[ \t\r\n]+" hint_regex "${m_HINT}")
-  string(REPLACE "-" "-[\t\r\n ]*" hint_regex "${hint_regex}")
-  set_tests_properties("${test}" PROPERTIES LABELS "ch${m_CHAPTER};mistakes"
-                       PASS_REGULAR_EXPRESSION "${hint_regex}")
+  add_test(NAME "${test}"
+           COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:test_ch${m_CHAPTER}_mistake_${m_NAME}> "-DTEST=${selector}"
+                   "-DHINT=${m_HINT}" -DMAX_LINES=${RT_MAX_FAILURE_LINES}
+                   -P "${PROJECT_SOURCE_DIR}/cmake/check_mistake.cmake")
+  set_tests_properties("${test}" PROPERTIES LABELS "ch${m_CHAPTER};mistakes")
 endfunction()

@@ -38,7 +38,7 @@ foreach(kind exercise framework)
       string(REPLACE "${char}" "\\${char}" selector "${selector}")
     endforeach()
     string(APPEND script
-      "add_test([==[${LABEL}: ${name}]==] [==[${EXE}]==] [==[${selector}]==])\n"
+      "add_test([==[${LABEL}: ${name}]==] [==[${EXE}]==] [==[${selector}]==] --abortx 3)\n"
       "set_tests_properties([==[${LABEL}: ${name}]==] PROPERTIES LABELS [==[${LABEL};${kind}]==])\n")
   endforeach()
 endforeach()

@@ -10,8 +10,10 @@
 #include <catch2/catch.hpp>
 #endif
 
+#include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "rt/random.h"
 #include "rt/real.h"
@@ -53,6 +55,37 @@ inline const bool k_test_chapter_known = set_test_chapter(RT_TEST_CHAPTER);
 // Numbers in full precision, so that a case can be pasted back: %.17g.
 std::string str(const vec3& v);
 std::string num(real x);
+
+// --- Diagnosis: which typical mistake explains a wrong answer ---------------------------
+// A check that fails prints what was asked, what came back, and one hint. The hint comes
+// from comparing the answer with small models of the exercise's typical mistakes, each
+// evaluated on the same input: the first model that reproduces the answer names the
+// mistake. When none does, the fallback says which property fails and where to read.
+//
+//   const std::string why = rt::test::diagnose(
+//       [&](const Model& m) { return same(m.answer(), got); },          // does it reproduce?
+//       {{"the pixel's corner", corner_model, "hint: use the pixel's centre, x + 0.5 ..."}, ...},
+//       "hint: the ray must pass through the pixel's centre; see docs/01_rays.md#...");
+template <class Answer>
+struct Mistake {
+  const char* name;                 // "the textbook discriminant"
+  std::function<Answer()> answer;   // what code with that mistake returns on this input
+  std::string hint;                 // "hint: ..." in the page's notation, with where to read
+};
+
+template <class Answer, class Reproduces>
+std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>& mistakes, const std::string& otherwise) {
+  for (const Mistake<Answer>& m : mistakes)
+    if (reproduces(m.answer())) return m.hint;
+  return otherwise;
+}
+
+// One check, one message: fails the test case (and goes on) with `message()` when !ok. The
+// message is built only for a failing check.
+template <class Message>
+void expect(bool ok, Message&& message) {
+  if (!ok) FAIL_CHECK(message());
+}
 
 // --- Many cases, one message ------------------------------------------------------------
 // A property checked over many cases fails once: how many cases fail, and the worst one in
