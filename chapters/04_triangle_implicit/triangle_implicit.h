@@ -22,6 +22,9 @@ struct Triangle {
 // The plane the triangle lies in: the unit normal n = (b - a) x (c - a) / |(b - a) x (c - a)|
 // and the distance d = n . a. A degenerate triangle (two corners equal, or all three on one
 // line) has no plane: its normal is (0, 0, 0), which chapter 03's intersect reports as a miss.
+// Any size: the cross product is about |edge|^2, 0 for edges of 1e-170 and infinite for
+// edges of 1e160; scale both edges by the same power of two first (docs/04_triangle_implicit.md,
+// "The whole range of double"). A tiny triangle is not a degenerate one.
 Plane supporting_plane(const Triangle& triangle);
 
 // --- Exercise 2: the projection ------------------------------------------------------------
@@ -36,6 +39,9 @@ vec2 drop_axis(const vec3& point, int axis);
 // True when p lies inside the triangle (a, b, c) or outside it by at most `margin` (a distance,
 // >= 0) from its edges' lines; a point on an edge is inside. The answer does not depend on
 // the winding (a, b, c or a, c, b). A degenerate triangle (zero area) contains nothing.
+// The edge functions are products of two coordinate differences: for differences below about
+// 1e-150 they underflow (the triangle looks degenerate), so exercise 4 scales the 2D points
+// and the margin by a power of two before it calls this (exact: the answer does not change).
 bool inside_triangle_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin);
 
 // --- Exercise 4: the hit -----------------------------------------------------------------------
@@ -56,6 +62,14 @@ namespace implicit {
 // drops the dominant axis. The hit has the plane's unit normal, front_face = the ray comes
 // from the front, and the barycentric weights of a, b, c. Degenerate triangles, rays lying in
 // the triangle's plane or parallel to it, NaN and infinity give a miss, never a NaN.
+// The whole range of double: a triangle of any size anywhere, with coordinates below
+// k_max_coordinate (1e150, chapter 02) and edges and distances no shorter than the smallest
+// normal double (2.2e-308; below it the numbers themselves have fewer digits, and so has the
+// answer), and a direction of any length that is not zero (1e-300 and 1e140 alike; its
+// components below k_max_coordinate too). Products of two edges and a direction's squared length leave
+// double's range long before a coordinate does: scale by powers of two (exact; see
+// docs/04_triangle_implicit.md, "The whole range of double"). A hit whose t is beyond the
+// largest double is a miss.
 HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& interval);
 
 }  // namespace implicit

@@ -6,6 +6,14 @@
 // epsilon on the determinant, as in the paper (EPSILON 0.000001). It is fast and usually
 // right; it leaks at shared edges and vertices (each triangle expands around its own A), and
 // the absolute epsilon makes it miss small triangles altogether.
+// Its range, honestly, as the paper has it (left so on purpose, for comparison):
+//  - det = e1 . (d x e2) is about |d| |edge|^2: every ray with |d| |edge|^2 below 1e-6 misses,
+//    a unit triangle along a direction 1e-6 long as much as a triangle of 1e-3 along a unit one;
+//  - the normal is glm::normalize of e1 x e2, whose squared length |edge|^4 is infinite for
+//    edges of about 1e77 and more: the normal comes out (0, 0, 0) (and NaN for edges below
+//    1e-81, which the epsilon has already missed);
+//  - no check for NaN or for a t beyond the largest double.
+// Chapter 05's intersect (triangle_barycentric.h) has none of these limits.
 #include <cmath>
 
 #include "triangle_implicit.h"

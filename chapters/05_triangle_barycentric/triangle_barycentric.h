@@ -18,6 +18,12 @@ namespace rt {
 // signed along the triangle's normal (b - a) x (c - a). Inside the triangle all three are in
 // [0, 1]; outside at least one is negative. A point off the plane gets the weights of its
 // projection onto it. std::nullopt for a degenerate triangle (zero area).
+// Any size (coordinates below k_max_coordinate = 1e150, edges no shorter than 2.2e-308, as
+// in exercise 2): n . n is about |edge|^4, infinite for edges of 1e77 and 0 for edges of 1e-81;
+// scale the edges, and the two vectors of each signed area, by powers of two, and the weight
+// back by 2^(their exponents - twice the edges') (docs/05_triangle_barycentric.md, "The whole
+// range of double"). A weight beyond the largest double (a point some 1e300 triangle sizes
+// away) comes out infinite.
 std::optional<vec3> barycentric(const vec3& point, const Triangle& triangle);
 
 // --- Exercise 2: the hit by Cramer's rule ------------------------------------------------------
@@ -26,6 +32,15 @@ std::optional<vec3> barycentric(const vec3& point, const Triangle& triangle);
 // front_face, and the barycentric weights of a, b, c. Watertight: a ray through an edge or
 // vertex shared by triangles of a closed mesh hits at least one of them. Degenerate
 // triangles, rays in or parallel to the plane, NaN and infinity give a miss, never a NaN.
+// The whole range of double, as chapter 04's: coordinates below k_max_coordinate (1e150),
+// edges and distances no shorter than 2.2e-308, a direction of any length that is not zero
+// (components below k_max_coordinate too).
+// The triple products are about |d| |B - o| |C - o| and n . (A - o) about |edge|^2 |A - o|,
+// far beyond double's range for a direction 1e-200 short or a triangle 1e120 away: scale d,
+// the corners minus o and the edges by powers of two, which keeps every sign, every weight and
+// the exact antisymmetry (watertightness), then t = t' 2^(m - k)
+// (docs/05_triangle_barycentric.md, "The whole range of double"). A t beyond the largest
+// double is a miss.
 HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& interval);
 
 }  // namespace rt

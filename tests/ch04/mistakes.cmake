@@ -20,3 +20,8 @@ rt_mistake(CHAPTER 04 NAME margin_not_scaled_by_edge FILE triangle_implicit.cpp
   REPLACE ">= -margin * glm::length(to - from);" ">= -margin;"
   TEST "a 2D point is inside a triangle of either winding, on its edges too"
   HINT "margin [*] |edge|")
+rt_mistake(CHAPTER 04 NAME no_scaling FILE triangle_implicit.cpp
+  REPLACE "if (!unscaled_product(size)) {" "if (false) {" "if (!unscaled_edge(size) && size > 0) {" "if (false) {"
+          "if (!unscaled_product(dir_squared)) {" "if (false) {"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size"
+  HINT "what the page's method gives unscaled")

@@ -2,10 +2,12 @@
 #include <cmath>
 #include <vector>
 
+#include "rt/basis.h"
 #include "rt/mesh.h"
 #include "rt_test.h"
 #include "triangle_cases.h"
 #include "triangle_implicit.h"
+#include "triangle_range_cases.h"
 
 using namespace rt;
 using rt::test::str;
@@ -207,4 +209,71 @@ TEST_CASE("tiny and huge triangles are hit where they should be, near the origin
     INFO("hint: no absolute epsilon: every tolerance must scale with the triangle's coordinates");
     CHECK(wrong == 0);
   }
+}
+
+// --- The whole range of double ---------------------------------------------------------------
+// The contract allows triangles of any size below k_max_coordinate and directions of any
+// length. The same scenes as at unit size, scaled by powers of two (exactly), must give the
+// same answers scaled: t by 2^(m - k) for the scene scaled by 2^m and the direction by 2^k.
+
+namespace {
+
+// The lecture's method in plain double, without scaling: the model of the mistake this test
+// looks for. The cross product of edges of 1e-200 is 1e-400, which is 0 (the triangle looks
+// degenerate), and the 2D edge functions are as small.
+HitResult unscaled_model(const Ray& ray, const Triangle& t) {
+  const vec3 area_normal = glm::cross(t.b - t.a, t.c - t.a);
+  if (area_normal == vec3(0)) return std::nullopt;
+  const vec3 n = unit_vector_of(area_normal);
+  const real approach = glm::dot(n, ray.direction);
+  const real t_hit = glm::dot(n, t.a - ray.origin) / approach;
+  if (!(t_hit > 0) || !std::isfinite(t_hit)) return std::nullopt;
+  const vec3 point = ray.origin + t_hit * ray.direction;
+  const int axis = dominant_axis(n);
+  const vec2 p = drop_axis(point, axis), a = drop_axis(t.a, axis), b = drop_axis(t.b, axis), c = drop_axis(t.c, axis);
+  const auto edge = [](const vec2& u, const vec2& v, const vec2& q) { return (v.x - u.x) * (q.y - u.y) - (v.y - u.y) * (q.x - u.x); };
+  const real area = edge(a, b, c);
+  if (area == 0) return std::nullopt;
+  const vec3 w{edge(b, c, p) / area, edge(c, a, p) / area, edge(a, b, p) / area};
+  if (!(w.x >= 0 && w.y >= 0 && w.z >= 0)) return std::nullopt;
+  return Hit{t_hit, point, n, approach < 0, w};
+}
+
+}  // namespace
+
+TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size",
+          "[exercise][ch04]") {
+  const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x04a11, 120);
+  test::Failures failures("the same scene at another scale gives the same hit, scaled");
+  for (const int m : test::k_range_scene_exponents)
+    for (const int k : test::k_range_direction_exponents) {
+      if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
+      for (const test::UnitTriangleCase& unit : unit_cases) {
+        const test::ScaledTriangleCase scaled = test::scaled_case(unit, m, k);
+        const HitResult hit = implicit::intersect(scaled.ray, scaled.triangle, Interval::in_front());
+        const real badness = test::range_badness(unit, scaled, hit);
+        failures.record(badness <= test::k_range_tolerance, badness, [&] {
+          std::string out = test::describe_range_case(unit, scaled, m, k, hit);
+          const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
+          const bool same_as_model = model.has_value() == hit.has_value() &&
+                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          if (const int power = test::power_of_two_off(scaled, hit))
+            out += "hint: your t is 2^" + std::to_string(power) + " times the right one: a t' solved with a scaled "
+                   "direction or scene, not scaled back? See docs/04_triangle_implicit.md#the-whole-range-of-double";
+          else if (same_as_model)
+            out += "hint: your answer is what the page's method gives unscaled: the cross product and the edge "
+                   "functions are about |edge|^2 = 2^" + std::to_string(2 * m) + ", outside double's range "
+                   "(2^-1074 to 2^1024) for tiny or huge triangles. Scale the edges (and the 2D points and the "
+                   "margin) by 2^-e, 2^e the size of the edges (std::ilogb, std::ldexp: exact); see "
+                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
+          else
+            out += "hint: at unit size this case passes; something in your computation depends on the scale "
+                   "(|dir| too: glm::length of a direction 1e-200 long is 0). See "
+                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
+          return out;
+        });
+      }
+    }
+  INFO(failures.report());
+  CHECK(failures.none());
 }

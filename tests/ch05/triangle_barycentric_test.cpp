@@ -3,10 +3,13 @@
 #include <vector>
 
 #include "moller_trumbore.h"
+#include "rt/basis.h"
+#include "rt/exact.h"
 #include "rt/mesh.h"
 #include "rt_test.h"
 #include "triangle_barycentric.h"
 #include "triangle_cases.h"
+#include "../ch04/triangle_range_cases.h"
 
 using namespace rt;
 using rt::test::str;
@@ -215,4 +218,119 @@ TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal le
     leaks += !intersect_mesh({from, on_diagonal - from}, q, Interval::in_front(), k_solution);
   }
   CHECK(leaks == 0);
+}
+
+// --- The whole range of double ---------------------------------------------------------------
+// The contract allows triangles of any size below k_max_coordinate and directions of any
+// length. The same scenes as at unit size, scaled by powers of two (exactly), must give the
+// same answers scaled: t by 2^(m - k) for the scene scaled by 2^m and the direction by 2^k.
+// (The scenes are chapter 04's: tests/ch04/triangle_range_cases.h.)
+
+namespace {
+
+// Cramer's rule as the page writes it, in plain double without scaling: the model of the
+// mistake this test looks for. w = d.(b x c) is about |d| |b| |c| and n.(A - o) about
+// |edge|^2 |A - o|: 1e-400 is 0 and 1e400 infinite.
+HitResult unscaled_model(const Ray& ray, const Triangle& t) {
+  const vec3& d = ray.direction;
+  const vec3 a = t.a - ray.origin, b = t.b - ray.origin, c = t.c - ray.origin;
+  const real w_a = triple_product_adaptive(d, b, c), w_b = triple_product_adaptive(d, c, a),
+             w_c = triple_product_adaptive(d, a, b);
+  if ((w_a < 0 || w_b < 0 || w_c < 0) && (w_a > 0 || w_b > 0 || w_c > 0)) return std::nullopt;
+  const real determinant = w_a + w_b + w_c;
+  if (!(determinant != 0) || !std::isfinite(determinant)) return std::nullopt;
+  const vec3 n = glm::cross(t.b - t.a, t.c - t.a);
+  const real approach = dot_adaptive(n, d);
+  const real t_hit = dot_adaptive(n, a) / approach;
+  if (!(t_hit > 0) || !std::isfinite(t_hit)) return std::nullopt;
+  return Hit{t_hit, ray.origin + t_hit * d, unit_vector_of(n), approach < 0, vec3(w_a, w_b, w_c) / determinant};
+}
+
+}  // namespace
+
+TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)",
+          "[exercise][ch05]") {
+  const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x05a11, 120);
+  test::Failures failures("the same scene at another scale gives the same hit, scaled");
+  for (const int m : test::k_range_scene_exponents)
+    for (const int k : test::k_range_direction_exponents) {
+      if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
+      for (const test::UnitTriangleCase& unit : unit_cases) {
+        const test::ScaledTriangleCase scaled = test::scaled_case(unit, m, k);
+        const HitResult hit = intersect(scaled.ray, scaled.triangle, Interval::in_front());
+        const real badness = test::range_badness(unit, scaled, hit);
+        failures.record(badness <= test::k_range_tolerance, badness, [&] {
+          std::string out = test::describe_range_case(unit, scaled, m, k, hit);
+          const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
+          const bool same_as_model = model.has_value() == hit.has_value() &&
+                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          if (const int power = test::power_of_two_off(scaled, hit))
+            out += "hint: your t is 2^" + std::to_string(power) + " times the right one: the scaled problem's t'? "
+                   "With d' = d 2^-k and A - o, B - o, C - o scaled by 2^-m, t = t' 2^(m - k); see "
+                   "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else if (same_as_model)
+            out += "hint: your answer is what the page's formulas give unscaled: w = d.(b x c) is about |d| |b| |c| = "
+                   "2^" + std::to_string(k + 2 * m) + " and n.(A - o) about 2^" + std::to_string(3 * m) +
+                   ", beyond double's range (2^-1074 to 2^1024). Scale d, the corners minus o and the edges by "
+                   "powers of two (std::ilogb, std::ldexp: exact, and the signs stay antisymmetric), then "
+                   "t = t' 2^(m - k); see docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else
+            out += "hint: at unit size this case passes; something in your computation depends on the scale. See "
+                   "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          return out;
+        });
+      }
+    }
+  INFO(failures.report());
+  CHECK(failures.none());
+}
+
+TEST_CASE("barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size", "[exercise][ch05]") {
+  const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x05b11, 60);
+  test::Failures failures("the same point and triangle at another scale have the same weights");
+  for (const int m : test::k_range_scene_exponents)
+    for (const test::UnitTriangleCase& unit : unit_cases) {
+      // The ray's point at its reference t (on the plane up to rounding), and one off the plane.
+      const vec3 on_plane = unit.ray.origin + unit.t * unit.ray.direction;
+      for (const vec3& point : {on_plane, on_plane + 0.5 * unit.normal}) {
+        const vec3 expected = unit.weights;
+        const vec3 p = scale_by_power_of_two(point, m);
+        const Triangle& u = unit.triangle;
+        const Triangle t{scale_by_power_of_two(u.a, m), scale_by_power_of_two(u.b, m), scale_by_power_of_two(u.c, m)};
+        const auto got = barycentric(p, t);
+        const real badness = got ? glm::length(*got - expected) : k_infinity;
+        failures.record(badness <= test::k_range_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
+          std::ostringstream out;
+          out << "  scene scaled by 2^" << m << ": point " << str(p) << ", triangle " << str(t.a) << ", " << str(t.b)
+              << ", " << str(t.c) << "\n  expected " << str(expected) << "\n  got      "
+              << (got ? str(*got) : std::string("std::nullopt")) << "\n";
+          out << "hint: n.n is about |edge|^4 = 2^" << 4 * m << ", beyond double's range (2^-1074 to 2^1024) for "
+              << "edges beyond about 1e77 or below 1e-81: scale the edges and each pair of vectors of a signed area "
+              << "by powers of two (exact), and the weights back by the difference of the exponents; see "
+              << "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          return out.str();
+        });
+      }
+    }
+  INFO(failures.report());
+  CHECK(failures.none());
+}
+
+TEST_CASE("watertight at every scale: an icosphere 1e-271 small or 1e135 large, along short and long directions",
+          "[exercise][ch05]") {
+  for (const int e : {-900, 450}) {
+    const real radius = std::ldexp(1.0, e);
+    const Mesh mesh = icosphere(2, {0, 0, 0}, radius);
+    for (const int k : {-300 - e, 0}) {  // directions about 2^-300 / radius and about 1 long
+      std::vector<Ray> rays = seam_rays(mesh, {0, 0, 0}, 4, 0x04ea);
+      for (Ray& ray : rays) ray.direction = scale_by_power_of_two(ray.direction, k);
+      const int leaks = count_leaks(mesh, rays, k_solution);
+      INFO("icosphere of radius 2^" << e << ", directions scaled by 2^" << k << ": " << leaks << " of " << rays.size()
+                                    << " rays leak");
+      INFO("hint: scale each triangle's corners minus o and d by powers of two only (exact): then every w is the "
+           "unscaled one times 2^-(k + 2m), with the same sign, and neighbours still agree; see "
+           "docs/05_triangle_barycentric.md#the-whole-range-of-double");
+      CHECK(leaks == 0);
+    }
+  }
 }
