@@ -81,11 +81,18 @@ std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>
 }
 
 // One check, one message: fails the test case (and goes on) with `message()` when !ok. The
-// message is built only for a failing check.
+// message is built only for a failing check. RT_EXPECT(ok, [&] { return ...; }) reports the
+// test's own line; rt::test::expect the same from a function of the tests' own.
 template <class Message>
 void expect(bool ok, Message&& message) {
   if (!ok) FAIL_CHECK(message());
+  else SUCCEED("");
 }
+#define RT_EXPECT(ok, ...)                   \
+  do {                                       \
+    if (!(ok)) FAIL_CHECK((__VA_ARGS__)());  \
+    else SUCCEED("");                        \
+  } while (false)
 
 // --- Many cases, one message ------------------------------------------------------------
 // A property checked over many cases fails once: how many cases fail, and the worst one in
