@@ -2,6 +2,8 @@
 // ones: along the axis, tangent to the side, exactly at a rim, degenerate input.
 #include <cmath>
 #include <limits>
+#include <string>
+#include <tuple>
 
 #include "cylinder.h"
 #include "every_scale.h"
@@ -55,16 +57,104 @@ TEST_CASE("a ray that passes beside or above the cylinder misses it", "[exercise
 }
 
 TEST_CASE("a ray along the axis hits the cap, not the side", "[exercise][ch07]") {
-  INFO("hint: with capped = true the two discs at the ends are part of the cylinder: intersect their planes too");
-  const HitResult down = intersect({{0, 0, 5}, {0, 0, -1}}, k_upright, Interval::in_front());
-  REQUIRE(down.has_value());
-  CHECK(std::abs(down->t - 3) < 1e-14);
-  CHECK(near(down->normal, {0, 0, 1}, 1e-14));
-  CHECK(down->front_face);
-  const HitResult up = intersect({{0.3, -0.2, -4}, {0, 0, 2}}, k_upright, Interval::in_front());
-  REQUIRE(up.has_value());
-  CHECK(std::abs(up->t - 2) < 1e-14);
-  CHECK(near(up->normal, {0, 0, -1}, 1e-14));
+  for (const auto& [ray, t_expected, normal_expected] :
+       {std::tuple{Ray{{0, 0, 5}, {0, 0, -1}}, 3.0, vec3(0, 0, 1)}, std::tuple{Ray{{0.3, -0.2, -4}, {0, 0, 2}}, 2.0, vec3(0, 0, -1)}}) {
+    const HitResult hit = intersect(ray, k_upright, Interval::in_front());
+    const std::string asked = "ray " + test::str(ray.origin) + " + t " + test::str(ray.direction) +
+                              " along the axis of the capped cylinder from (0, 0, 0) to (0, 0, 2), r 1\n";
+    RT_EXPECT(hit.has_value(), [&] {
+      return asked + "  expected the cap at t = " + test::num(t_expected) + ", got a miss\n"
+             "hint: with capped = true the two discs at the ends are part of the cylinder: intersect their planes too";
+    });
+    if (!hit) continue;
+    RT_EXPECT(std::abs(hit->t - t_expected) < 1e-14, [&] {
+      return asked + "  expected t = " + test::num(t_expected) + ", got " + test::num(hit->t) +
+             "\nhint: along the axis only a cap can be hit: the side's quadratic has a = |d_across|^2 = 0";
+    });
+    RT_EXPECT(near(hit->normal, normal_expected, 1e-14) && hit->front_face, [&] {
+      return asked + "  expected the cap's outward normal " + test::str(normal_expected) + ", entering; got " +
+             test::str(hit->normal) + (hit->front_face ? ", entering" : ", leaving") +
+             "\nhint: a cap's normal points out of the cylinder: +u at the top, -u at the base (u = (top - base) / |top - base|)";
+    });
+  }
+}
+
+// A tilted cylinder of radius 0.8 (not 1, not along an axis) and the unit vectors across it.
+namespace {
+struct TiltedCylinder {
+  Cylinder cylinder;
+  vec3 u, across;  // the unit axis, and a unit vector perpendicular to it
+  real height;
+};
+TiltedCylinder tilted(real radius) {
+  const Cylinder c{{0.2, -0.1, 0.05}, {0.5, 0.3, 2.25}, radius, true};
+  const vec3 axis = c.top - c.base;
+  const vec3 u = glm::normalize(axis);
+  return {c, u, glm::normalize(glm::cross(u, vec3(1, 0, 0))), glm::length(axis)};
+}
+}  // namespace
+
+TEST_CASE("a capped cylinder entered through its cap is hit at the cap, not at the far wall behind it", "[exercise][ch07]") {
+  // The ray enters the top cap at half the radius (t = 0.6) and leaves through the side,
+  // opposite, at 0.7 of the height (t = 1.6). Its near root on the side lies above the top.
+  const TiltedCylinder tc = tilted(0.8);
+  const vec3 on_cap = tc.cylinder.top + 0.5 * tc.cylinder.radius * tc.across;
+  const vec3 on_side = tc.cylinder.base + 0.7 * tc.height * tc.u - tc.cylinder.radius * tc.across;
+  const vec3 d = on_side - on_cap;
+  const Ray ray{on_cap - 0.6 * d, d};
+  const HitResult hit = intersect(ray, tc.cylinder, Interval::in_front());
+  const std::string asked = "ray " + test::str(ray.origin) + " + t " + test::str(ray.direction) + ", cylinder " +
+                            test::str(tc.cylinder.base) + " to " + test::str(tc.cylinder.top) + " r 0.8, capped\n";
+  RT_EXPECT(hit.has_value() && std::abs(hit->t - 0.6) < 1e-12, [&] {
+    std::string out = asked + "  expected the top cap at t = 0.6, got " + (hit ? "t = " + test::num(hit->t) : "a miss") + "\n";
+    if (hit && std::abs(hit->t - 1.6) < 1e-9)
+      return out + "hint: you returned the far wall behind the cap: with capped = true test both caps also when the side "
+                   "is hit, and keep the nearest hit (narrow the interval to it)";
+    if (!hit)
+      return out + "hint: the side's near root is above the top, so try the far root, and intersect the caps' planes";
+    return out + "hint: the nearest of the side's roots and the two caps' hits counts; see "
+                 "docs/07_more_primitives.md#exercise-the-finite-cylinder";
+  });
+  if (hit && std::abs(hit->t - 0.6) < 1e-12)
+    RT_EXPECT(near(hit->normal, tc.u, 1e-12) && hit->front_face && near(hit->point, on_cap, 1e-12), [&] {
+      return asked + "  expected the point " + test::str(on_cap) + ", the outward normal +u = " + test::str(tc.u) +
+             ", entering; got " + test::str(hit->point) + ", " + test::str(hit->normal) +
+             (hit->front_face ? ", entering" : ", leaving") +
+             "\nhint: a cap's normal points out of the cylinder: +u at the top, -u at the base";
+    });
+}
+
+TEST_CASE("a cap is a disc of the cylinder's radius: rays along the axis just inside its rim hit it, just outside miss",
+          "[exercise][ch07]") {
+  // Radii 2.5 and 0.6, not 1: a disc test that compares |from_axis|^2 with r instead of r^2
+  // is then too small or too large.
+  for (const real radius : {2.5, 0.6}) {
+    const TiltedCylinder tc = tilted(radius);
+    for (const real at : {0.97, 1.03}) {
+      const vec3 on_cap_plane = tc.cylinder.top + at * radius * tc.across;
+      const Ray ray{on_cap_plane + 1.3 * tc.u, -1.7 * tc.u};  // down along the axis, from above the top
+      const HitResult hit = intersect(ray, tc.cylinder, Interval::in_front());
+      const bool expected = at < 1;
+      const std::string asked = "ray " + test::str(ray.origin) + " + t " + test::str(ray.direction) +
+                                " along the axis at " + test::num(at) + " r from it, cylinder r " + test::num(radius) + "\n";
+      RT_EXPECT(hit.has_value() == expected, [&] {
+        std::string out = asked + "  expected " + (expected ? "the top cap at t = " + test::num(1.3 / 1.7) : "a miss") +
+                          ", got " + (hit ? "a hit at t = " + test::num(hit->t) : "a miss") + "\n";
+        const real rho_squared = at * at * radius * radius;
+        if (hit.has_value() == (rho_squared <= radius))
+          return out + "hint: your cap accepts |from_axis|^2 <= r: compare the squared distance with r^2 (or the "
+                       "distance with r)";
+        return out + "hint: a cap is the disc of radius r about the axis in the end's plane; see "
+                     "docs/07_more_primitives.md#exercise-the-finite-cylinder";
+      });
+      if (hit && expected)
+        RT_EXPECT(near(hit->normal, tc.u, 1e-12) && hit->front_face, [&] {
+          return asked + "  expected the outward normal +u = " + test::str(tc.u) + ", entering; got " +
+                 test::str(hit->normal) + (hit->front_face ? ", entering" : ", leaving") +
+                 "\nhint: a cap's normal points out of the cylinder: +u at the top, -u at the base";
+        });
+    }
+  }
 }
 
 TEST_CASE("an open tube seen along its axis is not hit, and nothing is NaN", "[exercise][ch07]") {
@@ -78,17 +168,17 @@ TEST_CASE("looking into an open tube from above, the ray hits the far wall insid
   // top; through the open end the ray reaches the far wall x = 1 at z = 1, from inside.
   const Ray ray{{-2, 0, 3}, {3, 0, -2}};
   const HitResult hit = intersect(ray, k_open_tube, Interval::in_front());
-  INFO("hint: when the near root is beyond an end, try the far root: the ray may enter through the open end");
-  REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 1) < 1e-14);
-  CHECK(near(hit->point, {1, 0, 1}, 1e-14));
-  CHECK(near(hit->normal, {1, 0, 0}, 1e-14));
-  CHECK_FALSE(hit->front_face);
-  // With caps, the same ray stops at the top cap.
-  const HitResult capped = intersect(ray, k_upright, Interval::in_front());
-  REQUIRE(capped.has_value());
-  CHECK(std::abs(capped->t - 0.5) < 1e-14);
-  CHECK(near(capped->normal, {0, 0, 1}, 1e-14));
+  RT_EXPECT(hit.has_value() && std::abs(hit->t - 1) < 1e-14, [&] {
+    return std::string("ray (-2, 0, 3) + t (3, 0, -2) into the open tube from (0, 0, 0) to (0, 0, 2), r 1\n"
+                       "  expected the far wall at t = 1, got ") + (hit ? "t = " + test::num(hit->t) : "a miss") +
+           "\nhint: when the near root is beyond an end, try the far root: the ray may enter through the open end";
+  });
+  if (!hit) return;
+  RT_EXPECT(near(hit->point, {1, 0, 1}, 1e-14) && near(hit->normal, {1, 0, 0}, 1e-14) && !hit->front_face, [&] {
+    return "the far wall at (1, 0, 1), seen from inside: expected the normal (1, 0, 0), leaving; got the point " +
+           test::str(hit->point) + ", normal " + test::str(hit->normal) + (hit->front_face ? ", entering" : ", leaving") +
+           "\nhint: the side's normal points away from the axis also when the ray leaves; front_face says it leaves";
+  });
 }
 
 TEST_CASE("a cylinder along x is hit where its own axis says", "[exercise][ch07]") {

@@ -39,3 +39,16 @@ rt_mistake(CHAPTER 07 NAME no_scaling FILE cylinder.cpp
           "const bool ordinary = m == 0 &&" "const bool ordinary = true ||"
   TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
   HINT "what the page's cylinder gives unscaled")
+rt_mistake(CHAPTER 07 NAME caps_only_when_side_misses FILE cylinder.cpp
+  REPLACE "if (cylinder.capped) {" "if (cylinder.capped && !best) {"
+  TEST "a capped cylinder entered through its cap is hit at the cap, not at the far wall behind it"
+  HINT "you returned the far wall behind the cap")
+rt_mistake(CHAPTER 07 NAME cap_radius_not_squared FILE cylinder.cpp
+  REPLACE "if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);"
+          "if (glm::dot(from_axis, from_axis) <= r + rim_slack) keep(*h);"
+  TEST "a cap is a disc of the cylinder's radius: rays along the axis just inside its rim hit it, just outside miss"
+  HINT "your cap accepts")
+rt_mistake(CHAPTER 07 NAME cap_normals_inward FILE cylinder.cpp
+  REPLACE "{std::pair{cylinder.base, -u}, std::pair{cylinder.top, u}}" "{std::pair{cylinder.base, u}, std::pair{cylinder.top, -u}}"
+  TEST "a cap is a disc of the cylinder's radius: rays along the axis just inside its rim hit it, just outside miss"
+  HINT "a cap's normal points out of the cylinder")
