@@ -1,31 +1,96 @@
 # Chapter 01's typical mistakes, each an edit of the reference solution (see rt_mistake).
+# Each must make its named test fail with its own hint first; docs/01_rays.md#testing-your-work
+# lists them.
+
+# --- point_at ---
+rt_mistake(CHAPTER 01 NAME point_at_normalized FILE rays.cpp
+  REPLACE "return ray.origin + t * ray.direction;" "return ray.origin + t * glm::normalize(ray.direction);"
+  TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"
+  HINT "your point is o . t normalize.d.")
+rt_mistake(CHAPTER 01 NAME point_at_clamped FILE rays.cpp
+  REPLACE "return ray.origin + t * ray.direction;" "return ray.origin + std::max(t, real(0)) * ray.direction;"
+  TEST "a negative t is a point behind the ray's origin, on the same line"
+  HINT "as if t were clamped")
+rt_mistake(CHAPTER 01 NAME point_at_origin_forgotten FILE rays.cpp
+  REPLACE "return ray.origin + t * ray.direction;" "return t * ray.direction;"
+  TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"
+  HINT "the origin forgotten")
+
+# --- camera_frame ---
+rt_mistake(CHAPTER 01 NAME no_validate FILE rays.cpp
+  REPLACE "validate(spec);" ""
+  TEST "an invalid camera is rejected with a message that says what is wrong"
+  HINT "first call validate.spec.")
+rt_mistake(CHAPTER 01 NAME forward_not_normalized FILE rays.cpp
+  REPLACE "frame.forward = glm::normalize(spec.look_at - spec.eye);" "frame.forward = spec.look_at - spec.eye;"
+  TEST "forward is the unit vector from the eye towards look_at"
+  HINT "your forward is look_at - eye, not unit length")
+rt_mistake(CHAPTER 01 NAME forward_reversed FILE rays.cpp
+  REPLACE "glm::normalize(spec.look_at - spec.eye)" "glm::normalize(spec.eye - spec.look_at)"
+  TEST "forward is the unit vector from the eye towards look_at"
+  HINT "points from look_at back to the eye")
+rt_mistake(CHAPTER 01 NAME left_handed FILE rays.cpp
+  REPLACE "glm::cross(frame.forward, spec.up)" "glm::cross(spec.up, frame.forward)"
+  TEST "right is forward x up, normalized: perpendicular to the view and to the given up, to the image's right"
+  HINT "your right is up x forward")
+rt_mistake(CHAPTER 01 NAME right_not_normalized FILE rays.cpp
+  REPLACE "glm::normalize(glm::cross(frame.forward, spec.up))" "glm::cross(frame.forward, spec.up)"
+  TEST "right is forward x up, normalized: perpendicular to the view and to the given up, to the image's right"
+  HINT "your right is forward x up without normalize")
+rt_mistake(CHAPTER 01 NAME up_not_orthogonalized FILE rays.cpp
+  REPLACE "frame.up = glm::cross(frame.right, frame.forward);" "frame.up = glm::normalize(spec.up);"
+  TEST "up' is right x forward: perpendicular to the view, on the side of the given up"
+  HINT "your up' is the given up, normalized")
+rt_mistake(CHAPTER 01 NAME up_flipped FILE rays.cpp
+  REPLACE "glm::cross(frame.right, frame.forward)" "glm::cross(frame.forward, frame.right)"
+  TEST "up' is right x forward: perpendicular to the view, on the side of the given up"
+  HINT "your up' is forward x right")
+rt_mistake(CHAPTER 01 NAME degrees_as_radians FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(spec.vertical_fov_degrees / 2)"
+  TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
+  HINT "given in degrees")
+rt_mistake(CHAPTER 01 NAME fov_as_half_angle FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(radians(spec.vertical_fov_degrees))"
+  TEST "the top and bottom rows make half the field of view's angle with forward, less half a pixel"
+  HINT "FULL angle")
+rt_mistake(CHAPTER 01 NAME aspect_ignored FILE rays.cpp
+  REPLACE "frame.half_width = frame.half_height * real(spec.width) / real(spec.height);"
+          "frame.half_width = frame.half_height;"
+  TEST "a wide image sees more sideways than upwards: pixels are square"
+  HINT "your w equals h")
+rt_mistake(CHAPTER 01 NAME aspect_inverted FILE rays.cpp
+  REPLACE "real(spec.width) / real(spec.height)" "real(spec.height) / real(spec.width)"
+  TEST "the image plane is 2 w wide: w = h * width / height, for 320 x 180, 37 x 23, 640 x 240 and 180 x 320"
+  HINT "the aspect ratio upside down")
+rt_mistake(CHAPTER 01 NAME aspect_integer_division FILE rays.cpp
+  REPLACE "real(spec.width) / real(spec.height)" "real(spec.width / spec.height)"
+  TEST "the image plane is 2 w wide: w = h * width / height, for 320 x 180, 37 x 23, 640 x 240 and 180 x 320"
+  HINT "divided in int")
+
+# --- primary_ray ---
 rt_mistake(CHAPTER 01 NAME pixel_corner FILE rays.cpp
   REPLACE "(real(x) + real(0.5))" "real(x)" "(real(y) + real(0.5))" "real(y)"
-  TEST "the centre pixel of an odd-sized image looks along the view direction"
-  HINT "pixel's centre")
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "through the pixel's corner")
 rt_mistake(CHAPTER 01 NAME y_not_flipped FILE rays.cpp
   REPLACE "const real v = 1 - 2 * (real(y) + real(0.5)) / real(camera.height);"
           "const real v = 2 * (real(y) + real(0.5)) / real(camera.height) - 1;"
   TEST "the top row looks up and the bottom row looks down"
   HINT "flip y")
-rt_mistake(CHAPTER 01 NAME degrees_as_radians FILE rays.cpp
-  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(spec.vertical_fov_degrees / 2)"
-  TEST "the top and bottom rows make the field of view's angle with the view direction"
-  HINT "given in degrees")
-rt_mistake(CHAPTER 01 NAME fov_as_half_angle FILE rays.cpp
-  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(radians(spec.vertical_fov_degrees))"
-  TEST "the top and bottom rows make the field of view's angle with the view direction"
-  HINT "FULL angle")
+rt_mistake(CHAPTER 01 NAME x_flipped FILE rays.cpp
+  REPLACE "const real u = 2 * (real(x) + real(0.5)) / real(camera.width) - 1;"
+          "const real u = 1 - 2 * (real(x) + real(0.5)) / real(camera.width);"
+  TEST "the left column looks left and the right column looks right"
+  HINT "mirrored left to right")
+rt_mistake(CHAPTER 01 NAME half_sizes_ignored FILE rays.cpp
+  REPLACE "(u * camera.half_width)" "u" "(v * camera.half_height)" "v"
+  TEST "a ray through any pixel has direction normalize(forward + u w right + v h up')"
+  HINT "scale by the image plane's half sizes")
+rt_mistake(CHAPTER 01 NAME eye_added FILE rays.cpp
+  REPLACE "const vec3 through = camera.forward" "const vec3 through = camera.eye + camera.forward"
+  TEST "a ray through any pixel has direction normalize(forward + u w right + v h up')"
+  HINT "the image-plane point eye")
 rt_mistake(CHAPTER 01 NAME direction_not_normalized FILE rays.cpp
   REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye, through};"
   TEST "every primary ray starts at the eye and has a unit direction"
   HINT "normalize the direction")
-rt_mistake(CHAPTER 01 NAME aspect_ignored FILE rays.cpp
-  REPLACE "frame.half_width = frame.half_height * real(spec.width) / real(spec.height);"
-          "frame.half_width = frame.half_height;"
-  TEST "a wide image sees more sideways than upwards: pixels are square"
-  HINT "half_width = half_height")
-rt_mistake(CHAPTER 01 NAME left_handed FILE rays.cpp
-  REPLACE "glm::cross(frame.forward, spec.up)" "glm::cross(spec.up, frame.forward)"
-  TEST "the left column looks left and the right column looks right"
-  HINT "cross.forward, up.")
