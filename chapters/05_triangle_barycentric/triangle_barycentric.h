@@ -17,7 +17,9 @@ namespace rt {
 // beta = area(a, p, c) / area(a, b, c), gamma = area(a, b, p) / area(a, b, c), each area
 // signed along the triangle's normal (b - a) x (c - a). Inside the triangle all three are in
 // [0, 1]; outside at least one is negative. A point off the plane gets the weights of its
-// projection onto it. std::nullopt for a degenerate triangle (zero area).
+// projection onto it (the signed areas drop its height; the lengths of cross products do
+// not). Returned in the order (alpha, beta, gamma). std::nullopt for a degenerate triangle
+// (zero area, n . n = 0).
 // Any size (coordinates below k_max_coordinate = 1e150, edges no shorter than 2.2e-308, as
 // in exercise 2): n . n is about |edge|^4, infinite for edges of 1e77 and 0 for edges of 1e-81;
 // scale the edges, and the two vectors of each signed area, by powers of two, and the weight
@@ -28,9 +30,13 @@ std::optional<vec3> barycentric(const vec3& point, const Triangle& triangle);
 
 // --- Exercise 2: the hit by Cramer's rule ------------------------------------------------------
 // The ray's hit on the triangle if its t lies in interval, else std::nullopt, with the same
-// result as chapter 04's implicit::intersect: the unit normal of (b - a) x (c - a),
-// front_face, and the barycentric weights of a, b, c. Watertight: a ray through an edge or
-// vertex shared by triangles of a closed mesh hits at least one of them. Degenerate
+// result as chapter 04's implicit::intersect: t = n . (A - o) / n . d with both dot products
+// by rt::dot_adaptive (accurate near a large triangle far from its corners), the point, the
+// unit normal of n = (b - a) x (c - a) on both sides (a back face's is not turned towards the
+// ray), front_face = (n . d < 0), and the barycentric weights of a, b, c in that order,
+// (w_a, w_b, w_c) / (w_a + w_b + w_c). A ray exactly through an edge or a corner (a w of 0)
+// hits. Watertight: a ray through an edge or vertex shared by triangles of a closed mesh hits
+// at least one of them. Degenerate
 // triangles, rays in or parallel to the plane, NaN and infinity give a miss, never a NaN.
 // The whole range of double, as chapter 04's: coordinates below k_max_coordinate (1e150),
 // edges and distances no shorter than 2.2e-308, a direction of any length that is not zero

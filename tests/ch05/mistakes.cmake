@@ -41,3 +41,51 @@ rt_mistake(CHAPTER 05 NAME barycentric_no_scaling FILE triangle_barycentric.cpp
   REPLACE "if (unscaled(size)) {" "if (true) {"
   TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
   HINT "n.n is about [|]edge[|]")
+rt_mistake(CHAPTER 05 NAME weights_negated FILE triangle_barycentric.cpp
+  REPLACE "vec3(w_a, w_b, w_c) / determinant}" "vec3(w_a, w_b, w_c) / -determinant}"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "your weights are the right ones negated")
+rt_mistake(CHAPTER 05 NAME weights_swapped FILE triangle_barycentric.cpp
+  REPLACE "vec3(w_a, w_b, w_c) / determinant}" "vec3(w_b, w_a, w_c) / determinant}"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "your weights of a and b are swapped")
+rt_mistake(CHAPTER 05 NAME weights_not_divided FILE triangle_barycentric.cpp
+  REPLACE "vec3(w_a, w_b, w_c) / determinant}" "vec3(w_a, w_b, w_c)}"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "your weights are w_a, w_b, w_c themselves")
+rt_mistake(CHAPTER 05 NAME front_face_inverted FILE triangle_barycentric.cpp
+  REPLACE "unit_vector_of(n), approach < 0," "unit_vector_of(n), approach > 0,"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "your front_face is inverted")
+rt_mistake(CHAPTER 05 NAME back_normal_flipped FILE triangle_barycentric.cpp
+  REPLACE "unit_vector_of(n), approach < 0," "approach < 0 ? unit_vector_of(n) : -unit_vector_of(n), approach < 0,"
+  TEST "a triangle behind the ray is missed, one seen from behind shows its back face"
+  HINT "your normal of a back face points towards the ray")
+rt_mistake(CHAPTER 05 NAME strict_edges FILE triangle_barycentric.cpp
+  REPLACE "const bool some_negative = w_a < 0 || w_b < 0 || w_c < 0;" "const bool some_negative = w_a <= 0 || w_b <= 0 || w_c <= 0;"
+          "const bool some_positive = w_a > 0 || w_b > 0 || w_c > 0;" "const bool some_positive = w_a >= 0 || w_b >= 0 || w_c >= 0;"
+  TEST "a ray aimed exactly at a corner or at the middle of an edge hits, with that point's weights"
+  HINT "refuses a w of exactly 0")
+rt_mistake(CHAPTER 05 NAME strict_edges_leak FILE triangle_barycentric.cpp
+  REPLACE "const bool some_negative = w_a < 0 || w_b < 0 || w_c < 0;" "const bool some_negative = w_a <= 0 || w_b <= 0 || w_c <= 0;"
+          "const bool some_positive = w_a > 0 || w_b > 0 || w_c > 0;" "const bool some_positive = w_a >= 0 || w_b >= 0 || w_c >= 0;"
+  TEST "watertight: rays from inside a closed icosphere aimed at vertices and edges all hit (Cramer)"
+  HINT "refuses a w of exactly 0")
+rt_mistake(CHAPTER 05 NAME t_plain_dot FILE triangle_barycentric.cpp
+  REPLACE "const real approach = dot_adaptive(n, d);" "const real approach = glm::dot(n, d);"
+          "const real t_solved = dot_adaptive(n, a) / approach;" "const real t_solved = glm::dot(n, a) / approach;"
+  TEST "a ray that starts just above a large triangle, far from its corners, finds t to 12 digits"
+  HINT "your t is what glm::dot gives")
+rt_mistake(CHAPTER 05 NAME barycentric_height_kept FILE triangle_barycentric.cpp
+  REPLACE "return glm::dot(n, glm::cross(v - u, w - u));"
+          "const vec3 x = glm::cross(v - u, w - u); return std::copysign(glm::length(n) * glm::length(x), glm::dot(n, x));"
+  TEST "a point off the plane gets the weights of its projection onto it"
+  HINT "which grow with the point's height")
+rt_mistake(CHAPTER 05 NAME barycentric_degenerate_accepted FILE triangle_barycentric.cpp
+  REPLACE "if (!(area > 0) || !std::isfinite(area)) return std::nullopt;" ""
+  TEST "a degenerate triangle has no barycentric coordinates"
+  HINT "return std::nullopt when n.n is 0")
+rt_mistake(CHAPTER 05 NAME barycentric_order_swapped FILE triangle_barycentric.cpp
+  REPLACE "return vec3(alpha, beta, gamma);" "return vec3(beta, alpha, gamma);"
+  TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
+  HINT "your alpha and beta are swapped")

@@ -1,5 +1,20 @@
-// Chapter 05: barycentric coordinates and Cramer's rule.
+// Chapter 05: barycentric coordinates and Cramer's rule. Scenarios from the lecture
+// (docs/05_triangle_barycentric.md).
+//
+// Every check that fails says what was asked, what came back, and one hint. The hint comes
+// from the chapter's typical mistakes, each written below as a small model of the computation
+// (Slip for intersect, WeightSlip for barycentric): the test runs the models on the same input
+// as your code, and the first model that gives your answer names your mistake. When none does,
+// the hint says which output or property is wrong and which section of the page to read. The
+// triangles are tilted on purpose (no axis-aligned plane, no corner at the origin), the rays
+// oblique and of other lengths than 1, the weights all different, and back faces are hit too,
+// so that no two mistakes give the same answer by coincidence.
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <initializer_list>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "moller_trumbore.h"
@@ -12,113 +27,570 @@
 #include "../ch04/triangle_range_cases.h"
 
 using namespace rt;
+using rt::test::num;
 using rt::test::str;
 
 namespace {
+
 const auto k_solution = [](const Ray& r, const Triangle& t, const Interval& i) { return intersect(r, t, i); };
-const Triangle k_front_facing{{-1, -1, -2}, {1, -1, -2}, {0, 1, -2}};  // in z = -2, front towards +z
+
+// --- Tolerances ----------------------------------------------------------------------------
+// A correct answer may order its arithmetic differently from the test's model: then t, the
+// point, the normal and the weights differ by a few ulps of their size (about 1e-15 here,
+// where every case is unit-sized and no triangle is thin). Relative to the size compared.
+constexpr real k_same_tolerance = 1e-12;
+// A mistake's model "reproduces" your answer when they agree to this: loose against
+// differences in operation order, tight against every other mistake, which on these general
+// values differs by 1e-2 or more.
+constexpr real k_model_tolerance = 1e-9;
+
+// How far a is from b, relative to b's size; infinite for NaN, so that it is the worst.
+real distance(const vec3& a, const vec3& b) {
+  const real d = glm::length(a - b) / std::max(real(1), glm::length(b));
+  return std::isnan(d) ? k_infinity : d;
+}
+real distance(real a, real b) {
+  const real d = std::abs(a - b) / std::max(real(1), std::abs(b));
+  return std::isnan(d) ? k_infinity : d;
+}
+
+std::string text(const Triangle& t) { return str(t.a) + ", " + str(t.b) + ", " + str(t.c); }
+std::string text(const Ray& r) { return str(r.origin) + " + t " + str(r.direction); }
+std::string text(const Interval& i) {
+  return std::string(i.min_end == End::closed ? "[" : "(") + num(i.min) + ", " + num(i.max) +
+         (i.max_end == End::closed ? "]" : ")");
+}
+std::string text(const HitResult& h) {
+  if (!h) return "a miss";
+  return "a hit at t = " + num(h->t) + ", point " + str(h->point) + ", normal " + str(h->normal) +
+         (h->front_face ? " (front_face)" : " (back face)") + ", weights " + str(h->barycentric);
+}
+std::string text(const std::optional<vec3>& w) { return w ? str(*w) : std::string("std::nullopt"); }
+
+const std::string k_ex1 = "; see docs/05_triangle_barycentric.md#exercise-1-barycentric-coordinates";
+const std::string k_areas = "; see docs/05_triangle_barycentric.md#barycentric-coordinates-as-ratios-of-signed-areas";
+const std::string k_ex2 = "; see docs/05_triangle_barycentric.md#exercise-2-the-hit-by-cramers-rule";
+const std::string k_expanded = "; see docs/05_triangle_barycentric.md#the-determinants-expanded-around-the-rays-origin";
+const std::string k_watertight = "; see docs/05_triangle_barycentric.md#watertight-by-construction";
+
+// --- Exercise 2's typical mistakes, as models ------------------------------------------------
+// Each is the page's computation at unit size (w_a = d.(b x c), w_b = d.(c x a),
+// w_c = d.(a x b) with a = A - o, ..., t = n.(A - o) / n.d, n = (B - A) x (C - A)) with one
+// slip in it.
+enum class Slip {
+  none,
+  determinant_sign,       // w_b = d.(a x c): one determinant with its columns swapped
+  weights_negated,        // (w_a, w_b, w_c) / -(w_a + w_b + w_c): Cramer's D = -n.d kept on one side only
+  weights_swapped,        // (w_b, w_a, w_c) / ...: the weights of a and b in the wrong order
+  weights_not_divided,    // (w_a, w_b, w_c) as the weights, not divided by their sum
+  no_alpha_check,         // only w_b and w_c compared: beta + gamma <= 1 forgotten
+  strict_edges,           // a w of exactly 0 refused: the edges and corners left out
+  plain_triple_products,  // glm::dot(d, glm::cross(b, c)) instead of triple_product_adaptive
+  absolute_epsilon,       // |w_a + w_b + w_c| > 1e-6 required, as in Moller-Trumbore
+  negative_t_accepted,    // only t <= interval.max checked
+  t_plain_dot,            // t = glm::dot(n, a) / glm::dot(n, d) instead of rt::dot_adaptive
+  back_normal_flipped,    // the normal of a back face turned towards the ray
+  front_face_inverted,    // front_face = (n.d > 0)
+};
+
+std::string hint_of(Slip s) {
+  switch (s) {
+    case Slip::none: return "";
+    case Slip::determinant_sign:
+      return "hint: your answer is what a sign error in one of Cramer's determinants gives: w_b = d.(a x c) "
+             "instead of d.(c x a) turns an inside point outside; the cyclic order is w_a = d.(b x c), "
+             "w_b = d.(c x a), w_c = d.(a x b)" + k_expanded;
+    case Slip::weights_negated:
+      return "hint: your weights are the right ones negated: Cramer's D = -n.d and the numerators share the "
+             "factor -1, which cancels: alpha = w_a / (w_a + w_b + w_c), not w_a / -(w_a + w_b + w_c)" + k_expanded;
+    case Slip::weights_swapped:
+      return "hint: your weights of a and b are swapped: w_a = d.(b x c) belongs to the corner A (it is the edge BC "
+             "opposite A), w_b = d.(c x a) to B; Hit::barycentric is (alpha, beta, gamma) in the order a, b, c" +
+             k_expanded;
+    case Slip::weights_not_divided:
+      return "hint: your weights are w_a, w_b, w_c themselves: they are only in the ratio alpha : beta : gamma; "
+             "divide each by their sum, the determinant w_a + w_b + w_c, so that they sum to 1" + k_expanded;
+    case Slip::no_alpha_check:
+      return "hint: your hits go past the edge bc: inside means alpha, beta, gamma >= 0, that is beta >= 0, "
+             "gamma >= 0 AND beta + gamma <= 1; compare all three w's (miss when two have opposite signs)" + k_ex2;
+    case Slip::strict_edges:
+      return "hint: your test refuses a w of exactly 0 (w > 0 instead of w >= 0): a ray through an edge or a corner "
+             "then misses every triangle there and slips through the mesh; miss only when two w's have opposite "
+             "signs, zeros allowed" + k_watertight;
+    case Slip::plain_triple_products:
+      return "hint: your leaks are those of plain triple products glm::dot(d, glm::cross(b, c)): at a vertex every "
+             "w is rounding noise of either sign; use rt::triple_product_adaptive(d, b, c), whose sign is always "
+             "right" + k_watertight;
+    case Slip::absolute_epsilon:
+      return "hint: your misses are those of an absolute epsilon on the determinant (|w_a + w_b + w_c| > 1e-6): its "
+             "size is |d| times the triangle's size squared; refuse only a determinant of exactly 0 (or not finite)" +
+             k_ex2;
+    case Slip::negative_t_accepted:
+      return "hint: your hit has a t that is not in the interval (a negative t is behind the origin): accept t only if "
+             "interval.contains(t)" + k_ex2;
+    case Slip::t_plain_dot:
+      return "hint: your t is what glm::dot gives for t = n.(A - o) / n.d: far from the corners n.(A - o) is the "
+             "small difference of large products and loses its digits; compute both with rt::dot_adaptive" + k_ex2;
+    case Slip::back_normal_flipped:
+      return "hint: your normal of a back face points towards the ray: the contract's normal is the unit normal of "
+             "n = (B - A) x (C - A) on both sides; front_face (n.d < 0) says which side was hit" + k_ex2;
+    case Slip::front_face_inverted:
+      return "hint: your front_face is inverted: the ray hits the front when it travels against the normal, "
+             "front_face = (n.d < 0)" + k_ex2;
+  }
+  return "";
+}
+
+// Intersect at unit size, as the page writes it, with the slip s.
+HitResult model(const Ray& ray, const Triangle& tri, const Interval& interval, Slip s) {
+  const vec3& d = ray.direction;
+  const vec3 a = tri.a - ray.origin, b = tri.b - ray.origin, c = tri.c - ray.origin;
+  const auto triple = [&](const vec3& x, const vec3& y, const vec3& z) {
+    return s == Slip::plain_triple_products ? glm::dot(x, glm::cross(y, z)) : triple_product_adaptive(x, y, z);
+  };
+  const real w_a = triple(d, b, c);
+  const real w_b = s == Slip::determinant_sign ? triple(d, a, c) : triple(d, c, a);
+  const real w_c = triple(d, a, b);
+  const real determinant = w_a + w_b + w_c;
+  bool some_negative = w_a < 0 || w_b < 0 || w_c < 0, some_positive = w_a > 0 || w_b > 0 || w_c > 0;
+  if (s == Slip::strict_edges) {
+    some_negative = w_a <= 0 || w_b <= 0 || w_c <= 0;
+    some_positive = w_a >= 0 || w_b >= 0 || w_c >= 0;
+  } else if (s == Slip::no_alpha_check) {
+    some_negative = w_b < 0 || w_c < 0;
+    some_positive = w_b > 0 || w_c > 0;
+  }
+  if (some_negative && some_positive) return std::nullopt;
+  if (!(determinant != 0) || !std::isfinite(determinant)) return std::nullopt;
+  if (s == Slip::absolute_epsilon && !(std::abs(determinant) > 1e-6)) return std::nullopt;
+  const vec3 n = glm::cross(tri.b - tri.a, tri.c - tri.a);
+  const bool plain = s == Slip::t_plain_dot;
+  const real approach = plain ? glm::dot(n, d) : dot_adaptive(n, d);
+  if (!(approach != 0)) return std::nullopt;
+  const real t = (plain ? glm::dot(n, a) : dot_adaptive(n, a)) / approach;
+  const bool counts = s == Slip::negative_t_accepted ? t <= interval.max : interval.contains(t);
+  if (!counts || !std::isfinite(t)) return std::nullopt;
+  vec3 normal = unit_vector_of(n);
+  if (s == Slip::back_normal_flipped && approach > 0) normal = -normal;
+  const bool front_face = s == Slip::front_face_inverted ? approach > 0 : approach < 0;
+  vec3 w(w_a, w_b, w_c);
+  if (s == Slip::weights_swapped) w = vec3(w_b, w_a, w_c);
+  if (s == Slip::weights_negated) w = -w;
+  if (s != Slip::weights_not_divided) w /= determinant;
+  Hit hit{t, ray.origin + t * d, normal, front_face, w};
+  if (!is_finite(hit.point) || !is_finite(hit.normal) || !is_finite(hit.barycentric)) return std::nullopt;
+  return hit;
+}
+
+// The slips in the order they are tried: the ones that change the answer most plainly first.
+const std::initializer_list<Slip> k_slips = {
+    Slip::determinant_sign, Slip::weights_negated,   Slip::weights_swapped,       Slip::weights_not_divided,
+    Slip::no_alpha_check,   Slip::strict_edges,      Slip::negative_t_accepted,   Slip::absolute_epsilon,
+    Slip::front_face_inverted, Slip::back_normal_flipped, Slip::t_plain_dot,      Slip::plain_triple_products};
+
+bool same_hit(const HitResult& x, const HitResult& y, real tolerance) {
+  if (x.has_value() != y.has_value()) return false;
+  if (!x) return true;
+  return distance(x->t, y->t) <= tolerance && distance(x->point, y->point) <= tolerance &&
+         distance(x->normal, y->normal) <= tolerance && x->front_face == y->front_face &&
+         distance(x->barycentric, y->barycentric) <= tolerance;
+}
+
+// The first output of `got` that differs from `expected`, and the hint for it.
+std::string output_hint(const HitResult& expected, const HitResult& got) {
+  if (expected.has_value() != got.has_value())
+    return expected ? "hint: this ray hits the triangle: all three w's have the sign of their sum (or are 0) and t is in "
+                      "the interval" + k_ex2
+                    : "hint: this ray misses: two w's have opposite signs, or t is not in the interval" + k_ex2;
+  if (!got) return "";
+  if (distance(got->t, expected->t) > k_same_tolerance)
+    return "hint: your t is wrong: t = n.(A - o) / n.d with n = (B - A) x (C - A), both dot products with "
+           "rt::dot_adaptive" + k_ex2;
+  if (distance(got->point, expected->point) > k_same_tolerance)
+    return "hint: your point is wrong though t is right: the point is o + t d" + k_ex2;
+  if (distance(got->normal, expected->normal) > k_same_tolerance)
+    return "hint: your normal is wrong: it is the unit vector of n = (B - A) x (C - A), the same on both sides "
+           "(rt::unit_vector_of)" + k_ex2;
+  if (got->front_face != expected->front_face) return "hint: your front_face is wrong: front_face = (n.d < 0)" + k_ex2;
+  return "hint: your weights are wrong: (alpha, beta, gamma) = (w_a, w_b, w_c) / (w_a + w_b + w_c), in the order "
+         "a, b, c" + k_expanded;
+}
+
+// What a wrong hit shows: the mistake whose model reproduces it, else the first wrong output.
+std::string hit_hint(const Ray& ray, const Triangle& tri, const Interval& interval, const HitResult& expected,
+                     const HitResult& got) {
+  for (Slip s : k_slips)
+    if (same_hit(model(ray, tri, interval, s), got, k_model_tolerance) &&
+        !same_hit(model(ray, tri, interval, s), expected, k_same_tolerance))
+      return hint_of(s);
+  return output_hint(expected, got);
+}
+
+// Scenarios' hits, checked output by output against the right answer: one message for all,
+// with the worst case (a hit for a miss before a wrong output) and its hint.
+struct HitCase {
+  std::string scenario;
+  Ray ray;
+  Triangle triangle;
+  Interval interval;
+};
+void expect_hits(const std::string& property, const std::vector<HitCase>& cases) {
+  test::Failures failures(property);
+  for (const HitCase& c : cases) {
+    const HitResult expected = model(c.ray, c.triangle, c.interval, Slip::none);
+    const HitResult got = intersect(c.ray, c.triangle, c.interval);
+    failures.record(same_hit(got, expected, k_same_tolerance), expected.has_value() != got.has_value() ? 2 : 1, [&] {
+      return "  " + c.scenario + ": ray " + text(c.ray) + ", triangle " + text(c.triangle) + ", interval " +
+             text(c.interval) + "\n  expected " + text(expected) + "\n  got      " + text(got) + "\n" +
+             hit_hint(c.ray, c.triangle, c.interval, expected, got);
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+}
+
+// --- Exercise 1's typical mistakes, as models ------------------------------------------------
+enum class WeightSlip {
+  none,
+  unsigned_areas,   // |n| |(v - u) x (w - u)|: the lengths of the cross products, no sign
+  lengths_signed,   // the same lengths with the sign of n.((v - u) x (w - u)): the height not dropped
+  xy_dropped,       // the weights of the point and the corners with z dropped (projected along z, not n)
+  not_divided,      // n.((v - u) x (w - u)) not divided by n.n
+  order_swapped,    // (beta, alpha, gamma)
+};
+
+std::string hint_of(WeightSlip s) {
+  switch (s) {
+    case WeightSlip::none: return "";
+    case WeightSlip::unsigned_areas:
+      return "hint: your weights are those of UNSIGNED areas (the lengths of cross products), never negative: the "
+             "areas must be SIGNED along n = (b - a) x (c - a), each weight n.((v - u) x (w - u)) / (n.n)" + k_areas;
+    case WeightSlip::lengths_signed:
+      return "hint: your weights for a point off the plane are those of the lengths |(v - u) x (w - u)|, which grow "
+             "with the point's height: n.((v - u) x (w - u)) / (n.n) drops the height, and gives the weights of the "
+             "point's projection onto the plane" + k_areas;
+    case WeightSlip::xy_dropped:
+      return "hint: your weights are those of the point and the triangle with z dropped, a projection along z: a "
+             "tilted triangle needs the projection along its normal, which n.((v - u) x (w - u)) / (n.n) does" +
+             k_areas;
+    case WeightSlip::not_divided:
+      return "hint: your weights are the signed areas n.((v - u) x (w - u)) themselves: divide each by n.n, so "
+             "that they are ratios of areas and sum to 1" + k_areas;
+    case WeightSlip::order_swapped:
+      return "hint: your alpha and beta are swapped: alpha = area(p, b, c) / area(a, b, c) is the weight of a, "
+             "beta = area(a, p, c) / area(a, b, c) that of b" + k_areas;
+  }
+  return "";
+}
+
+std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s) {
+  if (s == WeightSlip::xy_dropped) {
+    const auto cross2 = [](const vec3& u, const vec3& v) { return u.x * v.y - u.y * v.x; };
+    const real area = cross2(t.b - t.a, t.c - t.a);
+    if (!(area != 0)) return std::nullopt;
+    return vec3(cross2(t.b - p, t.c - p), cross2(p - t.a, t.c - t.a), cross2(t.b - t.a, p - t.a)) / area;
+  }
+  const vec3 n = glm::cross(t.b - t.a, t.c - t.a);
+  const real area = glm::dot(n, n);
+  if (!(area > 0) || !std::isfinite(area)) return std::nullopt;
+  const auto signed_area = [&](const vec3& u, const vec3& v, const vec3& w) {
+    const vec3 x = glm::cross(v - u, w - u);
+    if (s == WeightSlip::unsigned_areas) return glm::length(n) * glm::length(x);
+    if (s == WeightSlip::lengths_signed) return std::copysign(glm::length(n) * glm::length(x), glm::dot(n, x));
+    return glm::dot(n, x);
+  };
+  const real divisor = s == WeightSlip::not_divided ? 1 : area;
+  const real alpha = signed_area(p, t.b, t.c) / divisor, beta = signed_area(t.a, p, t.c) / divisor,
+             gamma = signed_area(t.a, t.b, p) / divisor;
+  return s == WeightSlip::order_swapped ? vec3(beta, alpha, gamma) : vec3(alpha, beta, gamma);
+}
+
+const std::initializer_list<WeightSlip> k_weight_slips = {WeightSlip::not_divided, WeightSlip::order_swapped,
+                                                          WeightSlip::lengths_signed, WeightSlip::unsigned_areas,
+                                                          WeightSlip::xy_dropped};
+
+bool same_weights(const std::optional<vec3>& x, const std::optional<vec3>& y, real tolerance) {
+  if (x.has_value() != y.has_value()) return false;
+  return !x || distance(*x, *y) <= tolerance;
+}
+real weight_badness(const std::optional<vec3>& got, const vec3& expected) {
+  return got ? distance(*got, expected) : k_infinity;
+}
+
+// What wrong weights show: the mistake whose model reproduces them, else `otherwise`.
+std::string weight_hint(const vec3& p, const Triangle& t, const std::optional<vec3>& got, const std::string& otherwise) {
+  for (WeightSlip s : k_weight_slips)
+    if (same_weights(weight_model(p, t, s), got, k_model_tolerance)) return hint_of(s);
+  return otherwise;
+}
+
+std::string describe_weights(const vec3& p, const Triangle& t, const vec3& expected, const std::optional<vec3>& got) {
+  return "  point " + str(p) + ", triangle " + text(t) + "\n  expected " + str(expected) + "\n  got      " + text(got) +
+         "\n";
+}
+
+// A tilted triangle: no side along an axis, no corner at the origin, all sides different.
+const Triangle k_tilted{{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {0.9, 1.8, -0.4}};
+
+// Points with weights w (summing to 1), on the plane of t.
+vec3 at_weights(const Triangle& t, const vec3& w) { return w.x * t.a + w.y * t.b + w.z * t.c; }
+
 }  // namespace
 
 // --- Exercise 1 ------------------------------------------------------------------------------
 
 TEST_CASE("the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each", "[exercise][ch05]") {
   const Triangle t{{1, 2, 3}, {4, 0, 1}, {-2, 5, 2}};
-  INFO("hint: alpha = area(p, b, c) / area(a, b, c), and so on, with areas from cross products");
-  CHECK(glm::length(*barycentric(t.a, t) - vec3(1, 0, 0)) < 1e-15);
-  CHECK(glm::length(*barycentric(t.b, t) - vec3(0, 1, 0)) < 1e-15);
-  CHECK(glm::length(*barycentric(t.c, t) - vec3(0, 0, 1)) < 1e-15);
-  CHECK(glm::length(*barycentric((t.a + t.b + t.c) / 3.0, t) - vec3(1.0 / 3)) < 1e-15);
+  const std::pair<vec3, vec3> cases[] = {
+      {t.a, {1, 0, 0}}, {t.b, {0, 1, 0}}, {t.c, {0, 0, 1}}, {(t.a + t.b + t.c) / 3.0, vec3(1.0 / 3)}};
+  test::Failures failures("a corner has the weight 1 for itself, the centroid a third each");
+  for (const auto& [p, expected] : cases) {
+    const auto got = barycentric(p, t);
+    const real badness = weight_badness(got, expected);
+    failures.record(badness <= k_same_tolerance, badness, [&] {
+      return describe_weights(p, t, expected, got) +
+             weight_hint(p, t, got,
+                         "hint: alpha = area(p, b, c) / area(a, b, c), beta = area(a, p, c) / area(a, b, c), "
+                         "gamma = area(a, b, p) / area(a, b, c), each area n.((v - u) x (w - u)) / (n.n)" + k_ex1);
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("weights sum to 1 and rebuild the point, which is their affine combination", "[exercise][ch05]") {
   Random rng(0x05ba);
+  test::Failures failures("the weights of an affine combination alpha a + beta b + gamma c are (alpha, beta, gamma)");
+  // Random corners in [-10, 10]^3 may make a thin triangle: the weights then lose digits
+  // relative to 1 in proportion; 1e-9 leaves room for that, far below any mistake.
+  constexpr real k_random_tolerance = 1e-9;
   for (int i = 0; i < 1000; ++i) {
     const Triangle t{rng.in_cube(10), rng.in_cube(10), rng.in_cube(10)};
     const vec3 w0{rng.uniform(-1, 2), rng.uniform(-1, 2), 0};
     const vec3 w{w0.x, w0.y, 1 - w0.x - w0.y};  // an affine combination, inside or not
-    const vec3 p = w.x * t.a + w.y * t.b + w.z * t.c;
+    const vec3 p = at_weights(t, w);
     const auto got = barycentric(p, t);
-    REQUIRE(got.has_value());
-    CHECK(std::abs(got->x + got->y + got->z - 1) < 1e-12);
-    CHECK(glm::length(*got - w) < 1e-9);
+    const real badness = weight_badness(got, w);
+    failures.record(badness <= k_random_tolerance, badness, [&] {
+      const std::string sum = got ? "  their sum " + num(got->x + got->y + got->z) + "\n" : "";
+      return describe_weights(p, t, w, got) + sum +
+             weight_hint(p, t, got,
+                         "hint: the weights must sum to 1 and rebuild p = alpha a + beta b + gamma c: each is "
+                         "n.((v - u) x (w - u)) / (n.n) with n = (b - a) x (c - a)" + k_ex1);
+    });
   }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("a point outside the triangle gets a negative weight for the corner it is away from", "[exercise][ch05]") {
-  const Triangle t{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
-  INFO("hint: the areas must be SIGNED (along the normal (b - a) x (c - a)); an unsigned area "
-       "(the length of a cross product) cannot tell inside from outside");
-  const vec3 w = *barycentric({1, 1, 0}, t);  // beyond the edge bc
-  CHECK(w.x < 0);
-  CHECK(std::abs(w.x + 1) < 1e-15);
-  const vec3 u = *barycentric({-0.5, 0.25, 0}, t);  // beyond the edge ca
-  CHECK(u.y < 0);
+  const Triangle& t = k_tilted;
+  // Beyond each edge in turn, and beyond a corner (two negative weights).
+  const vec3 cases[] = {{-0.4, 0.7, 0.7}, {0.6, -0.25, 0.65}, {0.2, 0.9, -0.1}, {1.5, -0.2, -0.3}};
+  test::Failures failures("a point beyond an edge gets a negative weight");
+  for (const vec3& w : cases) {
+    const vec3 p = at_weights(t, w);
+    const auto got = barycentric(p, t);
+    const real badness = weight_badness(got, w);
+    failures.record(badness <= k_same_tolerance, badness, [&] {
+      return describe_weights(p, t, w, got) +
+             weight_hint(p, t, got,
+                         "hint: beyond the edge opposite a corner its weight is negative: the areas are signed "
+                         "along n = (b - a) x (c - a)" + k_areas);
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("a point off the plane gets the weights of its projection onto it", "[exercise][ch05]") {
-  const Triangle t{{0, 0, 0}, {2, 0, 0}, {0, 2, 0}};
-  const auto w = barycentric({0.5, 0.5, 7}, t);
-  REQUIRE(w.has_value());
-  CHECK(glm::length(*w - vec3(0.5, 0.25, 0.25)) < 1e-15);
+  const Triangle& t = k_tilted;
+  const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
+  // Projections inside and outside, the points above and below the plane.
+  const std::pair<vec3, real> cases[] = {
+      {{0.2, 0.3, 0.5}, 0.7}, {{0.5, 0.35, 0.15}, -1.3}, {{-0.3, 0.6, 0.7}, 0.9}, {{0.45, 0.8, -0.25}, -0.4}};
+  test::Failures failures("a point at a height h above the plane has the weights of the point below it");
+  for (const auto& [w, height] : cases) {
+    const vec3 p = at_weights(t, w) + height * n;
+    const auto got = barycentric(p, t);
+    const real badness = weight_badness(got, w);
+    failures.record(badness <= k_same_tolerance, badness, [&] {
+      return describe_weights(p, t, w, got) + "  (the point is " + num(height) + " from the plane)\n" +
+             weight_hint(p, t, got,
+                         "hint: a point off the plane has the weights of its projection along n: "
+                         "n.((v - u) x (w - u)) / (n.n) drops the height" + k_areas);
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("a degenerate triangle has no barycentric coordinates", "[exercise][ch05]") {
-  INFO("hint: a zero area cannot be divided by; return std::nullopt");
-  CHECK_FALSE(barycentric({0, 0, 0}, {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}).has_value());
-  CHECK_FALSE(barycentric({0, 0, 0}, {{1, 0, 0}, {1, 0, 0}, {1, 0, 0}}).has_value());
+  const std::pair<vec3, Triangle> cases[] = {
+      {{0.5, 0.25, -0.75}, {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},  // corners on one tilted line
+      {{0, 0, 0}, {{1, 0.5, -2}, {1, 0.5, -2}, {1, 0.5, -2}}},                    // one point three times
+      {{0.3, 0.1, 0.2}, {{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {2.1, 0.4, 0.2}}},    // two corners the same
+  };
+  test::Failures failures("a triangle of zero area has no weights");
+  for (const auto& [p, t] : cases) {
+    const auto got = barycentric(p, t);
+    failures.record(!got.has_value(), 1, [&] {
+      return "  point " + str(p) + ", triangle " + text(t) + " (zero area)\n  expected std::nullopt\n  got      " +
+             text(got) + "\nhint: a degenerate triangle has n = (b - a) x (c - a) = 0, so n.n = 0 and no weight can "
+             "be divided by it: return std::nullopt when n.n is 0 (or not finite)" + k_ex1;
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 // --- Exercise 2: regular cases -----------------------------------------------------------------
 
 TEST_CASE("Cramer's rule finds t, the point, the normal and the weights of a hit", "[exercise][ch05]") {
-  const HitResult hit = intersect({{0, 0, 0}, {0, 0, -1}}, k_front_facing, Interval::in_front());
-  INFO("hint: a sign error in one of Cramer's determinants turns an inside point outside");
-  REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 2) < 1e-15);
-  CHECK(glm::length(hit->point - vec3(0, 0, -2)) < 1e-15);
-  CHECK(glm::length(hit->normal - vec3(0, 0, 1)) < 1e-15);
-  CHECK(hit->front_face);
-  CHECK(glm::length(hit->barycentric - vec3(0.25, 0.25, 0.5)) < 1e-15);
+  // An oblique ray of length 1.7 at a tilted triangle's front, through a point with weights
+  // (0.2, 0.3, 0.5); and one through the weights (0.55, 0.15, 0.3) from farther away.
+  const Triangle& t = k_tilted;
+  const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
+  const std::pair<vec3, vec3> cases[] = {{{0.2, 0.3, 0.5}, {0.3, -0.2, 0.1}}, {{0.55, 0.15, 0.3}, {-0.4, 0.1, 0.5}}};
+  std::vector<HitCase> hits;
+  for (const auto& [w, tilt] : cases) {
+    const vec3 target = at_weights(t, w);
+    const vec3 origin = target + 2.5 * n + tilt;
+    hits.push_back({"a hit on the front", {origin, 1.7 * glm::normalize(target - origin)}, t, Interval::in_front()});
+  }
+  expect_hits("t, the point, the normal, front_face and the weights of a hit", hits);
 }
 
 TEST_CASE("a triangle behind the ray is missed, one seen from behind shows its back face", "[exercise][ch05]") {
-  INFO("hint: t < 0 is behind the origin: check interval.contains(t)");
-  CHECK_FALSE(intersect({{0, 0, 0}, {0, 0, 1}}, k_front_facing, Interval::in_front()));
-  const HitResult back = intersect({{0, 0, -5}, {0, 0, 1}}, k_front_facing, Interval::in_front());
-  REQUIRE(back.has_value());
-  CHECK(std::abs(back->t - 3) < 1e-15);
-  CHECK_FALSE(back->front_face);
+  const Triangle& t = k_tilted;
+  const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
+  const vec3 target = at_weights(t, {0.35, 0.45, 0.2});
+  // From behind the plane (the side n points away from), obliquely: a back face. Its normal is
+  // still the unit normal of (B - A) x (C - A), and front_face is false.
+  const vec3 behind = target - 1.8 * n + vec3(0.2, 0.3, -0.1);
+  // The same ray turned round: the triangle is behind it (t < 0); and one from the front,
+  // pointing away.
+  const vec3 front = target + 1.2 * n + vec3(-0.1, 0.2, 0.3);
+  expect_hits("a back face is hit with the same normal, a triangle behind the ray is missed",
+              {{"a hit on the back face", {behind, 0.6 * (target - behind)}, t, Interval::in_front()},
+               {"the triangle behind the ray", {behind, -0.6 * (target - behind)}, t, Interval::in_front()},
+               {"the triangle behind the ray", {front, front - target}, t, Interval::in_front()}});
 }
 
 TEST_CASE("just inside each edge and vertex is a hit, just outside is not, from both sides", "[exercise][ch05]") {
-  const Triangle t{{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {0.9, 1.8, -0.4}};
+  const Triangle& t = k_tilted;
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   const vec3 centroid = (t.a + t.b + t.c) / 3.0;
   const vec3 corners[3] = {t.a, t.b, t.c};
-  INFO("hint: inside means alpha, beta, gamma >= 0: beta >= 0, gamma >= 0 AND beta + gamma <= 1");
+  const char* names[3] = {"a", "b", "c"};
+  test::Failures failures("a point 1e-9 inside an edge or corner is hit, 1e-9 outside is missed");
   for (real side : {1.0, -1.0})
     for (int i = 0; i < 3; ++i) {
       const vec3 edge_middle = (corners[i] + corners[(i + 1) % 3]) / 2.0;
-      for (const vec3& target : {corners[i], edge_middle}) {
-        INFO("side " << side << ", " << (target == corners[i] ? "vertex " : "edge ") << i);
-        const vec3 inward = centroid - target;
-        const auto shoot = [&](const vec3& at) { return intersect({at + side * 3.0 * n, -side * n}, t, Interval::in_front()).has_value(); };
-        CHECK(shoot(target + 1e-9 * inward));
-        CHECK_FALSE(shoot(target - 1e-9 * inward));
-      }
+      for (const vec3& target : {corners[i], edge_middle})
+        for (real inward : {1.0, -1.0}) {
+          const vec3 at = target + inward * 1e-9 * (centroid - target);
+          const Ray ray{at + side * 3.0 * n + vec3(0.1, -0.2, 0.05), -side * 3.0 * n - vec3(0.1, -0.2, 0.05)};
+          const HitResult got = intersect(ray, t, Interval::in_front());
+          const bool ok = got.has_value() == (inward > 0);
+          failures.record(ok, 1, [&] {
+            const std::string where = target == corners[i] ? std::string("the corner ") + names[i]
+                                                            : std::string("the edge ") + names[i] + names[(i + 1) % 3];
+            const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
+            return "  ray " + text(ray) + " (from the " + (side > 0 ? "front" : "back") + "), 1e-9 " +
+                   (inward > 0 ? "inside " : "outside ") + where + ", triangle " + text(t) + "\n  expected " +
+                   (inward > 0 ? "a hit" : "a miss") + "\n  got      " + text(got) + "\n" +
+                   hit_hint(ray, t, Interval::in_front(), expected, got);
+          });
+        }
     }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+}
+
+TEST_CASE("a ray aimed exactly at a corner or at the middle of an edge hits, with that point's weights", "[exercise][ch05]") {
+  // Corners and origins with few bits, so that A - o, B - o, C - o and the edges' middles are
+  // exact: a ray aimed at a corner has w = 0 exactly for the two edges through it (weights
+  // (1, 0, 0) and so on), one aimed at an edge's middle w = 0 for that edge. The edge belongs
+  // to the triangle: both are hits, from either side.
+  const Triangle t{{0.25, -0.5, 1.125}, {2.125, 0.375, 0.25}, {0.875, 1.75, -0.375}};
+  const vec3 targets[] = {t.a, t.b, t.c, (t.a + t.b) / 2.0, (t.b + t.c) / 2.0, (t.c + t.a) / 2.0};
+  const vec3 origins[] = {{1.5, 2.25, 3.5}, {-0.75, -1.25, -2.5}};
+  test::Failures failures("a ray exactly through a corner or an edge hits");
+  std::vector<HitResult> got_all;
+  std::vector<Ray> rays;
+  for (const vec3& origin : origins)
+    for (const vec3& target : targets) {
+      rays.push_back({origin, target - origin});
+      got_all.push_back(intersect(rays.back(), t, Interval::in_front()));
+    }
+  // The mistake is the one whose model gives your answers on every one of these rays.
+  std::string hint = "hint: a ray exactly through an edge has that edge's w = 0, which is on the triangle: miss only "
+                     "when two w's have opposite signs" + k_expanded;
+  for (Slip s : k_slips) {
+    bool all = true;
+    for (std::size_t i = 0; i < rays.size() && all; ++i)
+      all = same_hit(model(rays[i], t, Interval::in_front(), s), got_all[i], k_model_tolerance);
+    if (all) {
+      hint = hint_of(s);
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const HitResult expected = model(rays[i], t, Interval::in_front(), Slip::none);
+    const bool ok = same_hit(got_all[i], expected, k_same_tolerance);
+    failures.record(ok, got_all[i] ? 1 : 2, [&] {
+      return "  ray " + text(rays[i]) + ", triangle " + text(t) + "\n  expected " + text(expected) + "\n  got      " +
+             text(got_all[i]) + "\n" + hint;
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("the interval decides whether the hit counts", "[exercise][ch05]") {
-  const Ray ray{{0, 0, 0}, {0, 0, -1}};
-  CHECK(intersect(ray, k_front_facing, Interval::closed(0, 2)));
-  CHECK_FALSE(intersect(ray, k_front_facing, Interval::open(0, 2)));
-  CHECK_FALSE(intersect(ray, k_front_facing, Interval::open(2, 5)));
+  // A triangle in z = -2 (tilted in x and y), an oblique ray from the origin: t = 2 exactly.
+  const Triangle t{{-1, -1.5, -2}, {1.25, -1, -2}, {0.25, 1.5, -2}};
+  const Ray ray{{0, 0, 0}, {0.125, 0.25, -1}};
+  for (const Interval& i : {Interval::closed(0, 2), Interval::open(0, 2), Interval::open(2, 5),
+                            Interval::closed(2, 5), Interval::open(-5, 0)}) {
+    const HitResult got = intersect(ray, t, i);
+    const bool expected = i.contains(2);
+    RT_EXPECT(got.has_value() == expected, [&] {
+      return "ray " + text(ray) + ", triangle " + text(t) + ": the hit is at t = 2, interval " + text(i) +
+             "\n  expected " + (expected ? "a hit" : "a miss") + "\n  got      " + text(got) +
+             "\nhint: the hit counts only when interval.contains(t): an open end excludes t = 2, a closed one "
+             "includes it" + k_ex2;
+    });
+  }
+}
+
+TEST_CASE("a ray that starts just above a large triangle, far from its corners, finds t to 12 digits", "[exercise][ch05]") {
+  // Corners 1e6 from the ray's origin, with whole-number coordinates (n exact), a plane 1e-3
+  // to 5e-2 from the origin, which has few bits (A - o exact): n.(A - o) is the difference of products of 1e18, and plain
+  // doubles keep of it only about 1e-7 relative. rt::dot_adaptive keeps it to the last digit.
+  const Triangle t{{-1187213, 823417, 311939}, {1453309, -341201, 1102213}, {-207713, -1311677, -901237}};
+  const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
+  test::Failures failures("t relative to the double-double reference");
+  for (const real height : {1e-3, 7.3e-3, 5.2e-2})
+    for (const real side : {1.0, -1.0}) {
+      const vec3 on_plane = at_weights(t, {0.31, 0.27, 0.42});
+      // On a grid of 2^-24, so that A - o is exact (as the reference's): only n.(A - o) loses digits.
+      const vec3 origin = glm::round((on_plane + side * height * n) * 0x1p24) * 0x1p-24;
+      const Ray ray{origin, -side * n + vec3(0.21, -0.13, 0.17)};
+      const auto exact = reference_triangle_hit(ray, t);
+      const HitResult got = intersect(ray, t, Interval::in_front());
+      const real expected_t = real(exact->t);
+      const real badness = got ? std::abs(got->t - expected_t) / expected_t : k_infinity;
+      failures.record(badness <= k_same_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
+        const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
+        return "  ray " + text(ray) + ", triangle " + text(t) + "\n  expected t = " + num(expected_t) +
+               "\n  got      " + text(got) + "\n  relative error of t: " + num(badness) + "\n" +
+               hit_hint(ray, t, Interval::in_front(), expected, got);
+      });
+    }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[exercise][ch05]") {
   Random rng(0x05a9);
-  int hits = 0, disagreements = 0;
+  int hits = 0;
+  test::Failures failures("Cramer's rule and chapter 04's implicit::intersect give the same hit");
+  // t to 1e-12 relative; the weights to 1e-9: random triangles may be thin, and the implicit
+  // method's weights come from its projection, which loses digits in proportion.
+  constexpr real k_weights_tolerance = 1e-9;
   for (int i = 0; i < 20000; ++i) {
     const Triangle t{rng.in_cube(5), rng.in_cube(5), rng.in_cube(5)};
     const vec3 origin = rng.in_cube(20);
@@ -131,93 +603,196 @@ TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[e
     if (exact && std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) > -1e-9 &&
         std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) < 1e-9)
       continue;
-    if (cramer.has_value() != implicit.has_value()) {
-      ++disagreements;
-      continue;
+    hits += cramer.has_value();
+    real badness = 0;
+    if (cramer.has_value() != implicit.has_value())
+      badness = k_infinity;
+    else if (cramer) {
+      if (cramer->front_face != implicit->front_face) badness = k_infinity;
+      const real errors[] = {std::abs(cramer->t - implicit->t) / std::abs(implicit->t) / k_same_tolerance,
+                             glm::length(cramer->barycentric - implicit->barycentric) / k_weights_tolerance};
+      badness = std::max({badness, errors[0], errors[1]});
+      if (std::isnan(badness)) badness = k_infinity;
     }
-    if (!cramer) continue;
-    ++hits;
-    CHECK(std::abs(cramer->t - implicit->t) <= 1e-12 * std::abs(cramer->t));
-    CHECK(glm::length(cramer->barycentric - implicit->barycentric) < 1e-9);
-    CHECK(cramer->front_face == implicit->front_face);
+    failures.record(badness <= 1, badness, [&] {
+      const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
+      return "  ray " + text(ray) + ", triangle " + text(t) + "\n  implicit " + text(implicit) + "\n  yours    " +
+             text(cramer) + "\n" + hit_hint(ray, t, Interval::in_front(), expected, cramer);
+    });
   }
-  CHECK(disagreements == 0);
-  CHECK(hits > 2000);
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+  RT_EXPECT(hits > 2000, [&] {
+    return "only " + std::to_string(hits) + " of the 20000 random rays hit (at least 2000 should)\n"
+           "hint: most of these rays are aimed near the centroid: all three w's have the sign of their sum" + k_ex2;
+  });
 }
 
 // --- Hard cases ------------------------------------------------------------------------------
 
+namespace {
+
+// Which of the rays leak through the mesh with this intersect.
+template <class Intersect>
+std::vector<bool> leaks_of(const Mesh& mesh, const std::vector<Ray>& rays, Intersect&& intersect_triangle) {
+  std::vector<bool> leaks;
+  for (const Ray& ray : rays) leaks.push_back(!intersect_mesh(ray, mesh, Interval::in_front(), intersect_triangle));
+  return leaks;
+}
+
+// The seam mistakes: a model reproduces your leaks when it leaks exactly the same rays.
+const std::initializer_list<Slip> k_seam_slips = {Slip::strict_edges, Slip::plain_triple_products,
+                                                  Slip::absolute_epsilon};
+
+}  // namespace
+
 TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and edges all hit (Cramer)", "[exercise][ch05]") {
-  for (real offset : {0.0, 1e4, 1e6}) {
+  test::Failures failures("no ray through an edge or vertex of the closed icosphere slips through");
+  std::vector<std::vector<bool>> yours;
+  std::vector<std::vector<Ray>> ray_sets;
+  std::vector<Mesh> meshes;
+  const real offsets[] = {0.0, 1e4, 1e6};
+  for (real offset : offsets) {
     const vec3 centre = offset * vec3(1, -1, 1);
-    const Mesh mesh = icosphere(2, centre, 1);
-    const std::vector<Ray> rays = seam_rays(mesh, centre, 4, 0x04ea);
-    const int moller_trumbore = count_leaks(mesh, rays, intersect_moller_trumbore);
-    const int solution = count_leaks(mesh, rays, k_solution);
-    INFO("offset " << offset << ": leaks of " << rays.size() << " rays: Moller-Trumbore " << moller_trumbore
-                   << ", yours " << solution);
-    CHECK(moller_trumbore > 0);
-    INFO("hint: expand Cramer's determinants around the ray's origin (a = A - o, ...): neighbours then share "
-         "each edge's triple product exactly; use rt::triple_product_adaptive so that its sign is right at vertices");
-    CHECK(solution == 0);
+    meshes.push_back(icosphere(2, centre, 1));
+    ray_sets.push_back(seam_rays(meshes.back(), centre, 4, 0x04ea));
+    const int moller_trumbore = count_leaks(meshes.back(), ray_sets.back(), intersect_moller_trumbore);
+    RT_EXPECT(moller_trumbore > 0, [&] {
+      return "the test's own check: Moller-Trumbore should leak at offset " + num(offset) +
+             ", or the case is not hard";
+    });
+    yours.push_back(leaks_of(meshes.back(), ray_sets.back(), k_solution));
   }
+  std::string hint = "hint: rays through shared edges and vertices slip between the triangles: expand Cramer's "
+                     "determinants around the ray's origin (a = A - o, ...) so that neighbours share each edge's w "
+                     "exactly, accept a w of 0, and use rt::triple_product_adaptive for its sign" + k_watertight;
+  for (Slip s : k_seam_slips) {
+    bool same = true;
+    for (std::size_t i = 0; i < meshes.size() && same; ++i)
+      same = leaks_of(meshes[i], ray_sets[i], [s](const Ray& r, const Triangle& t, const Interval& in) {
+               return model(r, t, in, s);
+             }) == yours[i];
+    if (same) {
+      hint = hint_of(s);
+      break;
+    }
+  }
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+    for (std::size_t j = 0; j < ray_sets[i].size(); ++j)
+      failures.record(!yours[i][j], 1, [&] {
+        return "  icosphere of radius 1 at offset " + num(offsets[i]) + " (320 triangles): the ray " +
+               text(ray_sets[i][j]) + " hits none of them\n" + hint;
+      });
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never with NaN (Cramer)", "[exercise][ch05]") {
   const real nan = std::nan("");
-  INFO("hint: a zero determinant means parallel or degenerate: no hit; also check t is finite");
+  const Triangle front_facing{{-1, -1, -2}, {1, -1, -2}, {0, 1, -2}};  // in z = -2, front towards +z
+  const Triangle& tilted = k_tilted;
+  const vec3 along = tilted.b - tilted.a;  // a direction in the tilted plane
   const std::vector<std::pair<Ray, Triangle>> cases = {
       {{{0, 0, 5}, {0, 0, -1}}, {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}},
       {{{0.5, 0, 5}, {0, 0, -1}}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}},
-      {{{-5, 0, -2}, {1, 0.1, 0}}, k_front_facing},
-      {{{-5, 0, -1}, {1, 0.1, 0}}, k_front_facing},
-      {{{nan, 0, 0}, {0, 0, -1}}, k_front_facing},
-      {{{0, 0, 0}, {0, 0, -k_infinity}}, k_front_facing},
+      {{{0.4, 0.3, 2}, {0.1, -0.2, -1}}, {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},  // corners on one line
+      {{{-5, 0, -2}, {1, 0.1, 0}}, front_facing},                                            // in the plane
+      {{{-5, 0, -1}, {1, 0.1, 0}}, front_facing},                                            // parallel to it
+      {{tilted.a + 0.3 * along - vec3(0.5, 0.5, 0.5), along}, tilted},                      // parallel, tilted
+      {{{nan, 0, 0}, {0, 0, -1}}, front_facing},
+      {{{0, 0, 0}, {0, 0, -k_infinity}}, front_facing},
       {{{0, 0, 0}, {0, 0, -1}}, {{-1, -1, -2}, {1, -1, nan}, {0, 1, -2}}},
   };
+  const Interval everything = Interval::closed(-k_infinity, k_infinity);
+  test::Failures failures("a degenerate triangle, a ray in or parallel to the plane, NaN or infinity is a miss");
   for (const auto& [ray, triangle] : cases) {
-    INFO("ray " << str(ray.origin) << " + t " << str(ray.direction));
-    CHECK_FALSE(intersect(ray, triangle, Interval::closed(-k_infinity, k_infinity)));
+    const HitResult got = intersect(ray, triangle, everything);
+    failures.record(!got.has_value(), 1, [&] {
+      return "  ray " + text(ray) + ", triangle " + text(triangle) + ", interval " + text(everything) +
+             "\n  expected a miss\n  got      " + text(got) +
+             "\nhint: a determinant w_a + w_b + w_c of 0 means parallel or degenerate: no hit; NaN and infinity "
+             "too: accept only a finite, non-zero determinant and a finite t" + k_ex2;
+    });
   }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("tiny and huge triangles are hit where they should be: no absolute epsilon", "[exercise][ch05]") {
   int moller_trumbore_wrong = 0;
-  for (auto [size, offset] : {std::pair{1e-4, 0.0}, {1e-8, 0.0}, {1e-12, 0.0}, {1e6, 0.0}, {1e-4, 1e3}, {1e-8, 1e3}, {1e6, 1e3}}) {
-    int wrong = 0;
+  std::vector<TriangleProbe> probes;
+  std::vector<real> sizes, offsets;
+  for (auto [size, offset] : {std::pair{1e-4, 0.0}, {1e-8, 0.0}, {1e-12, 0.0}, {1e6, 0.0}, {1e-4, 1e3}, {1e-8, 1e3}, {1e6, 1e3}})
     for (const TriangleProbe& p : scaled_triangle_probes(size, offset, 300, 0x0571)) {
-      wrong += intersect(p.ray, p.triangle, Interval::in_front()).has_value() != p.inside;
+      probes.push_back(p);
+      sizes.push_back(size);
+      offsets.push_back(offset);
       moller_trumbore_wrong += intersect_moller_trumbore(p.ray, p.triangle, Interval::in_front()).has_value() != p.inside;
     }
-    INFO("triangles of size " << size << " at distance " << offset << ": " << wrong << " wrong of 300");
-    INFO("hint: never compare a determinant with an absolute epsilon: its size is that of the triangle");
-    CHECK(wrong == 0);
+  std::vector<bool> yours;
+  for (const TriangleProbe& p : probes) yours.push_back(intersect(p.ray, p.triangle, Interval::in_front()).has_value());
+  // The mistake is the one whose model hits and misses exactly where you do, on every probe.
+  std::string hint = "hint: a triangle's size must not decide whether it is hit: refuse only a determinant "
+                     "w_a + w_b + w_c of exactly 0, and compare the w's signs, never their sizes" + k_ex2;
+  for (Slip s : k_slips) {
+    bool all = true;
+    for (std::size_t i = 0; i < probes.size() && all; ++i)
+      all = model(probes[i].ray, probes[i].triangle, Interval::in_front(), s).has_value() == yours[i];
+    if (all) {
+      hint = hint_of(s);
+      break;
+    }
   }
-  CHECK(moller_trumbore_wrong > 100);  // the paper's EPSILON = 1e-6 misses every small triangle
+  test::Failures failures("rays aimed inside tiny and huge triangles hit, rays aimed outside miss");
+  for (std::size_t i = 0; i < probes.size(); ++i) {
+    const TriangleProbe& p = probes[i];
+    // The smallest triangles first: they show an epsilon most plainly.
+    failures.record(yours[i] == p.inside, 1 / sizes[i], [&] {
+      return "  a triangle of size " + num(sizes[i]) + " at distance " + num(offsets[i]) + ": ray " + text(p.ray) +
+             ", triangle " + text(p.triangle) + "\n  expected " + (p.inside ? "a hit" : "a miss") + "\n  got      " +
+             text(intersect(p.ray, p.triangle, Interval::in_front())) + "\n" + hint;
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+  RT_EXPECT(moller_trumbore_wrong > 100, [&] {  // the paper's EPSILON = 1e-6 misses every small triangle
+    return "the test's own check: Moller-Trumbore should get more than 100 wrong, got " +
+           std::to_string(moller_trumbore_wrong);
+  });
 }
 
 TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal let no ray through", "[exercise][ch05]") {
   // Coplanar neighbours (no angle at the seam), rays from inside the box and from outside at
   // grazing angles, the box near the origin and far from it.
   Random rng(0x05b0);
+  const std::string hint = "hint: rays through the diagonal of a flat quad slip between its two triangles: expand the "
+                           "w's around the ray's origin (a = A - o, ...), accept a w of 0, and use "
+                           "rt::triple_product_adaptive" + k_watertight;
+  const auto implicit_intersect = [](const Ray& r, const Triangle& t, const Interval& i) { return implicit::intersect(r, t, i); };
   for (real offset : {0.0, 1e5}) {
     const vec3 lo = offset * vec3(1, 1, -1), hi = lo + vec3(2, 3, 1.5);
     const Mesh mesh = box(lo, hi);
     const vec3 centre = (lo + hi) / 2.0;
     std::vector<Ray> rays = seam_rays(mesh, centre, 50, 0x05b1);
-    INFO("box at offset " << offset);
-    CHECK(count_leaks(mesh, rays, k_solution) == 0);
-    CHECK(count_leaks(mesh, rays, [](const Ray& r, const Triangle& t, const Interval& i) { return implicit::intersect(r, t, i); }) == 0);
+    const int leaks = count_leaks(mesh, rays, k_solution);
+    RT_EXPECT(leaks == 0, [&] {
+      return "a box from " + str(lo) + " to " + str(hi) + ": " + std::to_string(leaks) + " of " +
+             std::to_string(rays.size()) + " rays from inside, aimed at its edges and corners, hit nothing\n" + hint;
+    });
+    RT_EXPECT(count_leaks(mesh, rays, implicit_intersect) == 0, [&] {
+      return "a box from " + str(lo) + " to " + str(hi) + ": chapter 04's implicit::intersect leaks";
+    });
   }
   const Mesh q = quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0});
   int leaks = 0;
+  Ray first_leak{};
   for (int i = 0; i < 2000; ++i) {
     const real s = rng.uniform(0, 1);
     const vec3 on_diagonal = (1 - s) * q.vertices[0] + s * q.vertices[2];
     const vec3 from = on_diagonal + vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), std::pow(10.0, rng.uniform(-6, 1)));
-    leaks += !intersect_mesh({from, on_diagonal - from}, q, Interval::in_front(), k_solution);
+    const Ray ray{from, on_diagonal - from};
+    if (!intersect_mesh(ray, q, Interval::in_front(), k_solution) && leaks++ == 0) first_leak = ray;
   }
-  CHECK(leaks == 0);
+  RT_EXPECT(leaks == 0, [&] {
+    return std::to_string(leaks) + " of 2000 rays aimed at the diagonal of a flat quad (two triangles) hit neither, "
+           "the first: " + text(first_leak) + "\n" + hint;
+  });
 }
 
 // --- The whole range of double ---------------------------------------------------------------
@@ -281,8 +856,7 @@ TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141
         });
       }
     }
-  INFO(failures.report());
-  CHECK(failures.none());
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size", "[exercise][ch05]") {
@@ -312,8 +886,7 @@ TEST_CASE("barycentric coordinates in a triangle 1e144 large or 1e-271 small are
         });
       }
     }
-  INFO(failures.report());
-  CHECK(failures.none());
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 TEST_CASE("watertight at every scale: an icosphere 1e-271 small or 1e135 large, along short and long directions",
@@ -325,12 +898,13 @@ TEST_CASE("watertight at every scale: an icosphere 1e-271 small or 1e135 large, 
       std::vector<Ray> rays = seam_rays(mesh, {0, 0, 0}, 4, 0x04ea);
       for (Ray& ray : rays) ray.direction = scale_by_power_of_two(ray.direction, k);
       const int leaks = count_leaks(mesh, rays, k_solution);
-      INFO("icosphere of radius 2^" << e << ", directions scaled by 2^" << k << ": " << leaks << " of " << rays.size()
-                                    << " rays leak");
-      INFO("hint: scale each triangle's corners minus o and d by powers of two only (exact): then every w is the "
-           "unscaled one times 2^-(k + 2m), with the same sign, and neighbours still agree; see "
-           "docs/05_triangle_barycentric.md#the-whole-range-of-double");
-      CHECK(leaks == 0);
+      RT_EXPECT(leaks == 0, [&] {
+        return "icosphere of radius 2^" + std::to_string(e) + ", directions scaled by 2^" + std::to_string(k) + ": " +
+               std::to_string(leaks) + " of " + std::to_string(rays.size()) + " rays leak\n"
+               "hint: scale each triangle's corners minus o and d by powers of two only (exact): then every w is the "
+               "unscaled one times 2^-(k + 2m), with the same sign, and neighbours still agree; see "
+               "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+      });
     }
   }
 }
