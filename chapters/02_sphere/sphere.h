@@ -2,8 +2,10 @@
 // Chapter 02: ray-sphere intersection (docs/02_sphere.md).
 //
 // The sphere's implicit form |x - c| - r = 0 with the ray x = o + t d inserted gives a
-// quadratic a t^2 + 2 b t + c = 0 in t. This header is the contract of the chapter's
-// exercise; exercise/sphere.cpp is where you write it, solution/sphere.cpp the reference.
+// quadratic in t: a t^2 + b t + c = 0 with a = d.d, b = 2 f.d, c = f.f - r^2 and f = o - c
+// (the textbook form), or a t^2 + 2 b' t + c = 0 with b' = f.d (the half-b form the solution
+// uses). This header is the contract of the chapter's exercise; exercise/sphere.cpp is where
+// you write it, solution/sphere.cpp the reference.
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"
@@ -27,6 +29,12 @@ inline constexpr real k_max_coordinate = 1e150;
 //  - A hit has the point on the surface, the outward unit normal, and front_face = true
 //    when the ray enters the sphere there (false when it leaves: a ray that starts inside
 //    hits the far side from within).
+//  - In double, not only on paper: the normal has unit length to within rounding (the tests
+//    allow |n| - 1 up to 4 epsilon), and the point lies on the sphere to within the rounding
+//    of coordinates of size |center| + r + |origin| (64 of their ulps). (p - c) / r with
+//    p = o + t d is unit only on paper: p carries the rounding error of |o| and |t d|, and
+//    |n| is off 1 by that error / r. Compute n = normalize(f + t d) and the point
+//    center + r n (docs/02_sphere.md, "The normal and front_face").
 //  - A ray tangent to the sphere hits it once.
 //  - The whole range of double: the direction may have any length and the sphere any size,
 //    as long as the sum of the absolute coordinates of origin, direction and centre and the

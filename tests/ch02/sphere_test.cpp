@@ -1,122 +1,144 @@
 // Chapter 02: ray-sphere. Regular cases first, then the hard cases, each run against the
 // textbook formula too, which must really fail it (otherwise the case is not hard).
+//
+// A failing check prints the case in full precision, what was expected, what came back, and
+// the hint of the typical mistake that reproduces the answer (sphere_models.h). Sets of many
+// cases report one failure per property: how many cases fail, and the worst one.
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 #include <vector>
 
 #include "rt_test.h"
 #include "sphere.h"
 #include "sphere_cases.h"
+#include "sphere_models.h"
 
 using namespace rt;
+using namespace rt::ch02_test;
 using rt::test::Failures;
 using rt::test::num;
 using rt::test::str;
 
 namespace {
 
-constexpr real k_eps = std::numeric_limits<real>::epsilon();
+// One case, all outputs (or those in `checked`), one message: true when it passes.
+bool check_case(const Ray& ray, const Sphere& sphere, const Interval& interval, const std::string& otherwise,
+                Checked checked = k_all) {
+  const HitResult got = intersect(ray, sphere, interval);
+  const std::optional<Failure> failure = examine(ray, sphere, interval, got, expected_hit(ray, sphere, interval), otherwise, checked);
+  RT_EXPECT(!failure, [&] { return failure->message; });
+  return !failure;
+}
 
-const char* const k_hint_far_root = "hint: take the NEAR root first; the far one only when the near one is outside the interval";
+const char* const k_see_solving = "see docs/02_sphere.md#solving-it";
+
+// Several properties of one set: the first that fails in full, the others in one line each
+// (how many cases fail), so that a test stays short to read whatever fails.
+void expect_properties(std::initializer_list<const Failures*> properties) {
+  bool shown = false;
+  for (const Failures* f : properties) {
+    if (f->none()) continue;
+    const std::string report = f->report();
+    RT_EXPECT(false, [&] {
+      return shown ? "also: " + report.substr(0, report.find("; the worst")) + " (the worst is shown once the above passes)"
+                   : report;
+    });
+    shown = true;
+  }
+}
 
 }  // namespace
 
 // --- Regular cases ---------------------------------------------------------------------------
+// General values: radii other than 1, centres off the origin, directions of other lengths and
+// not along an axis, so that the typical mistakes do not coincide with the right answer (r = 1
+// hides an unnormalized normal, |d| = 1 a missing a = d.d) or with each other.
 
 TEST_CASE("a ray aimed at the centre hits the near side at its distance minus the radius", "[exercise][ch02]") {
-  const Sphere sphere{{0, 0, 0}, 2};
-  const HitResult hit = intersect({{0, 0, 5}, {0, 0, -1}}, sphere, Interval::in_front());
-  {
-    INFO("hint: a = d.d, b = 2 f.d, c = f.f - r^2; check the factor 2 in b (or b / 2 in the half-b form)");
-    REQUIRE(hit.has_value());
-    INFO("t = " << hit->t << ", expected 3");
-    INFO(k_hint_far_root);
-    CHECK(std::abs(hit->t - 3) < 1e-14);
-  }
-  CHECK(glm::length(hit->point - vec3(0, 0, 2)) < 1e-14);
-  CHECK(glm::length(hit->normal - vec3(0, 0, 1)) < 1e-14);
-  CHECK(hit->front_face);
+  // |f| = 1.47 and r = 1.3, |d| = 1.1: t = (|f| - r) / |d| = 0.155, entering, n = f / |f|.
+  const Sphere sphere{{1.5, -0.75, -2}, 1.3};
+  const vec3 f{0.6, -0.9, 1.0};
+  check_case({sphere.center + f, -0.75 * f}, sphere, Interval::in_front(),
+             "hint: aimed at the centre from outside, t = t1 = (|f| - r) / |d|, the near root: half-b form "
+             "(-b' - sqrt(D')) / a with b' = f.d, D' = b'^2 - a c (textbook form (-b - sqrt(D)) / 2a with b = 2 f.d); "
+             "the point is o + t d, the normal (p - c) / r, front_face true; " + std::string(k_see_solving));
 }
 
 TEST_CASE("a ray that passes beside the sphere misses it", "[exercise][ch02]") {
-  const Sphere sphere{{0, 0, 0}, 1};
-  CHECK_FALSE(intersect({{1.5, 0, 5}, {0, 0, -1}}, sphere, Interval::in_front()));
-  CHECK_FALSE(intersect({{0, 0, 5}, {0, 1, 0}}, sphere, Interval::in_front()));
+  const Sphere sphere{{-1.25, 0.5, 0.75}, 0.8};
+  Random rng(0x02b5e);
+  const vec3 origin{2.5, -1.75, 3.25};
+  const std::string why =
+      "hint: the line passes the centre farther than r: D' = a (r^2 - |l|^2) < 0 (half-b form; D = b^2 - 4ac < 0 in "
+      "the textbook form), a miss; " + std::string(k_see_solving);
+  for (const real impact : {1.07, 1.6, 3.0})
+    if (!check_case(ray_with_impact(origin, sphere, impact * sphere.radius, rng), sphere, Interval::in_front(), why)) break;
 }
 
 TEST_CASE("a ray tangent to the sphere touches it once", "[exercise][ch02]") {
-  const Sphere sphere{{0, 0, 0}, 2};
-  const HitResult hit = intersect({{2, 0, 5}, {0, 0, -1}}, sphere, Interval::in_front());
-  INFO("hint: a discriminant of exactly 0 is a (double) hit, not a miss: test D >= 0");
-  REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 5) < 1e-12);
-  CHECK(glm::length(hit->normal - vec3(1, 0, 0)) < 1e-12);
+  // Exact numbers: f = (0, -4, 9.5), d = (0, 3, -4), r = 2.5: b' = f.d = -50, a = 25, c = 100,
+  // D' = b'^2 - a c = 0 exactly (and l = (0, 2, 1.5), |l| = r), the double root t = 2.
+  const Sphere sphere{{1.25, -0.5, 2}, 2.5};
+  check_case({sphere.center + vec3(0, -4, 9.5), {0, 3, -4}}, sphere, Interval::in_front(),
+             "hint: a tangent ray has the double root t = -b' / a (half-b form; -b / 2a in the textbook form), "
+             "D = 0: one hit, entering; " + std::string(k_see_solving));
 }
 
 TEST_CASE("a ray that starts inside the sphere hits the far side from within", "[exercise][ch02]") {
-  const Sphere sphere{{1, 1, 1}, 3};
-  const HitResult hit = intersect({{1, 1, 2}, {0, 0, 1}}, sphere, Interval::in_front());
-  INFO("hint: from inside, the near root is behind the origin (t < 0): then take the far root");
-  REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 2) < 1e-14);
-  CHECK(glm::length(hit->point - vec3(1, 1, 4)) < 1e-14);
-  INFO("hint: the normal points outward also when the ray leaves; front_face says it leaves");
-  CHECK(glm::length(hit->normal - vec3(0, 0, 1)) < 1e-14);
-  CHECK_FALSE(hit->front_face);
+  const Sphere sphere{{0.75, -1.5, 2.25}, 2.2};
+  check_case({sphere.center + vec3(0.4, 0.7, -0.3), {1.17, -0.455, 0.78}}, sphere, Interval::in_front(),
+             "hint: from inside, c < 0 and the near root t1 is behind the origin: take the far root t2, where the "
+             "ray leaves (front_face = false, the normal still outward); " + std::string(k_see_solving));
 }
 
 TEST_CASE("a sphere behind the ray is missed", "[exercise][ch02]") {
-  const Sphere sphere{{0, 0, 0}, 1};
-  INFO("hint: both roots are negative, so both points are behind the origin: a negative t is no hit");
-  CHECK_FALSE(intersect({{0, 0, 5}, {0, 0, 1}}, sphere, Interval::in_front()));
-  CHECK_FALSE(intersect({{0, 0, 1.5}, {0, 0.01, 1}}, sphere, Interval::in_front()));
+  const Sphere sphere{{0.5, 1.25, -0.75}, 1.4};
+  const std::string why =
+      "hint: both roots are negative, the sphere is behind the origin: a negative t is no hit (in_front() is "
+      "(0, infinity)); " + std::string(k_see_solving);
+  const vec3 f{1.9, -1.3, 2.6};
+  // Leaving along the line through (near) the centre, and obliquely; both lines meet the sphere.
+  if (check_case({sphere.center + f, 0.8 * f + vec3(0.1, 0.05, -0.02)}, sphere, Interval::in_front(), why))
+    check_case({sphere.center + f, vec3(0.45, -0.6, 1.3)}, sphere, Interval::in_front(), why);
 }
 
 TEST_CASE("the interval's ends decide: open ends exclude, closed ends include, a far end cuts off", "[exercise][ch02]") {
-  // Origin 5 from the centre of a sphere of radius 2: the roots are exactly 3 and 7.
-  const Sphere sphere{{0, 0, 0}, 2};
-  const Ray ray{{0, 0, 5}, {0, 0, -1}};
-  INFO("hint: accept a root only if interval.contains(t); try the near root, then the far one");
-  CHECK(intersect(ray, sphere, Interval::closed(0, 3)).has_value());
-  CHECK_FALSE(intersect(ray, sphere, Interval::open(0, 3)).has_value());
-  CHECK_FALSE(intersect(ray, sphere, Interval::open(0, 2.5)).has_value());
-  const HitResult far_side = intersect(ray, sphere, Interval::open(3, 10));
-  REQUIRE(far_side.has_value());
-  CHECK(far_side->t == 7);
-  CHECK_FALSE(far_side->front_face);
-  CHECK(intersect(ray, sphere, Interval::closed_open(7, 8)).has_value());
-  CHECK_FALSE(intersect(ray, sphere, Interval::open(7, 8)).has_value());
-  CHECK_FALSE(intersect(ray, sphere, Interval::open(3.5, 6.5)).has_value());
+  // f = -5 d with d = (3, 0, -4), |d| = 5, r = 10: the roots are exactly 3 and 7 (l = 0).
+  const Sphere sphere{{1.25, -0.5, 2}, 10};
+  const Ray ray{sphere.center + vec3(-15, 0, 20), {3, 0, -4}};
+  const std::string why =
+      "hint: with the roots t1 = 3 and t2 = 7, the answer is t1 if interval.contains(t1), else t2 if "
+      "interval.contains(t2), else a miss; see docs/02_sphere.md#the-exercise";
+  for (const Interval& interval : {Interval::closed(0, 3), Interval::open(0, 3), Interval::open(0, 2.5), Interval::open(3, 10),
+                                   Interval::closed_open(7, 8), Interval::open(7, 8), Interval::open(3.5, 6.5),
+                                   Interval::open_closed(-1, 3)})
+    if (!check_case(ray, sphere, interval, why)) break;
 }
 
 TEST_CASE("the direction need not be unit length: t scales, the hit point does not", "[exercise][ch02]") {
   const Sphere sphere{{0.5, -0.25, -4}, 1.5};
-  const Ray unit_ray{{0, 0, 0}, glm::normalize(vec3(0.1, -0.05, -1))};
-  const HitResult reference = intersect(unit_ray, sphere, Interval::in_front());
-  REQUIRE(reference.has_value());
-  for (real scale : {1e-3, 0.37, 3.0, 1e5}) {
-    const HitResult hit = intersect({unit_ray.origin, scale * unit_ray.direction}, sphere, Interval::in_front());
-    INFO("direction scaled by " << scale);
-    INFO("hint: with a direction that is not unit length, a = d.d is not 1; keep it in the formula");
-    REQUIRE(hit.has_value());
-    CHECK(std::abs(hit->t * scale - reference->t) <= 1e-14 * reference->t);
-    CHECK(glm::length(hit->point - reference->point) <= 1e-14);
-  }
+  const vec3 unit = glm::normalize(vec3(0.1, -0.05, -1));
+  const std::string why = "hint: t scales as 1 / |d|: keep a = d.d in the formula; see docs/02_sphere.md#inserting-the-ray";
+  for (real scale : {0.37, 3.0, 1e-3, 1e5})
+    if (!check_case({{0.25, 0.125, 0.5}, scale * unit}, sphere, Interval::in_front(), why)) break;
 }
 
 TEST_CASE("the normal is the outward unit vector at the hit point", "[exercise][ch02]") {
   const Sphere sphere{{3, -2, 1}, 2.5};
   Random rng(0x02a11);
+  Failures failures("the normal of a hit from outside");
   for (int i = 0; i < 500; ++i) {
     const Ray ray = ray_with_impact(sphere.center + 10.0 * rng.unit_vector(), sphere, rng.uniform(0, 2.4), rng);
-    const HitResult hit = intersect(ray, sphere, Interval::in_front());
-    REQUIRE(hit.has_value());
-    INFO("hint: the normal is (point - center) / radius: unit length and pointing outward");
-    CHECK(std::abs(glm::length(hit->normal) - 1) < 1e-14);
-    CHECK(glm::dot(hit->normal, hit->point - sphere.center) > 0);
-    CHECK(glm::dot(hit->normal, ray.direction) < 0);  // the ray came from outside
-    CHECK(hit->front_face);
+    const HitResult got = intersect(ray, sphere, Interval::in_front());
+    const std::optional<Failure> f =
+        examine(ray, sphere, Interval::in_front(), got, expected_hit(ray, sphere, Interval::in_front()),
+                "hint: the normal is n = (p - c) / r = normalize(f + t d): unit length and pointing outward; see "
+                "docs/02_sphere.md#the-normal-and-front_face",
+                Checked{true, false, false, true, false});
+    failures.record(!f, f ? f->badness : 0, [&] { return f->message; });
   }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
 // --- Hard cases ------------------------------------------------------------------------------
@@ -126,22 +148,70 @@ TEST_CASE("the normal is the outward unit vector at the hit point", "[exercise][
 namespace {
 const auto k_solution = [](const Ray& r, const Sphere& s, const Interval& i) { return intersect(r, s, i); };
 
-const char* const k_hint_near_surface =
-    "hint: near the surface c = f.f - r^2 cancels (compute it with rt::power_of_point), and so does "
-    "-b + sqrt(D) (take the root without cancellation, q = -(b + sign(b) sqrt(D)), then t = c / q)";
+// The reference answer of a set's case as a hit (only t and hit or miss are compared).
+HitResult reference_hit(const SphereCase& c, bool far_root) {
+  const bool hit = c.hit && (far_root || c.t_near > 0 || c.t_far > 0);
+  if (!hit) return std::nullopt;
+  return Hit{far_root ? c.t_far : (c.t_near > 0 ? c.t_near : c.t_far), {}, {}, true};
+}
+
+std::string show_case(const SphereCase& c, const Interval& interval, const HitResult& expected, const HitResult& got) {
+  return "  " + show(c.ray, c.sphere, interval) + "\n  expected " + (expected ? "t = " + num(expected->t) : "a miss") +
+         "\n  got      " + (got ? "t = " + num(got->t) : "a miss") + "\n";
+}
+
+// Hit or miss over a set, in_front(): one failure, the first wrong case. True when none.
+bool check_decisions(const std::vector<SphereCase>& cases, const std::string& property, const std::string& otherwise) {
+  Failures failures(property);
+  for (const SphereCase& c : cases) {
+    const HitResult got = intersect(c.ray, c.sphere, Interval::in_front());
+    const HitResult expected = reference_hit(c, false);
+    failures.record(got.has_value() == expected.has_value(), 1, [&] {
+      return show_case(c, Interval::in_front(), expected, got) +
+             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, expected, Output::hit_or_miss, otherwise);
+    });
+  }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+  return failures.none();
+}
+
+// The relative error of t over a set (the near root over all t, or the far root alone), as
+// worst_relative_error measures it: one failure, the worst case.
+Failures check_t(const std::vector<SphereCase>& cases, bool far_root, real tolerance, const std::string& property,
+                 const std::string& otherwise) {
+  Failures failures(property + " (tolerance " + num(tolerance) + ")");
+  for (const SphereCase& c : cases) {
+    const Interval interval = far_root ? Interval::open(c.t_near + (c.t_far - c.t_near) / 2, k_infinity)
+                                       : Interval::closed(-k_infinity, k_infinity);
+    const HitResult got = intersect(c.ray, c.sphere, interval);
+    const HitResult want = Hit{far_root ? c.t_far : c.t_near, {}, {}, true};  // the sets' rays all meet the sphere
+    const real error = got ? std::abs(got->t - want->t) / std::abs(want->t) : k_infinity;
+    failures.record(error <= tolerance, std::isnan(error) ? k_infinity : error, [&] {
+      return show_case(c, interval, want, got) + "  relative error " + num(error) + "\n" +
+             diagnose_hard(c.ray, c.sphere, interval, got, want, got ? Output::t : Output::hit_or_miss, otherwise);
+    });
+  }
+  return failures;
+}
+
+// The sets must be hard: the textbook formula really fails them (a check of the sets, not of
+// your code).
+void expect_textbook_fails(bool fails, const std::string& what) {
+  RT_EXPECT(fails, [&] { return "the set is not hard any more: the textbook formula passes it (" + what + ")"; });
+}
+
 }  // namespace
 
 TEST_CASE("a small sphere far away: hit or miss is decided right over the whole silhouette", "[exercise][ch02]") {
   for (auto [distance, radius] : {std::pair{1e6, 1e-3}, {1e8, 1.0}, {1e4, 1e-5}}) {
-    INFO("sphere of radius " << radius << " at distance " << distance);
     const auto cases = far_sphere_cases(distance, radius, 2000, 0x02f4a);
     const int textbook = wrong_decisions(cases, intersect_textbook);
-    const int solution = wrong_decisions(cases, k_solution);
-    INFO("wrong decisions of 2000: textbook " << textbook << ", yours " << solution);
-    CHECK(textbook > 20);  // the textbook formula really fails here
-    INFO("hint: b^2 - 4ac subtracts two numbers of size |f|^4 to get one of size r^2 |f|^2; compute the "
-         "discriminant as a (r^2 - |l|^2) with l = f - (f.d / d.d) d (Hearn and Baker)");
-    CHECK(solution == 0);
+    expect_textbook_fails(textbook > 20, "wrong decisions " + std::to_string(textbook) + " of 2000");
+    const std::string set = "sphere of radius " + num(radius) + " at distance " + num(distance);
+    const bool ok = check_decisions(cases, "hit or miss, " + set + " (the textbook formula gets " + std::to_string(textbook) + " wrong)",
+                    "hint: near the silhouette hit or miss depends on D' = a (r - |l|)(r + |l|) (half-b form) with "
+                    "l = f - (f.d / d.d) d; see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
+    if (!ok) break;  // one set's message is enough
   }
 }
 
@@ -149,19 +219,43 @@ TEST_CASE("a small sphere far away: t is accurate relative to the radius", "[exe
   std::vector<SphereCase> cases;
   for (const SphereCase& c : far_sphere_cases(1e6, 1e-3, 4000, 0x02f4b))
     if (c.impact < 0.99) cases.push_back(c);  // at the silhouette t itself is ill-conditioned
-  real worst_textbook = 0, worst_solution = 0;
+  // t is about 1e6: one ulp of it is 1.2e-10, that is 1.2e-7 of the radius; the textbook
+  // formula's error is some 1e-2 of it.
+  constexpr real k_t_tolerance = 1e-5;
+  real worst_textbook = 0;
+  Failures failures("|t - exact| |d| / r, sphere of radius 1e-3 at 1e6 (tolerance " + num(k_t_tolerance) + ")");
   for (const SphereCase& c : cases) {
     const real length = glm::length(c.ray.direction);
-    const auto error = [&](const HitResult& h) { return h ? std::abs(h->t - c.t_near) * length / c.sphere.radius : 0.0; };
+    const auto error = [&](const HitResult& h) { return h ? std::abs(h->t - c.t_near) * length / c.sphere.radius : k_infinity; };
     worst_textbook = std::max(worst_textbook, error(intersect_textbook(c.ray, c.sphere, Interval::in_front())));
-    worst_solution = std::max(worst_solution, error(intersect(c.ray, c.sphere, Interval::in_front())));
+    const HitResult got = intersect(c.ray, c.sphere, Interval::in_front());
+    const real e = error(got);
+    failures.record(e <= k_t_tolerance, std::isnan(e) ? k_infinity : e, [&] {
+      const HitResult want = Hit{c.t_near, {}, {}, true};
+      return show_case(c, Interval::in_front(), want, got) + "  error " + num(e) + " radii\n" +
+             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, want, got ? Output::t : Output::hit_or_miss,
+                           "hint: the error in the discriminant moves t by its square root: use D' = a (r - |l|)(r + |l|) "
+                           "(Hearn and Baker); see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
+    });
   }
-  INFO("largest |t - exact| |d| / r over the hits: textbook " << worst_textbook << ", yours " << worst_solution);
-  CHECK(worst_textbook > 1e-2);
-  INFO("hint: the error in the discriminant moves t by sqrt(error): use Hearn and Baker's discriminant");
-  // t is about 1e6: one ulp of it is 1.2e-10, that is 1.2e-7 of the radius.
-  CHECK(worst_solution < 1e-5);
+  expect_textbook_fails(worst_textbook > 1e-2, "its error " + num(worst_textbook) + " radii");
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
+
+namespace {
+// Relative errors of t the stable formula stays within on the hard sets (it reaches 1.4e-15,
+// 7.4e-14 and 1.9e-14 of them, docs/02_sphere.md#precision), with room for a careful
+// different order of operations; the textbook formula is off by 1e-7 to 1e+2 there.
+constexpr real k_near_t_tolerance = 1e-12;   // origins 1e-6 to 1e-12 radii off the surface
+constexpr real k_tiny_t_tolerance = 1e-9;    // on the surface: t is c / q with c exact to a few ulps
+constexpr real k_far_t_tolerance = 1e-13;    // the far root q / a does not cancel at all
+constexpr real k_ground_t_tolerance = 1e-12; // a huge ground sphere seen from close by
+
+const char* const k_near_surface_fallback =
+    "hint: near the surface c = f.f - r^2 cancels (compute it with rt::power_of_point), and so does the near root "
+    "(-b' - sqrt(D')) / a (half-b form): take q = -(b' + sign(b') sqrt(D')), t = c / q (textbook form, b = 2 f.d: "
+    "q = -(b + sign(b) sqrt(D)) / 2); see docs/02_sphere.md#c-c-itself-cancels-near-the-surface";
+}  // namespace
 
 TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny distance", "[exercise][ch02]") {
   std::vector<SphereCase> cases;
@@ -171,24 +265,22 @@ TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny di
       cases.insert(cases.end(), some.begin(), some.end());
     }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  const real solution = worst_relative_error(cases, false, k_solution);
-  INFO("relative error of the near t: textbook " << textbook << ", yours " << solution);
-  CHECK(textbook > 1e-6);
-  INFO(k_hint_near_surface);
-  CHECK(solution < 1e-12);
+  expect_textbook_fails(textbook > 1e-6, "its relative error " + num(textbook));
+  const Failures near = check_t(cases, false, k_near_t_tolerance, "relative error of the near t from 1e-6 to 1e-12 radii off the surface",
+                                k_near_surface_fallback);
+  expect_properties({&near});
 }
 
 TEST_CASE("a ray that starts on the surface finds the surface at its origin and the far side beyond", "[exercise][ch02]") {
   // The rounded origin is a little inside or outside; the reference knows which.
   const auto cases = near_surface_cases(10, 0, 1000, 0x02ba2);
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  const real solution = worst_relative_error(cases, false, k_solution);
-  INFO("relative error of the tiny near t: textbook " << textbook << ", yours " << solution);
-  CHECK(textbook > 1e-2);
-  INFO(k_hint_near_surface);
-  CHECK(solution < 1e-9);
-  INFO("hint: the far root must not be disturbed by the near one");
-  CHECK(worst_relative_error(cases, true, k_solution) < 1e-13);
+  expect_textbook_fails(textbook > 1e-2, "its relative error " + num(textbook));
+  const Failures near = check_t(cases, false, k_tiny_t_tolerance, "relative error of the tiny near t", k_near_surface_fallback);
+  const Failures far = check_t(cases, true, k_far_t_tolerance, "relative error of the far t",
+          "hint: the far root q / a (half-b form) must not be disturbed by the near one; see "
+          "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-roots-cancel");
+  expect_properties({&near, &far});
 }
 
 TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right distance", "[exercise][ch02]") {
@@ -198,49 +290,76 @@ TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right 
     cases.insert(cases.end(), some.begin(), some.end());
   }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  const real solution = worst_relative_error(cases, false, k_solution);
-  INFO("relative error of the distance to the ground: textbook " << textbook << ", yours " << solution);
-  CHECK(textbook > 1e-9);
-  INFO(k_hint_near_surface);
-  CHECK(solution < 1e-12);
+  expect_textbook_fails(textbook > 1e-9, "its relative error " + num(textbook));
+  const Failures ground = check_t(cases, false, k_ground_t_tolerance, "relative error of the distance to a ground of radius 1e6 to 1e9",
+                                  k_near_surface_fallback);
+  expect_properties({&ground});
 }
 
 TEST_CASE("grazing rays from far away: hit or miss is decided right a hair inside and outside", "[exercise][ch02]") {
   const auto cases = grazing_cases(4000, 0x026a2);
   const int textbook = wrong_decisions(cases, intersect_textbook);
-  const int solution = wrong_decisions(cases, k_solution);
-  INFO("wrong decisions of 4000: textbook " << textbook << ", yours " << solution);
-  CHECK(textbook > 50);
-  INFO("hint: at the silhouette D is the difference of two large numbers; compute it as a (r - |l|)(r + |l|)");
-  CHECK(solution == 0);
+  expect_textbook_fails(textbook > 50, "wrong decisions " + std::to_string(textbook) + " of 4000");
+  check_decisions(cases, "hit or miss of grazing rays (the textbook formula gets " + std::to_string(textbook) + " wrong)",
+                  "hint: at the silhouette D' is the difference of two large numbers; compute it as a (r - |l|)(r + |l|) "
+                  "(Hearn and Baker); see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
 }
 
 TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "[exercise][ch02]") {
   const real nan = std::nan(""), inf = k_infinity;
-  const Sphere unit{{0, 0, 0}, 1};
-  const Ray good{{0, 0, 5}, {0, 0, -1}};
-  const std::vector<std::pair<Ray, Sphere>> bad = {
-      {{{nan, 0, 5}, {0, 0, -1}}, unit},        {{{0, 0, 5}, {0, nan, -1}}, unit},
-      {{{0, 0, inf}, {0, 0, -1}}, unit},        {{{0, 0, 5}, {0, 0, -inf}}, unit},
-      {{{0, 0, 5}, {0, 0, 0}}, unit},           {good, {{0, 0, 0}, 0}},
-      {good, {{0, 0, 0}, -1}},                  {good, {{0, 0, 0}, nan}},
-      {good, {{0, 0, 0}, inf}},                 {good, {{nan, 0, 0}, 1}},
-      {good, {{0, 0, -inf}, 1}},                {{{0, 0, 5}, {0, 0, -1e200}}, unit},
-      {{{0, 0, 1e300}, {0, 0, -1}}, unit},      {good, {{0, 0, 0}, 1e151}},
+  const Sphere sphere{{0.5, -0.25, 0.75}, 1.5};
+  const Ray good{{1, 0.5, 5}, {-0.1, -0.15, -1}};
+  struct Bad {
+    const char* what;
+    Ray ray;
+    Sphere sphere;
   };
-  INFO("hint: check the input first (radius > 0, finite numbers, d.d > 0), and that t is finite");
-  for (const auto& [ray, sphere] : bad)
+  const std::vector<Bad> bad = {
+      {"a NaN in the origin", {{nan, 0.5, 5}, good.direction}, sphere},
+      {"a NaN in the direction", {good.origin, {-0.1, nan, -1}}, sphere},
+      {"an infinite origin", {{1, 0.5, inf}, good.direction}, sphere},
+      {"an infinite direction", {good.origin, {-0.1, -0.15, -inf}}, sphere},
+      {"a zero direction", {good.origin, {0, 0, 0}}, sphere},
+      {"a radius of 0", good, {sphere.center, 0}},
+      {"a negative radius", good, {sphere.center, -1.5}},
+      {"a NaN radius", good, {sphere.center, nan}},
+      {"an infinite radius", good, {sphere.center, inf}},
+      {"a NaN in the centre", good, {{nan, -0.25, 0.75}, 1.5}},
+      {"an infinite centre", good, {{0.5, -0.25, -inf}, 1.5}},
+      {"a direction beyond k_max_coordinate", {good.origin, {-0.1, -0.15, -1e200}}, sphere},
+      {"an origin beyond k_max_coordinate", {{1, 0.5, 1e300}, {-0.1, -0.15, -1}}, sphere},
+      {"a radius beyond k_max_coordinate", good, {sphere.center, 1e151}},
+  };
+  Failures failures("degenerate input is a miss");
+  for (const Bad& b : bad)
     for (const Interval& interval : {Interval::in_front(), Interval::closed(-inf, inf), Interval::closed(0, inf)}) {
-      INFO("ray " << str(ray.origin) << " + t " << str(ray.direction) << ", sphere " << str(sphere.center) << " r "
-                  << sphere.radius);
-      const HitResult hit = intersect(ray, sphere, interval);
-      CHECK_FALSE(hit.has_value());
+      const HitResult hit = intersect(b.ray, b.sphere, interval);
+      failures.record(!hit, 1, [&] {
+        return std::string("  ") + b.what + ": " + show(b.ray, b.sphere, interval) + "\n  expected a miss\n  got      " +
+               show(hit) +
+               "\nhint: check the input first (radius > 0 and finite, finite coordinates whose absolute values add up to "
+               "less than k_max_coordinate, d.d > 0), and that t is finite; see docs/02_sphere.md#the-exercise";
+      });
     }
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
+
+namespace {
+// The random test's tolerances. Everything is computed from coordinates of size
+// |center| + r + |origin|: the point lies on the surface within 64 of their ulps; the normal is
+// normalized, so its length is 1 within a few ulps (4 eps); t is right within 1e-6 radii
+// (the tangent-like rays near the silhouette), or those 64 ulps.
+constexpr real k_surface_ulps = 64;
+constexpr real k_normal_length_tolerance = 4 * k_eps;
+constexpr real k_t_radii = 1e-6;
+}  // namespace
 
 TEST_CASE("random rays at every scale: hits lie on the surface, normals face out, t is the nearest", "[exercise][ch02]") {
   Random rng(0x02d0e);
   int hits = 0;
+  Failures decided("hit or miss"), on_surface("the point on the surface (64 ulps)"),
+      unit("|n| = 1 within 4 eps"), outward("the normal points outward"), nearest("t is the nearest root in front"),
+      face("front_face");
   for (int i = 0; i < 20000; ++i) {
     const real scale = std::pow(10.0, rng.uniform(-3, 6));
     const Sphere sphere{scale * vec3(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)),
@@ -249,25 +368,56 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
     const Ray ray = ray_with_impact(origin, sphere, sphere.radius * rng.uniform(0, 1.3), rng);
     const Ray scaled{ray.origin, ray.direction * std::pow(10.0, rng.uniform(-3, 3))};
     const SphereCase exact = reference_case(scaled, sphere);
-    const HitResult hit = intersect(scaled, sphere, Interval::in_front());
-    INFO("case " << i << ": ray " << str(scaled.origin) << " + t " << str(scaled.direction) << ", sphere "
-                 << str(sphere.center) << " r " << sphere.radius);
     if (std::abs(exact.impact - 1) < 1e-9) continue;  // too close to the silhouette to call
-    const bool expected = exact.hit && (exact.t_near > 0 || exact.t_far > 0);
-    REQUIRE(hit.has_value() == expected);
-    if (!hit) continue;
+    const Interval in_front = Interval::in_front();
+    const HitResult got = intersect(scaled, sphere, in_front);
+    const HitResult expected = expected_hit(scaled, sphere, in_front);
+    const auto describe = [&](const std::string& what, Output o, const std::string& otherwise) {
+      return [&, what, o, otherwise] {
+        return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  expected " + show(expected, o) +
+               "\n  got      " + show(got, o) + (what.empty() ? "" : "\n  " + what) + "\n" +
+               diagnose_regular(scaled, sphere, in_front, got, expected, o, otherwise);
+      };
+    };
+    decided.record(got.has_value() == expected.has_value(), 1,
+                   describe("", Output::hit_or_miss, "hint: hit or miss is decided by D' >= 0 and the interval; see "
+                                                     "docs/02_sphere.md#solving-it"));
+    if (!got || !expected) continue;
     ++hits;
-    // Everything is computed from coordinates of size |center| + r and |origin|.
     const real magnitude = glm::length(sphere.center) + sphere.radius + glm::length(scaled.origin);
-    CHECK(std::abs(glm::length(hit->point - sphere.center) - sphere.radius) <= 64 * k_eps * magnitude);
-    CHECK(std::abs(glm::length(hit->normal) - 1) <= 4 * k_eps);
-    CHECK(glm::dot(hit->normal, hit->point - sphere.center) > 0);
-    INFO(k_hint_far_root);
-    const real expected_t = exact.t_near > 0 ? exact.t_near : exact.t_far;
-    CHECK(std::abs(hit->t - expected_t) * glm::length(scaled.direction) <= 1e-6 * sphere.radius + 64 * k_eps * magnitude);
-    CHECK(hit->front_face == (exact.t_near > 0));
+    const real off_surface = std::abs(glm::length(got->point - sphere.center) - sphere.radius) / (k_eps * magnitude);
+    on_surface.record(off_surface <= k_surface_ulps, off_surface,
+                      describe("|p - c| - r is " + num(off_surface) + " ulps of |c| + r + |o|", Output::point,
+                               "hint: the point must lie on the sphere: c + r n with n = normalize(f + t d); see "
+                               "docs/02_sphere.md#the-normal-and-front_face"));
+    const real length_error = std::abs(glm::length(got->normal) - 1);
+    unit.record(length_error <= k_normal_length_tolerance, length_error, [&, length_error] {
+      // Diagnosed from the answer's own t: the normal (p - c) / r from p = o + t d, as rounded.
+      const vec3 p = scaled.origin + got->t * scaled.direction;
+      const bool unprojected = glm::length(got->normal - (p - sphere.center) / sphere.radius) <= 8 * k_eps;
+      std::string hint = unprojected ? hint_of(Slip::normal_unprojected)
+                                     : diagnose_regular(scaled, sphere, in_front, got, expected, Output::normal,
+                                                        "hint: the normal must have unit length: normalize(f + t d); see "
+                                                        "docs/02_sphere.md#the-normal-and-front_face");
+      return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  got " + show(got, Output::normal) +
+             "\n" + hint;
+    });
+    outward.record(glm::dot(got->normal, got->point - sphere.center) > 0, 1,
+                   describe("n.(p - c) <= 0", Output::normal,
+                            "hint: the normal points outward, (p - c) / r; see docs/02_sphere.md#the-normal-and-front_face"));
+    const real t_error = std::abs(got->t - expected->t) * glm::length(scaled.direction);
+    const real t_allowed = k_t_radii * sphere.radius + k_surface_ulps * k_eps * magnitude;
+    nearest.record(t_error <= t_allowed, t_error / t_allowed,
+                   describe("|t - exact| |d| = " + num(t_error) + ", allowed " + num(t_allowed), Output::t,
+                            "hint: t is the near root if it is in front, else the far root; see "
+                            "docs/02_sphere.md#solving-it"));
+    face.record(got->front_face == expected->front_face, 1,
+                describe("", Output::front_face,
+                         "hint: front_face is true for the near root (entering), false for the far root (leaving); see "
+                         "docs/02_sphere.md#the-normal-and-front_face"));
   }
-  CHECK(hits > 5000);
+  expect_properties({&decided, &nearest, &on_surface, &unit, &outward, &face});
+  RT_EXPECT(hits > 5000, [&] { return "only " + std::to_string(hits) + " of the random rays hit: the set is broken"; });
 }
 
 // --- The whole range of double ---------------------------------------------------------------
@@ -384,15 +534,28 @@ TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 l
 TEST_CASE("a hit farther than the largest double is a miss, and a short direction still hits", "[exercise][ch02]") {
   const Sphere sphere{{0.25, -0.5, -4}, 1.5};
   const Ray towards{{0, 0, 0}, glm::normalize(vec3(0.06, -0.12, -1))};
+  if (!check_case(towards, sphere, Interval::in_front(),
+                  "hint: at unit size this ray hits the sphere; the regular cases above show what is wrong; " +
+                      std::string(k_see_solving)))
+    return;
   const HitResult unit = intersect(towards, sphere, Interval::in_front());
-  REQUIRE(unit.has_value());
   // |d| = 1e-200: t = 2.5e200 is a double, and the hit is the same point.
-  const HitResult short_direction = intersect({towards.origin, 1e-200 * towards.direction}, sphere, Interval::in_front());
-  INFO("a direction 1e-200 long: d.d = 1e-400 underflows to 0 in the page's formula; hint: scale d by a power of two");
-  REQUIRE(short_direction.has_value());
-  CHECK(std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t);
+  const Ray short_ray{towards.origin, 1e-200 * towards.direction};
+  const HitResult short_direction = intersect(short_ray, sphere, Interval::in_front());
+  const bool short_ok = short_direction && std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t;
+  RT_EXPECT(short_ok, [&] {
+    return "a direction 1e-200 long: " + show(short_ray, sphere, Interval::in_front()) + "\n  expected t = " +
+           num(unit->t / 1e-200) + " (about)\n  got      " + show(short_direction) +
+           "\nhint: d.d = 1e-400 underflows to 0 in the page's formula: scale d by a power of two; see "
+           "docs/02_sphere.md#d-the-whole-range-of-double";
+  });
   // |d| = 1e-320 (a subnormal): t would be 4e320, beyond the largest double (1.8e308).
-  const HitResult beyond = intersect({towards.origin, 1e-320 * towards.direction}, sphere, Interval::in_front());
-  INFO("hint: a t that is not a finite double is a miss (contract in sphere.h)");
-  CHECK_FALSE(beyond.has_value());
+  const Ray beyond_ray{towards.origin, 1e-320 * towards.direction};
+  const HitResult beyond = intersect(beyond_ray, sphere, Interval::in_front());
+  RT_EXPECT(!beyond, [&] {
+    return "a direction 1e-320 long: " + show(beyond_ray, sphere, Interval::in_front()) +
+           "\n  expected a miss (t would be about 4e320)\n  got      " + show(beyond) +
+           "\nhint: a t that is not a finite double is a miss (contract in sphere.h); see "
+           "docs/02_sphere.md#d-the-whole-range-of-double";
+  });
 }
