@@ -37,7 +37,8 @@ vec2 drop_axis(const vec3& point, int axis);
 
 // --- Exercise 3: inside, in 2D ---------------------------------------------------------------
 // True when p lies inside the triangle (a, b, c) or outside it by at most `margin` (a distance,
-// >= 0) from its edges' lines; a point on an edge is inside. The answer does not depend on
+// >= 0) from its edges' lines, each edge function compared with -margin * |edge| (it is the
+// edge's length times the distance); a point on an edge (edge function exactly 0) is inside. The answer does not depend on
 // the winding (a, b, c or a, c, b). A degenerate triangle (zero area) contains nothing.
 // The edge functions are products of two coordinate differences: for differences below about
 // 1e-150 they underflow (the triangle looks degenerate), so exercise 4 scales the 2D points
@@ -59,8 +60,10 @@ namespace implicit {
 
 // The ray's hit on the triangle if its t lies in interval, else std::nullopt: chapter 03's
 // intersection with the supporting plane, then the 2D inside test in the projection that
-// drops the dominant axis. The hit has the plane's unit normal, front_face = the ray comes
-// from the front, and the barycentric weights of a, b, c. Degenerate triangles, rays lying in
+// drops the dominant axis. The hit has the plane's unit normal n (also on a back-face hit: it
+// is not turned towards the ray), front_face = the ray comes from the front (n . dir < 0), and
+// the barycentric weights of a, b, c in this order, (E_bc(p), E_ca(p), E_ab(p)) / E_ab(c) with
+// the 2D edge functions of exercise 3 (they sum to 1). Degenerate triangles, rays lying in
 // the triangle's plane or parallel to it, NaN and infinity give a miss, never a NaN.
 // The whole range of double: a triangle of any size anywhere, with coordinates below
 // k_max_coordinate (1e150, chapter 02) and edges and distances no shorter than the smallest

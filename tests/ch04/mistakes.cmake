@@ -1,25 +1,89 @@
 # Chapter 04's typical mistakes, each an edit of the reference solution (see rt_mistake).
+# Exercise 1: the supporting plane.
+rt_mistake(CHAPTER 04 NAME normal_not_normalized FILE triangle_implicit.cpp
+  REPLACE "const vec3 n = unit_vector_of(area_normal);" "const vec3 n = area_normal;"
+  TEST "the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a"
+  HINT "not divided by its length")
+rt_mistake(CHAPTER 04 NAME plane_distance_negated FILE triangle_implicit.cpp
+  REPLACE "return {n, glm::dot(n, triangle.a)};" "return {n, -glm::dot(n, triangle.a)};"
+  TEST "the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a"
+  HINT "your d is -n.a")
+rt_mistake(CHAPTER 04 NAME cross_product_reversed FILE triangle_implicit.cpp
+  REPLACE "vec3 area_normal = glm::cross(u, v);" "vec3 area_normal = glm::cross(v, u);"
+  TEST "the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a"
+  HINT "the cross product in the wrong order")
+rt_mistake(CHAPTER 04 NAME degenerate_plane_not_refused FILE triangle_implicit.cpp
+  REPLACE "if (area_normal == vec3(0)) return {vec3(0), 0};  // degenerate: no plane" ""
+  TEST "a degenerate triangle has no supporting plane: its normal is zero, never NaN"
+  HINT "your normal is NaN")
+# Exercise 2: the projection.
 rt_mistake(CHAPTER 04 NAME dominant_axis_signed FILE triangle_implicit.cpp
   REPLACE "const vec3 m = glm::abs(normal);" "const vec3 m = normal;"
-  TEST "the dominant axis is the one where the normal's absolute value is largest"
+  TEST "the dominant axis is the one where the normal's absolute value is largest, the first on a tie"
   HINT "compare |n.x|")
+rt_mistake(CHAPTER 04 NAME dominant_axis_last_on_tie FILE triangle_implicit.cpp
+  REPLACE "if (m.x >= m.y && m.x >= m.z) return 0;\n  return m.y >= m.z ? 1 : 2;"
+          "if (m.x > m.y && m.x > m.z) return 0;\n  return m.y > m.z ? 1 : 2;"
+  TEST "the dominant axis is the one where the normal's absolute value is largest, the first on a tie"
+  HINT "on a tie your axis is the later one")
+rt_mistake(CHAPTER 04 NAME drop_axis_sorted FILE triangle_implicit.cpp
+  REPLACE "vec2 drop_axis(const vec3& point, int axis) { return {point[(axis + 1) % 3], point[(axis + 2) % 3]}; }"
+          "vec2 drop_axis(const vec3& point, int axis) { return axis == 0 ? vec2(point.y, point.z) : axis == 1 ? vec2(point.x, point.z) : vec2(point.x, point.y); }"
+  TEST "dropping an axis keeps the other two coordinates in cyclic order"
+  HINT "keeps the coordinates in the order x, y, z")
 rt_mistake(CHAPTER 04 NAME wrong_axis_dropped FILE triangle_implicit.cpp
   REPLACE "const int axis = dominant_axis(plane.normal);" "const int axis = (dominant_axis(plane.normal) + 1) % 3;"
-  TEST "a triangle standing upright is hit: the projection must drop the dominant axis"
+  TEST "triangles with a zero normal component are hit: the projection must drop the dominant axis"
   HINT "drop the axis along which")
+# Exercise 3: inside, in 2D.
 rt_mistake(CHAPTER 04 NAME winding_dependent FILE triangle_implicit.cpp
   REPLACE "const real orientation = area > 0 ? 1 : -1;" "const real orientation = 1;"
-  TEST "a 2D point is inside a triangle of either winding, on its edges too"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
   HINT "do not assume counter-clockwise")
+rt_mistake(CHAPTER 04 NAME edge_excluded FILE triangle_implicit.cpp
+  REPLACE ">= -margin * glm::length(to - from);" "> -margin * glm::length(to - from);"
+  TEST "a 2D point exactly on an edge or at a corner is inside, whichever the winding"
+  HINT "with >=, not >")
+rt_mistake(CHAPTER 04 NAME margin_not_scaled_by_edge FILE triangle_implicit.cpp
+  REPLACE ">= -margin * glm::length(to - from);" ">= -margin;"
+  TEST "the margin is a distance from each edge's line, whatever the edge's length"
+  HINT "margin [*] |edge|")
+rt_mistake(CHAPTER 04 NAME degenerate_2d_not_refused FILE triangle_implicit.cpp
+  REPLACE "if (!(area != 0)) return false;            // degenerate (or NaN)" ""
+  TEST "a degenerate 2D triangle contains nothing, whatever the margin"
+  HINT "a triangle of zero area")
+# Exercise 4: the hit.
 rt_mistake(CHAPTER 04 NAME no_margin FILE triangle_implicit.cpp
   REPLACE "if (!inside_triangle_2d(p, a, b, c, margin)) return std::nullopt;"
           "if (!inside_triangle_2d(p, a, b, c, 0)) return std::nullopt;"
   TEST "watertight: rays from inside a closed icosphere aimed at vertices and edges all hit"
   HINT "k_seam_margin_ulps")
-rt_mistake(CHAPTER 04 NAME margin_not_scaled_by_edge FILE triangle_implicit.cpp
-  REPLACE ">= -margin * glm::length(to - from);" ">= -margin;"
-  TEST "a 2D point is inside a triangle of either winding, on its edges too"
-  HINT "margin [*] |edge|")
+rt_mistake(CHAPTER 04 NAME absolute_margin FILE triangle_implicit.cpp
+  REPLACE "real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);"
+          "real margin = 1e-9;"
+  TEST "tiny and huge triangles are hit where they should be, near the origin and far from it"
+  HINT "your tolerance is absolute")
+rt_mistake(CHAPTER 04 NAME normal_faces_ray FILE triangle_implicit.cpp
+  REPLACE "const int axis = dominant_axis(plane.normal);"
+          "if (!hit->front_face) hit->normal = -hit->normal;\n  const int axis = dominant_axis(plane.normal);"
+  TEST "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights"
+  HINT "your normal is turned towards the ray")
+rt_mistake(CHAPTER 04 NAME front_face_inverted FILE triangle_implicit.cpp
+  REPLACE "const int axis = dominant_axis(plane.normal);"
+          "hit->front_face = !hit->front_face;\n  const int axis = dominant_axis(plane.normal);"
+  TEST "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights"
+  HINT "your front_face is inverted")
+rt_mistake(CHAPTER 04 NAME weights_rotated FILE triangle_implicit.cpp
+  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area, edge_function(a, b, p) / area};"
+          "hit->barycentric = {edge_function(a, b, p) / area, edge_function(b, c, p) / area, edge_function(c, a, p) / area};"
+  TEST "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights"
+  HINT "wrong order, [(]gamma, alpha, beta[)]")
+rt_mistake(CHAPTER 04 NAME weights_not_divided FILE triangle_implicit.cpp
+  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area, edge_function(a, b, p) / area};"
+          "hit->barycentric = {edge_function(b, c, p), edge_function(c, a, p), edge_function(a, b, p)};"
+  TEST "barycentric weights sum to 1 and rebuild the hit point"
+  HINT "the edge functions themselves")
+# The whole range of double.
 rt_mistake(CHAPTER 04 NAME no_scaling FILE triangle_implicit.cpp
   REPLACE "if (!unscaled_product(size)) {" "if (false) {" "if (!unscaled_edge(size) && size > 0) {" "if (false) {"
           "if (!unscaled_product(dir_squared)) {" "if (false) {"
