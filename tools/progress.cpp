@@ -92,7 +92,8 @@ int main(int argc, char** argv) {
       total += c.tests;
       passed += c.passed;
       wrong += int(c.wrong.size());
-      missing += int(std::count_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == name; }));
+      const std::string& chapter = name;  // a structured binding cannot be captured before C++20 in clang 14
+      missing += int(std::count_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == chapter; }));
       constexpr int k_bar = 20;
       const int filled = c.tests ? c.passed * k_bar / c.tests : 0;
       std::printf("  %-5s %3d of %3d exercise tests pass  [%s%s]%s\n", name.c_str(), c.passed, c.tests,
@@ -119,7 +120,8 @@ int main(int argc, char** argv) {
     for (const auto& [name, c] : chapters) {
       if (c.passed == c.tests) continue;
       std::printf("  next: %s", name.c_str());
-      const auto own = std::find_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == name; });
+      const std::string& chapter = name;
+      const auto own = std::find_if(c.missing.begin(), c.missing.end(), [&](const auto& u) { return "ch" + u.chapter == chapter; });
       if (own != c.missing.end())
         std::printf(", write %s (read %s)", own->function.c_str(), own->section.c_str());
       std::printf("; then: ctest --test-dir %s -L %s\n", build_dir.c_str(), name.c_str());

@@ -722,7 +722,8 @@ TEST_CASE("mirror pixels get mirror rays", "[exercise][ch01]") {
   const std::vector<Ray> got = rays_of(cases, FrameFrom::page);
   test::Failures failures("mirror pixels: direction.right and direction.up' opposite, direction.forward equal");
   for (std::size_t i = 0; i < cases.size(); i += 2) {
-    const auto& [a, b] = std::pair{got[i], got[i + 1]};
+    const Ray& a = got[i];
+    const Ray& b = got[i + 1];
     const real errors[] = {along(cases[i], a, &CameraFrame::right) + along(cases[i + 1], b, &CameraFrame::right),
                            along(cases[i], a, &CameraFrame::up) + along(cases[i + 1], b, &CameraFrame::up),
                            along(cases[i], a, &CameraFrame::forward) - along(cases[i + 1], b, &CameraFrame::forward)};

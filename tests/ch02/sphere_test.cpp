@@ -146,7 +146,6 @@ TEST_CASE("the normal is the outward unit vector at the hit point", "[exercise][
 // also runs the textbook formula, which must really fail the case (otherwise it is not hard).
 
 namespace {
-const auto k_solution = [](const Ray& r, const Sphere& s, const Interval& i) { return intersect(r, s, i); };
 
 // The reference answer of a set's case as a hit (only t and hit or miss are compared).
 HitResult reference_hit(const SphereCase& c, bool far_root) {
@@ -391,7 +390,7 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
                                "hint: the point must lie on the sphere: c + r n with n = normalize(f + t d); see "
                                "docs/02_sphere.md#the-normal-and-front_face"));
     const real length_error = std::abs(glm::length(got->normal) - 1);
-    unit.record(length_error <= k_normal_length_tolerance, length_error, [&, length_error] {
+    unit.record(length_error <= k_normal_length_tolerance, length_error, [&] {
       // Diagnosed from the answer's own t: the normal (p - c) / r from p = o + t d, as rounded.
       const vec3 p = scaled.origin + got->t * scaled.direction;
       const bool unprojected = glm::length(got->normal - (p - sphere.center) / sphere.radius) <= 8 * k_eps;

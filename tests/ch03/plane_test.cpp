@@ -22,7 +22,6 @@ using rt::test::str;
 
 namespace {
 constexpr real k_eps = std::numeric_limits<real>::epsilon();
-const auto k_solution = [](const Ray& r, const Plane& p, const Interval& i) { return intersect(r, p, i); };
 const Plane k_floor{{0, 1, 0}, -1};  // y = -1, front side up
 const std::string k_page = "docs/03_plane.md#";
 

@@ -343,7 +343,9 @@ TEST_CASE("the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a
   const std::pair<vec3, vec3> cases[] = {
       {t.a, {1, 0, 0}}, {t.b, {0, 1, 0}}, {t.c, {0, 0, 1}}, {(t.a + t.b + t.c) / 3.0, vec3(1.0 / 3)}};
   test::Failures failures("a corner has the weight 1 for itself, the centroid a third each");
-  for (const auto& [p, expected] : cases) {
+  for (const auto& each : cases) {
+    const vec3& p = each.first;
+    const vec3& expected = each.second;
     const auto got = barycentric(p, t);
     const real badness = weight_badness(got, expected);
     failures.record(badness <= k_same_tolerance, badness, [&] {
@@ -406,7 +408,9 @@ TEST_CASE("a point off the plane gets the weights of its projection onto it", "[
   const std::pair<vec3, real> cases[] = {
       {{0.2, 0.3, 0.5}, 0.7}, {{0.5, 0.35, 0.15}, -1.3}, {{-0.3, 0.6, 0.7}, 0.9}, {{0.45, 0.8, -0.25}, -0.4}};
   test::Failures failures("a point at a height h above the plane has the weights of the point below it");
-  for (const auto& [w, height] : cases) {
+  for (const auto& each : cases) {
+    const vec3& w = each.first;
+    const real height = each.second;
     const vec3 p = at_weights(t, w) + height * n;
     const auto got = barycentric(p, t);
     const real badness = weight_badness(got, w);
@@ -427,7 +431,9 @@ TEST_CASE("a degenerate triangle has no barycentric coordinates", "[exercise][ch
       {{0.3, 0.1, 0.2}, {{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {2.1, 0.4, 0.2}}},    // two corners the same
   };
   test::Failures failures("a triangle of zero area has no weights");
-  for (const auto& [p, t] : cases) {
+  for (const auto& each : cases) {
+    const vec3& p = each.first;
+    const Triangle& t = each.second;
     const auto got = barycentric(p, t);
     failures.record(!got.has_value(), 1, [&] {
       return "  point " + str(p) + ", triangle " + text(t) + " (zero area)\n  expected std::nullopt\n  got      " +
@@ -447,7 +453,9 @@ TEST_CASE("Cramer's rule finds t, the point, the normal and the weights of a hit
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   const std::pair<vec3, vec3> cases[] = {{{0.2, 0.3, 0.5}, {0.3, -0.2, 0.1}}, {{0.55, 0.15, 0.3}, {-0.4, 0.1, 0.5}}};
   std::vector<HitCase> hits;
-  for (const auto& [w, tilt] : cases) {
+  for (const auto& each : cases) {
+    const vec3& w = each.first;
+    const vec3& tilt = each.second;
     const vec3 target = at_weights(t, w);
     const vec3 origin = target + 2.5 * n + tilt;
     hits.push_back({"a hit on the front", {origin, 1.7 * glm::normalize(target - origin)}, t, Interval::in_front()});
@@ -703,7 +711,9 @@ TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never
   };
   const Interval everything = Interval::closed(-k_infinity, k_infinity);
   test::Failures failures("a degenerate triangle, a ray in or parallel to the plane, NaN or infinity is a miss");
-  for (const auto& [ray, triangle] : cases) {
+  for (const auto& each : cases) {
+    const Ray& ray = each.first;
+    const Triangle& triangle = each.second;
     const HitResult got = intersect(ray, triangle, everything);
     failures.record(!got.has_value(), 1, [&] {
       return "  ray " + text(ray) + ", triangle " + text(triangle) + ", interval " + text(everything) +

@@ -57,8 +57,11 @@ TEST_CASE("a ray that passes beside or above the cylinder misses it", "[exercise
 }
 
 TEST_CASE("a ray along the axis hits the cap, not the side", "[exercise][ch07]") {
-  for (const auto& [ray, t_expected, normal_expected] :
+  for (const auto& each :
        {std::tuple{Ray{{0, 0, 5}, {0, 0, -1}}, 3.0, vec3(0, 0, 1)}, std::tuple{Ray{{0.3, -0.2, -4}, {0, 0, 2}}, 2.0, vec3(0, 0, -1)}}) {
+    const Ray& ray = std::get<0>(each);
+    const real t_expected = std::get<1>(each);
+    const vec3& normal_expected = std::get<2>(each);
     const HitResult hit = intersect(ray, k_upright, Interval::in_front());
     const std::string asked = "ray " + test::str(ray.origin) + " + t " + test::str(ray.direction) +
                               " along the axis of the capped cylinder from (0, 0, 0) to (0, 0, 2), r 1\n";
