@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
 
     rt::Timer timer;
     const rt::CameraFrame camera = rt::camera_frame(spec);
-    const rt::Image image = rt::render(camera, [](const rt::Ray& ray) { return rt::color(0.5 * (ray.direction + 1.0)); });
+    const rt::Image image = rt::render(
+        camera, [](const rt::Ray& ray) { return rt::color(0.5 * (ray.direction + 1.0)); });
     const double ms = timer.milliseconds();
 
     // Precision: how far from unit length the normalized directions are, and why angles
@@ -32,24 +33,30 @@ int main(int argc, char** argv) {
     double worst_length_error = 0;
     for (int y = 0; y < spec.height; ++y)
       for (int x = 0; x < spec.width; ++x)
-        worst_length_error = std::max(worst_length_error,
-                                      std::abs(glm::length(rt::primary_ray(camera, x, y).direction) - 1));
+        worst_length_error = std::max(
+            worst_length_error, std::abs(glm::length(rt::primary_ray(camera, x, y).direction) - 1));
     const rt::vec3 a{0, 0, -1}, b = glm::normalize(rt::vec3(1e-9, 0, -1));  // 1e-9 rad apart
-    std::printf("  precision: max | |direction| - 1 | = %.2g (%.1f ulp of 1.0)\n", worst_length_error,
-                worst_length_error / std::numeric_limits<double>::epsilon());
-    std::printf("  precision: two rays 1e-9 rad apart: acos(a.b) = %.3g rad, atan2(|a x b|, a.b) = %.3g rad\n",
-                std::acos(glm::dot(a, b)), std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+    std::printf("  precision: max | |direction| - 1 | = %.2g (%.1f ulp of 1.0)\n",
+                worst_length_error, worst_length_error / std::numeric_limits<double>::epsilon());
+    std::printf(
+        "  precision: two rays 1e-9 rad apart: acos(a.b) = %.3g rad, atan2(|a x b|, a.b) = %.3g "
+        "rad\n",
+        std::acos(glm::dot(a, b)), std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
     rt::write_png(path, image, rt::PngEncoding::linear);
 
-    const struct { const char* name; int x, y; } samples[] = {
-        {"top-left", 0, 0},
-        {"centre", spec.width / 2, spec.height / 2},
-        {"bottom-right", spec.width - 1, spec.height - 1}};
+    const struct {
+      const char* name;
+      int x, y;
+    } samples[] = {{"top-left", 0, 0},
+                   {"centre", spec.width / 2, spec.height / 2},
+                   {"bottom-right", spec.width - 1, spec.height - 1}};
     for (const auto& s : samples) {
       const rt::Ray r = rt::primary_ray(camera, s.x, s.y);
       const rt::vec3 p = rt::point_at(r, 1.0);
-      std::printf("  %-12s pixel (%3d, %3d): direction (%+.4f, %+.4f, %+.4f), r(1) = (%+.4f, %+.4f, %+.4f)\n",
-                  s.name, s.x, s.y, r.direction.x, r.direction.y, r.direction.z, p.x, p.y, p.z);
+      std::printf(
+          "  %-12s pixel (%3d, %3d): direction (%+.4f, %+.4f, %+.4f), r(1) = (%+.4f, %+.4f, "
+          "%+.4f)\n",
+          s.name, s.x, s.y, r.direction.x, r.direction.y, r.direction.z, p.x, p.y, p.z);
     }
     std::printf("ch01_rays: %d primary rays (%d x %d, %g deg vertical fov) -> %s in %.1f ms\n",
                 spec.width * spec.height, spec.width, spec.height, spec.vertical_fov_degrees,

@@ -19,23 +19,24 @@ vec3 point_at(const Ray& ray, real t);
 // --- Exercise 2: the camera's frame -------------------------------------------------------
 // Everything primary_ray needs, computed once per image. The page's symbols are in [ ].
 struct CameraFrame {
-  vec3 eye{};       // the camera's eye, the pinhole; every primary ray starts here
-  vec3 forward{};   // normalize(look_at - eye): unit, from the eye towards look_at
-  vec3 right{};     // normalize(forward x up) with the given up: unit, perpendicular to forward
-                    // and to the given up; image x grows along it
-  vec3 up{};        // [up'] right x forward: unit, perpendicular to forward and right, on the
-                    // side of the given up; image y grows *against* it
+  vec3 eye{};      // the camera's eye, the pinhole; every primary ray starts here
+  vec3 forward{};  // normalize(look_at - eye): unit, from the eye towards look_at
+  vec3 right{};    // normalize(forward x up) with the given up: unit, perpendicular to forward
+                   // and to the given up; image x grows along it
+  vec3 up{};       // [up'] right x forward: unit, perpendicular to forward and right, on the
+                   // side of the given up; image y grows *against* it
   real half_height = 0;  // [h] tan(fov / 2), fov = vertical_fov_degrees in radians: half the
                          // image plane's height at distance 1
   real half_width = 0;   // [w] half_height * width / height in real (not int) arithmetic:
                          // square pixels
-  int width = 0;    // the camera's image size, copied
+  int width = 0;         // the camera's image size, copied
   int height = 0;
 };
 
 // Validates spec first (rt::validate, which throws rt::invalid_input with a message naming
-// the field; let it through unchanged), then returns its frame. forward, right and up are orthonormal and right-handed in the sense
-// cross(right, forward) = up, like x, y, z in a world where y looks ahead and z is up.
+// the field; let it through unchanged), then returns its frame. forward, right and up are
+// orthonormal and right-handed in the sense cross(right, forward) = up, like x, y, z in a world
+// where y looks ahead and z is up.
 CameraFrame camera_frame(const CameraSpec& spec);
 
 // --- Exercise 3: the primary ray through a pixel ------------------------------------------

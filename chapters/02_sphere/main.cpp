@@ -41,22 +41,29 @@ std::optional<std::pair<rt::Hit, rt::color>> nearest(const rt::Ray& ray, Interse
 // The hard cases of sphere_cases.h (the tests' sets), textbook against the solution.
 template <class Intersect>
 void print_hard_cases(Intersect&& solution) {
-  std::printf("  precision: the hard cases (same seeded sets as the tests; reference in double-double)\n");
+  std::printf(
+      "  precision: the hard cases (same seeded sets as the tests; reference in double-double)\n");
   std::printf("    %-52s %12s %12s\n", "case", "textbook", "stable");
   const auto decisions = [&](const char* name, const std::vector<rt::SphereCase>& cases) {
-    std::printf("    %-52s %7d/%-4zu %7d/%-4zu\n", name, rt::wrong_decisions(cases, rt::intersect_textbook), cases.size(),
+    std::printf("    %-52s %7d/%-4zu %7d/%-4zu\n", name,
+                rt::wrong_decisions(cases, rt::intersect_textbook), cases.size(),
                 rt::wrong_decisions(cases, solution), cases.size());
   };
   const auto errors = [&](const char* name, const std::vector<rt::SphereCase>& cases) {
-    std::printf("    %-52s %12.2g %12.2g\n", name, rt::worst_relative_error(cases, false, rt::intersect_textbook),
+    std::printf("    %-52s %12.2g %12.2g\n", name,
+                rt::worst_relative_error(cases, false, rt::intersect_textbook),
                 rt::worst_relative_error(cases, false, solution));
   };
-  decisions("far sphere r 1e-3 at 1e6: wrong hit/miss", rt::far_sphere_cases(1e6, 1e-3, 2000, 0x02f4a));
+  decisions("far sphere r 1e-3 at 1e6: wrong hit/miss",
+            rt::far_sphere_cases(1e6, 1e-3, 2000, 0x02f4a));
   decisions("far sphere r 1 at 1e8: wrong hit/miss", rt::far_sphere_cases(1e8, 1.0, 2000, 0x02f4a));
   decisions("grazing, 1e4 to 1e5 radii away: wrong hit/miss", rt::grazing_cases(4000, 0x026a2));
-  errors("origin 1e-9 r off the surface: rel. error of t", rt::near_surface_cases(1.0, 1e-9, 300, 0x02ba1));
-  errors("origin on the surface: rel. error of the tiny t", rt::near_surface_cases(10, 0, 1000, 0x02ba2));
-  errors("ground r 6.4e6, eye 0.5 to 2 above: rel. error of t", rt::ground_cases(6.4e6, 500, 0x02a7d));
+  errors("origin 1e-9 r off the surface: rel. error of t",
+         rt::near_surface_cases(1.0, 1e-9, 300, 0x02ba1));
+  errors("origin on the surface: rel. error of the tiny t",
+         rt::near_surface_cases(10, 0, 1000, 0x02ba2));
+  errors("ground r 6.4e6, eye 0.5 to 2 above: rel. error of t",
+         rt::ground_cases(6.4e6, 500, 0x02a7d));
   errors("ground r 1e9, eye 0.5 to 2 above: rel. error of t", rt::ground_cases(1e9, 500, 0x02a7d));
 }
 
@@ -66,17 +73,24 @@ int main(int argc, char** argv) {
   return rt::run_main("ch02_sphere", [&] {
     std::string out_dir = rt::k_default_image_dir;
     int width = 400, height = 300;
-    rt::CommandLine cli("ch02_sphere", "Chapter 02: ray-sphere intersection, and where the textbook formula breaks.");
+    rt::CommandLine cli(
+        "ch02_sphere",
+        "Chapter 02: ray-sphere intersection, and where the textbook formula breaks.");
     cli.picture_options(out_dir, width, height);
     if (!cli.parse(argc, argv)) return 0;
     const std::string colour_path = rt::prepare_output_path(out_dir, "02_spheres_colour.png");
     const std::string normals_path = rt::prepare_output_path(out_dir, "02_spheres_normals.png");
-    const std::string far_textbook_path = rt::prepare_output_path(out_dir, "02_far_sphere_textbook.png");
-    const std::string far_stable_path = rt::prepare_output_path(out_dir, "02_far_sphere_stable.png");
+    const std::string far_textbook_path =
+        rt::prepare_output_path(out_dir, "02_far_sphere_textbook.png");
+    const std::string far_stable_path =
+        rt::prepare_output_path(out_dir, "02_far_sphere_stable.png");
 
     rt::Timer timer;
-    const rt::CameraFrame camera = rt::camera_frame({{0, 1.2, 6}, {0, -0.2, 0}, {0, 1, 0}, 40, width, height});
-    const auto intersect = [](const rt::Ray& r, const rt::Sphere& s, const rt::Interval& i) { return rt::intersect(r, s, i); };
+    const rt::CameraFrame camera =
+        rt::camera_frame({{0, 1.2, 6}, {0, -0.2, 0}, {0, 1, 0}, 40, width, height});
+    const auto intersect = [](const rt::Ray& r, const rt::Sphere& s, const rt::Interval& i) {
+      return rt::intersect(r, s, i);
+    };
     const rt::Image colour = rt::render(camera, [&](const rt::Ray& ray) {
       const auto hit = nearest(ray, intersect);
       return hit ? hit->second : k_background;
@@ -89,8 +103,12 @@ int main(int argc, char** argv) {
     // A sphere of radius 1 at a distance of 1e8, filling two thirds of a very narrow view.
     const rt::Sphere far{{0, 0, -1e8}, 1.0};
     const int far_size = 128;
-    const rt::CameraFrame far_camera =
-        rt::camera_frame({{0, 0, 0}, far.center, {0, 1, 0}, 2 * std::atan(1.5e-8) * 180 / rt::k_pi, far_size, far_size});
+    const rt::CameraFrame far_camera = rt::camera_frame({{0, 0, 0},
+                                                         far.center,
+                                                         {0, 1, 0},
+                                                         2 * std::atan(1.5e-8) * 180 / rt::k_pi,
+                                                         far_size,
+                                                         far_size});
     int wrong_textbook = 0, wrong_stable = 0;
     const auto far_image = [&](auto&& intersect_far, int& wrong) {
       return rt::render(far_camera, [&](const rt::Ray& ray) {
@@ -124,16 +142,20 @@ int main(int argc, char** argv) {
     rt::write_png(normals_path, normals, rt::PngEncoding::linear);
     rt::write_png(far_textbook_path, far_textbook);
     rt::write_png(far_stable_path, far_stable);
-    std::printf("  precision: sphere r = 1 at distance 1e8, %d x %d rays across its silhouette: "
-                "textbook wrong on %d, stable wrong on %d (against a double-double reference)\n",
-                far_size, far_size, wrong_textbook, wrong_stable);
+    std::printf(
+        "  precision: sphere r = 1 at distance 1e8, %d x %d rays across its silhouette: "
+        "textbook wrong on %d, stable wrong on %d (against a double-double reference)\n",
+        far_size, far_size, wrong_textbook, wrong_stable);
     print_hard_cases(intersect);
-    std::printf("  cost: %.1f ns per ray-sphere test textbook, %.1f ns stable (ratio %.2f; median of 7 runs "
-                "over %zu tests; on %s)\n",
-                textbook_ns, stable_ns, stable_ns / textbook_ns, rays.size() * k_scene.size(),
-                rt::machine_description().c_str());
-    std::printf("ch02_sphere: %zu spheres, %d x %d rays, colour and normals -> %s, %s in %.0f ms\n", k_scene.size(),
-                width, height, colour_path.c_str(), normals_path.c_str(), render_ms);
+    std::printf(
+        "  cost: %.1f ns per ray-sphere test textbook, %.1f ns stable (ratio %.2f; median of 7 "
+        "runs "
+        "over %zu tests; on %s)\n",
+        textbook_ns, stable_ns, stable_ns / textbook_ns, rays.size() * k_scene.size(),
+        rt::machine_description().c_str());
+    std::printf("ch02_sphere: %zu spheres, %d x %d rays, colour and normals -> %s, %s in %.0f ms\n",
+                k_scene.size(), width, height, colour_path.c_str(), normals_path.c_str(),
+                render_ms);
     return 0;
   });
 }

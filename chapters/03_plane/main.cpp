@@ -52,14 +52,17 @@ int main(int argc, char** argv) {
   return rt::run_main("ch03_plane", [&] {
     std::string out_dir = rt::k_default_image_dir;
     int width = 400, height = 300;
-    rt::CommandLine cli("ch03_plane", "Chapter 03: ray-plane intersection; spheres on a checkered plane, and depth.");
+    rt::CommandLine cli(
+        "ch03_plane",
+        "Chapter 03: ray-plane intersection; spheres on a checkered plane, and depth.");
     cli.picture_options(out_dir, width, height);
     if (!cli.parse(argc, argv)) return 0;
     const std::string colour_path = rt::prepare_output_path(out_dir, "03_spheres_on_plane.png");
     const std::string depth_path = rt::prepare_output_path(out_dir, "03_depth.png");
 
     rt::Timer timer;
-    const rt::CameraFrame camera = rt::camera_frame({{0, 1.2, 6}, {0, -0.2, 0}, {0, 1, 0}, 40, width, height});
+    const rt::CameraFrame camera =
+        rt::camera_frame({{0, 1.2, 6}, {0, -0.2, 0}, {0, 1, 0}, 40, width, height});
     const rt::Image colour = rt::render(camera, [](const rt::Ray& ray) {
       const auto hit = nearest(ray);
       return hit ? hit->colour : k_background;
@@ -74,22 +77,31 @@ int main(int argc, char** argv) {
     rt::write_png(colour_path, colour);
     rt::write_png(depth_path, depth, rt::PngEncoding::linear);
 
-    const auto guarded = [](const rt::Ray& r, const rt::Plane& p, const rt::Interval& i) { return rt::intersect(r, p, i); };
-    std::printf("  precision: the hard cases (same seeded sets as the tests; reference in double-double)\n");
+    const auto guarded = [](const rt::Ray& r, const rt::Plane& p, const rt::Interval& i) {
+      return rt::intersect(r, p, i);
+    };
+    std::printf(
+        "  precision: the hard cases (same seeded sets as the tests; reference in "
+        "double-double)\n");
     std::printf("    %-56s %10s %10s\n", "largest relative error of t", "plain", "guarded");
     const auto row = [&](const char* name, const std::vector<rt::PlaneCase>& cases) {
-      std::printf("    %-56s %10.2g %10.2g\n", name, rt::worst_relative_error(cases, rt::intersect_plain),
+      std::printf("    %-56s %10.2g %10.2g\n", name,
+                  rt::worst_relative_error(cases, rt::intersect_plain),
                   rt::worst_relative_error(cases, guarded));
     };
-    row("grazing: n.dir from 1e-12 to 1e-6 (hits 1e6 to 1e12 away)", rt::grazing_plane_cases(2000, 0x03a1));
-    row("origin a hair (1e-15 to 1e-9 of its size) off a far plane", rt::near_plane_origin_cases(2000, 0x03a2));
+    row("grazing: n.dir from 1e-12 to 1e-6 (hits 1e6 to 1e12 away)",
+        rt::grazing_plane_cases(2000, 0x03a1));
+    row("origin a hair (1e-15 to 1e-9 of its size) off a far plane",
+        rt::near_plane_origin_cases(2000, 0x03a2));
     row("normals 1e-300 to 1e-150 and 1e150 to 1e300 long", rt::extreme_normal_cases(2000, 0x03a3));
     const rt::Ray parallel{{0, 0, 0}, {1, 0, -0.0}};
     const rt::Plane plane_z{{0, 0, 1}, 1};  // z = 1; the ray runs along z = 0
-    const auto parallel_hit = rt::intersect_plain(parallel, plane_z, rt::Interval::closed(0, rt::k_infinity));
-    std::printf("    parallel ray, interval [0, inf]: plain reports %s, guarded %s\n",
-                parallel_hit ? ("a hit at t = " + std::to_string(parallel_hit->t)).c_str() : "a miss",
-                guarded(parallel, plane_z, rt::Interval::closed(0, rt::k_infinity)) ? "a hit" : "a miss");
+    const auto parallel_hit =
+        rt::intersect_plain(parallel, plane_z, rt::Interval::closed(0, rt::k_infinity));
+    std::printf(
+        "    parallel ray, interval [0, inf]: plain reports %s, guarded %s\n",
+        parallel_hit ? ("a hit at t = " + std::to_string(parallel_hit->t)).c_str() : "a miss",
+        guarded(parallel, plane_z, rt::Interval::closed(0, rt::k_infinity)) ? "a hit" : "a miss");
 
     std::vector<rt::Ray> rays;
     for (int y = 0; y < height; y += 2)
@@ -101,11 +113,15 @@ int main(int argc, char** argv) {
       });
     };
     const double plain_ns = cost_ns(rt::intersect_plain), guarded_ns = cost_ns(guarded);
-    std::printf("  cost: %.1f ns per ray-plane test plain, %.1f ns guarded (ratio %.2f; median of 7 runs over %zu "
-                "tests; on %s)\n", plain_ns, guarded_ns, guarded_ns / plain_ns, rays.size(),
-                rt::machine_description().c_str());
-    std::printf("ch03_plane: %zu spheres on a plane, %d x %d rays -> %s, %s in %.0f ms\n", k_spheres.size(), width,
-                height, colour_path.c_str(), depth_path.c_str(), render_ms);
+    std::printf(
+        "  cost: %.1f ns per ray-plane test plain, %.1f ns guarded (ratio %.2f; median of 7 runs "
+        "over %zu "
+        "tests; on %s)\n",
+        plain_ns, guarded_ns, guarded_ns / plain_ns, rays.size(),
+        rt::machine_description().c_str());
+    std::printf("ch03_plane: %zu spheres on a plane, %d x %d rays -> %s, %s in %.0f ms\n",
+                k_spheres.size(), width, height, colour_path.c_str(), depth_path.c_str(),
+                render_ms);
     return 0;
   });
 }

@@ -15,7 +15,9 @@ int main(int argc, char** argv) {
   return rt::run_main("ch04_triangle_implicit", [&] {
     std::string out_dir = rt::k_default_image_dir;
     int width = 320, height = 240;
-    rt::CommandLine cli("ch04_triangle_implicit", "Chapter 04: ray-triangle, the implicit way: closed meshes and their seams.");
+    rt::CommandLine cli(
+        "ch04_triangle_implicit",
+        "Chapter 04: ray-triangle, the implicit way: closed meshes and their seams.");
     cli.picture_options(out_dir, width, height);
     if (!cli.parse(argc, argv)) return 0;
     const std::string path = rt::prepare_output_path(out_dir, "04_icospheres.png");
@@ -32,7 +34,8 @@ int main(int argc, char** argv) {
     };
     rt::Timer timer;
     long tests = 0;
-    const rt::CameraFrame camera = rt::camera_frame({{0, 1.5, 5.5}, {0, 0, 0}, {0, 1, 0}, 40, width, height});
+    const rt::CameraFrame camera =
+        rt::camera_frame({{0, 1.5, 5.5}, {0, 0, 0}, {0, 1, 0}, 40, width, height});
     const rt::Image image = rt::render(camera, [&](const rt::Ray& ray) {
       rt::HitResult nearest;
       rt::Interval interval = rt::Interval::in_front();
@@ -49,8 +52,11 @@ int main(int argc, char** argv) {
     const double render_ms = timer.milliseconds();
     rt::write_png(path, image, rt::PngEncoding::linear);
 
-    std::printf("  precision: leaks (rays from inside aimed at vertices and edge points that hit nothing)\n");
-    std::printf("    %-40s %14s %14s\n", "icosphere of radius 1, 320 triangles, at", "textbook", "watertight");
+    std::printf(
+        "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
+        "nothing)\n");
+    std::printf("    %-40s %14s %14s\n", "icosphere of radius 1, 320 triangles, at", "textbook",
+                "watertight");
     for (double offset : {0.0, 1e4, 1e6}) {
       const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
       const rt::Mesh mesh = rt::icosphere(2, centre, 1);
@@ -59,9 +65,11 @@ int main(int argc, char** argv) {
                   rt::count_leaks(mesh, rays, rt::intersect_implicit_textbook), rays.size(),
                   rt::count_leaks(mesh, rays, implicit), rays.size());
     }
-    std::printf("ch04_triangle_implicit: %zu + %zu triangles, %d x %d rays, %ld ray-triangle tests -> %s in %.0f ms\n",
-                bodies[0].mesh.triangles.size(), bodies[1].mesh.triangles.size(), width, height, tests, path.c_str(),
-                render_ms);
+    std::printf(
+        "ch04_triangle_implicit: %zu + %zu triangles, %d x %d rays, %ld ray-triangle tests -> %s "
+        "in %.0f ms\n",
+        bodies[0].mesh.triangles.size(), bodies[1].mesh.triangles.size(), width, height, tests,
+        path.c_str(), render_ms);
     return 0;
   });
 }

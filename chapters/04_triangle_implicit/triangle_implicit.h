@@ -38,11 +38,11 @@ vec2 drop_axis(const vec3& point, int axis);
 // --- Exercise 3: inside, in 2D ---------------------------------------------------------------
 // True when p lies inside the triangle (a, b, c) or outside it by at most `margin` (a distance,
 // >= 0) from its edges' lines, each edge function compared with -margin * |edge| (it is the
-// edge's length times the distance); a point on an edge (edge function exactly 0) is inside. The answer does not depend on
-// the winding (a, b, c or a, c, b). A degenerate triangle (zero area) contains nothing.
-// The edge functions are products of two coordinate differences: for differences below about
-// 1e-150 they underflow (the triangle looks degenerate), so exercise 4 scales the 2D points
-// and the margin by a power of two before it calls this (exact: the answer does not change).
+// edge's length times the distance); a point on an edge (edge function exactly 0) is inside. The
+// answer does not depend on the winding (a, b, c or a, c, b). A degenerate triangle (zero area)
+// contains nothing. The edge functions are products of two coordinate differences: for differences
+// below about 1e-150 they underflow (the triangle looks degenerate), so exercise 4 scales the 2D
+// points and the margin by a power of two before it calls this (exact: the answer does not change).
 bool inside_triangle_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin);
 
 // --- Exercise 4: the hit -----------------------------------------------------------------------
@@ -69,8 +69,8 @@ namespace implicit {
 // k_max_coordinate (1e150, chapter 02) and edges and distances no shorter than the smallest
 // normal double (2.2e-308; below it the numbers themselves have fewer digits, and so has the
 // answer), and a direction of any length that is not zero (1e-300 and 1e140 alike; its
-// components below k_max_coordinate too). Products of two edges and a direction's squared length leave
-// double's range long before a coordinate does: scale by powers of two (exact; see
+// components below k_max_coordinate too). Products of two edges and a direction's squared length
+// leave double's range long before a coordinate does: scale by powers of two (exact; see
 // docs/04_triangle_implicit.md, "The whole range of double"). A hit whose t is beyond the
 // largest double is a miss.
 HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& interval);

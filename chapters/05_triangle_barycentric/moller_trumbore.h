@@ -22,7 +22,8 @@ namespace rt {
 
 inline constexpr real k_moller_trumbore_epsilon = 1e-6;  // the paper's: an absolute size
 
-inline HitResult intersect_moller_trumbore(const Ray& ray, const Triangle& triangle, const Interval& interval) {
+inline HitResult intersect_moller_trumbore(const Ray& ray, const Triangle& triangle,
+                                           const Interval& interval) {
   const vec3 edge1 = triangle.b - triangle.a, edge2 = triangle.c - triangle.a;
   const vec3 p = glm::cross(ray.direction, edge2);
   const real det = glm::dot(edge1, p);
@@ -37,7 +38,8 @@ inline HitResult intersect_moller_trumbore(const Ray& ray, const Triangle& trian
   const real t = glm::dot(edge2, q) * inverse;
   if (!interval.contains(t)) return std::nullopt;
   const vec3 n = glm::normalize(glm::cross(edge1, edge2));
-  return Hit{t, ray.origin + t * ray.direction, n, glm::dot(n, ray.direction) < 0, vec3(1 - u - v, u, v)};
+  return Hit{t, ray.origin + t * ray.direction, n, glm::dot(n, ray.direction) < 0,
+             vec3(1 - u - v, u, v)};
 }
 
 }  // namespace rt

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
     rt::CommandLine cli = rt::benchmark_command_line(args);
     if (!cli.parse(argc, argv)) return 0;
     const int size = args.size, runs = args.runs;
-    rt::ContestScene contest = rt::read_contest_scene(std::string(RT_CH06_SCENE_DIR) + "/contest/test1.h");
+    rt::ContestScene contest =
+        rt::read_contest_scene(std::string(RT_CH06_SCENE_DIR) + "/contest/test1.h");
     contest.size = size;
     const rt::Scene scene = rt::from_contest(contest);
     const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -38,17 +39,20 @@ int main(int argc, char** argv) {
     const double one = course(1, one_counts), all = course(hardware, all_counts);
     const double pixels = double(size) * size;
     const auto line = [&](const char* name, double seconds, const rt::RayCounts& c, int threads) {
-      std::printf("  %-16s %2d thread%s %8.3f s  %7.1f ns per primary ray  %6.1f ns per ray  (%llu rays)\n", name, threads,
-                  threads == 1 ? " " : "s", seconds, seconds * 1e9 / pixels, seconds * 1e9 / double(c.total()),
-                  (unsigned long long)c.total());
+      std::printf(
+          "  %-16s %2d thread%s %8.3f s  %7.1f ns per primary ray  %6.1f ns per ray  (%llu rays)\n",
+          name, threads, threads == 1 ? " " : "s", seconds, seconds * 1e9 / pixels,
+          seconds * 1e9 / double(c.total()), (unsigned long long)c.total());
     };
     std::printf("ch06_benchmark: test1 at %d x %d, median of %d runs; on %s\n", size, size, runs,
                 rt::machine_description().c_str());
     line("minimal tracer", minimal, minimal_counts, 1);
     line("course tracer", one, one_counts, 1);
     line("course tracer", all, all_counts, hardware);
-    std::printf("  course / minimal, one thread: %.2fx faster; all threads over one: %.2fx; course on all threads / minimal: %.2fx\n",
-                minimal / one, one / all, minimal / all);
+    std::printf(
+        "  course / minimal, one thread: %.2fx faster; all threads over one: %.2fx; course on all "
+        "threads / minimal: %.2fx\n",
+        minimal / one, one / all, minimal / all);
     return 0;
   });
 }

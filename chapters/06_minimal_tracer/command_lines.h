@@ -19,13 +19,13 @@ struct MinimalTracerArgs {
 CommandLine minimal_tracer_command_line(MinimalTracerArgs& args);
 
 struct TracerArgs {
-  std::string scene;  // SCENE.h or SCENE.json, required
-  std::string png;    // empty: no PNG
+  std::string scene;             // SCENE.h or SCENE.json, required
+  std::string png;               // empty: no PNG
   std::string effects = "auto";  // auto or all
   std::string shading = "full";  // colour, diffuse, specular or full
-  std::string diff;    // with --compare; empty: difference.png in rt::k_default_image_dir
-  int threads = 0;  // 0: all; else 1..1024
-  int size = 0;     // 0: the scene's SIZE; else 1..k_max_square_side
+  std::string diff;              // with --compare; empty: difference.png in rt::k_default_image_dir
+  int threads = 0;               // 0: all; else 1..1024
+  int size = 0;                  // 0: the scene's SIZE; else 1..k_max_square_side
   bool ap = false, compare = false, stats = false;
 };
 CommandLine tracer_command_line(TracerArgs& args);

@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
     }
     if (!png.empty()) {
       rt::Image image(picture.size, picture.size);
-      for (std::size_t i = 0; i < picture.values.size(); ++i) image.pixels()[i] = rt::to_color(picture.values[i] / 255.0);
+      for (std::size_t i = 0; i < picture.values.size(); ++i)
+        image.pixels()[i] = rt::to_color(picture.values[i] / 255.0);
       rt::write_png(png, image, rt::PngEncoding::linear);
     }
     return 0;

@@ -41,11 +41,14 @@ int main(int argc, char** argv) {
     const rt::Cylinder capped{{-1.9, -0.9, 0}, {-1.3, 0.9, -0.4}, 0.55, true};
     const rt::Cylinder tube{{-0.3, -0.8, 0.6}, {0.5, 0.8, -0.6}, 0.5, false};
     const rt::Cone cone{{1.8, 1.0, 0}, {1.8, -0.9, 0.3}, 0.7, true};
-    const rt::CameraFrame camera = rt::camera_frame({{0, 0.6, 5}, {0, 0, 0}, {0, 1, 0}, 45, width, height});
+    const rt::CameraFrame camera =
+        rt::camera_frame({{0, 0.6, 5}, {0, 0, 0}, {0, 1, 0}, 45, width, height});
     const rt::Image shapes = rt::render(camera, [&](const rt::Ray& ray) {
       rt::Interval window = rt::Interval::in_front();
       rt::HitResult best;
-      for (const rt::HitResult& h : {rt::intersect(ray, capped, window), rt::intersect(ray, tube, window), rt::intersect(ray, cone, window)})
+      for (const rt::HitResult& h :
+           {rt::intersect(ray, capped, window), rt::intersect(ray, tube, window),
+            rt::intersect(ray, cone, window)})
         if (h && (!best || h->t < best->t)) best = h;
       return normal_colour(best);
     });
@@ -55,8 +58,13 @@ int main(int argc, char** argv) {
     // picture: the careful method, and the closed form on the same rays.
     const rt::Torus ring{{0, 0, 0}, {0, 0.3, 1}, 1, 0.25};
     const rt::real distance = 1e4;
-    const rt::CameraFrame far_camera = rt::camera_frame(
-        {{0, -distance, 0.2}, {0, 0, 0}, {0, 0, 1}, 2 * std::atan(0.9 / distance) * (180 / rt::k_pi), width, height});
+    const rt::CameraFrame far_camera =
+        rt::camera_frame({{0, -distance, 0.2},
+                          {0, 0, 0},
+                          {0, 0, 1},
+                          2 * std::atan(0.9 / distance) * (180 / rt::k_pi),
+                          width,
+                          height});
     // Pixels where the closed form disagrees with the careful method: a miss where the
     // careful one hits, or a hit where it misses.
     int closed_missing = 0, closed_invented = 0;
@@ -73,7 +81,8 @@ int main(int argc, char** argv) {
     rt::write_png(closed_png, torus_picture(rt::intersect_closed_form));
 
     // Every primitive in the course tracer.
-    const rt::Scene scene = rt::read_scene(std::string(RT_CH07_SCENE_DIR) + "/more_primitives.json", rt::more_primitive_kinds());
+    const rt::Scene scene = rt::read_scene(std::string(RT_CH07_SCENE_DIR) + "/more_primitives.json",
+                                           rt::more_primitive_kinds());
     rt::RenderOptions options;
     options.effects = rt::effects_needed(scene);
     options.progress = false;
@@ -83,21 +92,32 @@ int main(int argc, char** argv) {
     // The precision table of the page.
     constexpr int k_rays = 2000;
     constexpr std::uint64_t k_seed = 0x07;
-    std::printf("  precision: rays aimed at torus surface points (%d per case): wrong = missed or hit beyond the aim point;\n"
-                "  distance = |distance of the hit point to the surface| / r\n", k_rays);
-    std::printf("    %-42s | %-34s | %s\n", "case", "careful (bracketing + polish)", "closed form (Ferrari)");
-    std::printf("    %-42s | %6s %13s %13s | %6s %13s %13s\n", "", "wrong", "median", "max", "wrong", "median", "max");
+    std::printf(
+        "  precision: rays aimed at torus surface points (%d per case): wrong = missed or hit "
+        "beyond the aim point;\n"
+        "  distance = |distance of the hit point to the surface| / r\n",
+        k_rays);
+    std::printf("    %-42s | %-34s | %s\n", "case", "careful (bracketing + polish)",
+                "closed form (Ferrari)");
+    std::printf("    %-42s | %6s %13s %13s | %6s %13s %13s\n", "", "wrong", "median", "max",
+                "wrong", "median", "max");
     for (const rt::TorusCase& c : rt::torus_cases()) {
-      const rt::TorusScore a = rt::score(c, rt::intersect, k_rays, k_seed), b = rt::score(c, rt::intersect_closed_form, k_rays, k_seed);
-      std::printf("    %-42s | %5.1f%% %13.2e %13.2e | %5.1f%% %13.2e %13.2e\n", c.name.c_str(), 100.0 * a.wrong / a.rays,
-                  a.median_distance, a.max_distance, 100.0 * b.wrong / b.rays, b.median_distance, b.max_distance);
+      const rt::TorusScore a = rt::score(c, rt::intersect, k_rays, k_seed),
+                           b = rt::score(c, rt::intersect_closed_form, k_rays, k_seed);
+      std::printf("    %-42s | %5.1f%% %13.2e %13.2e | %5.1f%% %13.2e %13.2e\n", c.name.c_str(),
+                  100.0 * a.wrong / a.rays, a.median_distance, a.max_distance,
+                  100.0 * b.wrong / b.rays, b.median_distance, b.max_distance);
     }
-    std::printf("  precision: torus edge-on from 1e4 (%d x %d pixels): the closed form misses %d of the careful method's hits "
-                "and reports %d hits where it finds none\n", width, height, closed_missing, closed_invented);
+    std::printf(
+        "  precision: torus edge-on from 1e4 (%d x %d pixels): the closed form misses %d of the "
+        "careful method's hits "
+        "and reports %d hits where it finds none\n",
+        width, height, closed_missing, closed_invented);
 
     // Time: the same aimed rays, each method.
     const rt::TorusCase regular = rt::torus_cases()[0];
-    const std::vector<rt::AimedRay> rays = rt::rays_at_torus(regular.torus, regular.eye, 4096, k_seed);
+    const std::vector<rt::AimedRay> rays =
+        rt::rays_at_torus(regular.torus, regular.eye, 4096, k_seed);
     const auto cost = [&](rt::TorusIntersect method) {
       return rt::median_ns_per_test(5, rays, 1, [&](const rt::AimedRay& a) {
         const rt::HitResult h = method(a.ray, regular.torus, rt::Interval::in_front());
@@ -105,10 +125,13 @@ int main(int argc, char** argv) {
       });
     };
     const double careful_ns = cost(rt::intersect), closed_ns = cost(rt::intersect_closed_form);
-    std::printf("  time: torus test, median of 5 runs over %zu rays: careful %.0f ns, closed form %.0f ns (careful costs %.2fx)\n",
-                rays.size(), careful_ns, closed_ns, careful_ns / closed_ns);
-    std::printf("ch07_more_primitives: wrote %s, %s, %s, %s (%s) in %.0f ms\n", cylinder_png.c_str(), robust_png.c_str(),
-                closed_png.c_str(), scene_png.c_str(), rt::ray_statistics(render.counts).c_str(), timer.milliseconds());
+    std::printf(
+        "  time: torus test, median of 5 runs over %zu rays: careful %.0f ns, closed form %.0f ns "
+        "(careful costs %.2fx)\n",
+        rays.size(), careful_ns, closed_ns, careful_ns / closed_ns);
+    std::printf("ch07_more_primitives: wrote %s, %s, %s, %s (%s) in %.0f ms\n",
+                cylinder_png.c_str(), robust_png.c_str(), closed_png.c_str(), scene_png.c_str(),
+                rt::ray_statistics(render.counts).c_str(), timer.milliseconds());
     return 0;
   });
 }

@@ -57,14 +57,17 @@ struct Problem {
 // for converting t and points (as chapter 02's sphere does).
 template <bool scaled>
 HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const Problem& p) {
-  const auto to_world = [&p](real t_solved) { return scaled ? std::ldexp(t_solved, p.t_exponent) : t_solved; };
+  const auto to_world = [&p](real t_solved) {
+    return scaled ? std::ldexp(t_solved, p.t_exponent) : t_solved;
+  };
 
   // Solved for t = shift + s from the point of the line nearest the quadric's origin, so that A,
   // B and C below are of the quadric's size: from the ray's own origin, an eye 1e8 away made
   // them of size 1e16 and their rounding moved the hit by 0.2 (a cone of size 1).
   const vec3& d = p.ray.direction;
   const real t0 = closest_approach(p.ray, p.origin);
-  const real shift = std::isfinite(t0) ? t0 : 0;  // d . d overflowed: solve from the origin as given
+  const real shift =
+      std::isfinite(t0) ? t0 : 0;  // d . d overflowed: solve from the origin as given
   const vec3 f = p.ray.origin + shift * d - p.origin;
   const real f_along = glm::dot(f, u), d_along = glm::dot(d, u);
   const vec3 f_across = f - f_along * u, d_across = d - d_along * u;
@@ -83,18 +86,21 @@ HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const
     // The gradient of |w_across|^2 - (a z^2 + b z + c), halved.
     vec3 normal = glm::normalize(w_across - (q.a * z + p.b / 2) * u);
     if (!std::isfinite(normal.x)) normal = -u;  // no gradient (a cone's apex)
-    const vec3 point = scaled ? q.origin + scale_by_power_of_two(z * u + w_across, p.size) : q.origin + z * u + w_across;
+    const vec3 point = scaled ? q.origin + scale_by_power_of_two(z * u + w_across, p.size)
+                              : q.origin + z * u + w_across;
     if (scaled && !is_finite(point)) return;
     best = Hit{t, point, normal, glm::dot(d, normal) < 0};
     window = window.up_to(t);
   };
 
-  // A s^2 + 2 B s + C = 0: |f_across + s d_across|^2 = a z^2 + b z + c with z = f_along + s d_along.
+  // A s^2 + 2 B s + C = 0: |f_across + s d_across|^2 = a z^2 + b z + c with z = f_along + s
+  // d_along.
   const real A = glm::dot(d_across, d_across) - q.a * d_along * d_along;
   const real B = glm::dot(f_across, d_across) - q.a * f_along * d_along - p.b * d_along / 2;
   const real C = glm::dot(f_across, f_across) - radius_squared(f_along);
   if (A == 0) {
-    if (B != 0) try_side(-C / (2 * B));  // parallel to a line of a cone, or to a paraboloid's axis: one root
+    if (B != 0)
+      try_side(-C / (2 * B));  // parallel to a line of a cone, or to a paraboloid's axis: one root
   } else {
     const real discriminant = difference_of_products(B, B, A, C);
     if (discriminant >= 0) {
@@ -114,13 +120,15 @@ HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const
     for (const auto& [z, outward] : {std::pair{p.z_min, -u}, std::pair{p.z_max, u}}) {
       const real r_squared = radius_squared(z);
       if (!(r_squared > 0)) continue;
-      const HitResult h = intersect(p.ray, plane_through(p.origin + z * u, outward), scaled ? k_whole_line : window);
+      const HitResult h = intersect(p.ray, plane_through(p.origin + z * u, outward),
+                                    scaled ? k_whole_line : window);
       if (!h) continue;
       if (scaled && (!window.contains(to_world(h->t)) || !std::isfinite(to_world(h->t)))) continue;
       const real s = h->t - shift;
       const vec3 from_axis = f_across + s * d_across;
       const real r = std::sqrt(r_squared);
-      const real slack = k_rim_ulps * k_eps * r * (glm::length(f_across) + std::abs(s) * glm::length(d_across) + r);
+      const real slack = k_rim_ulps * k_eps * r *
+                         (glm::length(f_across) + std::abs(s) * glm::length(d_across) + r);
       if (glm::dot(from_axis, from_axis) <= r_squared + slack) {
         if (scaled) {
           const vec3 point = q.origin + scale_by_power_of_two(h->point, p.size);
@@ -147,13 +155,16 @@ Quadric paraboloid(const vec3& vertex, const vec3& top_centre, real top_radius, 
   return {vertex, axis, 0, std::ldexp(r * r / h, e), 0, 0, height, capped};
 }
 
-Quadric hyperboloid(const vec3& centre, const vec3& end, real waist_radius, real end_radius, bool capped) {
+Quadric hyperboloid(const vec3& centre, const vec3& end, real waist_radius, real end_radius,
+                    bool capped) {
   const vec3 axis = end - centre;
   const real half = length_of(axis);
   // a = (e^2 - w^2) / half^2 is a ratio: formed from lengths scaled to about 1, exactly.
   const int e = exponent_of(half);
-  const real w = std::ldexp(waist_radius, -e), er = std::ldexp(end_radius, -e), h = std::ldexp(half, -e);
-  return {centre, axis, (er * er - w * w) / (h * h), 0, waist_radius * waist_radius, -half, half, capped};
+  const real w = std::ldexp(waist_radius, -e), er = std::ldexp(end_radius, -e),
+             h = std::ldexp(half, -e);
+  return {centre, axis,  (er * er - w * w) / (h * h), 0, waist_radius * waist_radius, -half,
+          half,   capped};
 }
 
 Quadric quadric_of(const Cone& cone) {
@@ -163,18 +174,21 @@ Quadric quadric_of(const Cone& cone) {
 }
 
 HitResult intersect(const Ray& ray, const Quadric& q, const Interval& interval) {
-  if (!is_finite(q.origin) || !is_finite(q.axis) || !std::isfinite(q.a) || !std::isfinite(q.b) || !std::isfinite(q.c) ||
-      !std::isfinite(q.z_min) || !std::isfinite(q.z_max) || !(q.z_min <= q.z_max) || !is_finite(ray.origin) ||
-      !is_finite(ray.direction) || !(largest_coordinate(ray.direction) > 0))  // not d . d > 0, which underflows for 1e-170
+  if (!is_finite(q.origin) || !is_finite(q.axis) || !std::isfinite(q.a) || !std::isfinite(q.b) ||
+      !std::isfinite(q.c) || !std::isfinite(q.z_min) || !std::isfinite(q.z_max) ||
+      !(q.z_min <= q.z_max) || !is_finite(ray.origin) || !is_finite(ray.direction) ||
+      !(largest_coordinate(ray.direction) > 0))  // not d . d > 0, which underflows for 1e-170
     return std::nullopt;
-  const vec3 u = unit_vector_of(q.axis);  // the same bits as axis / |axis| where |axis|^2 is a normal double
+  const vec3 u =
+      unit_vector_of(q.axis);  // the same bits as axis / |axis| where |axis|^2 is a normal double
   if (!is_finite(u)) return std::nullopt;
 
   const vec3 f = ray.origin - q.origin;
   const real d_squared = glm::dot(ray.direction, ray.direction), f_squared = glm::dot(f, f);
   const real size = std::max(std::abs(q.z_min), std::abs(q.z_max));
-  if (d_squared > k_unscaled_min_square && d_squared < k_unscaled_max_square && f_squared < k_unscaled_max_square &&
-      size * size > k_unscaled_min_square && size * size < k_unscaled_max_square && std::abs(q.b) < k_unscaled_max_length &&
+  if (d_squared > k_unscaled_min_square && d_squared < k_unscaled_max_square &&
+      f_squared < k_unscaled_max_square && size * size > k_unscaled_min_square &&
+      size * size < k_unscaled_max_square && std::abs(q.b) < k_unscaled_max_length &&
       std::abs(q.c) < k_unscaled_max_square)
     return solve<false>(q, u, interval, {ray, q.origin, q.b, q.c, q.z_min, q.z_max});
 
@@ -182,7 +196,8 @@ HitResult intersect(const Ray& ray, const Quadric& q, const Interval& interval) 
   // 1e-100 make 1e-400, which is 0. Powers of two scale exactly (chapter 02, "(d) The whole
   // range of double"): lengths by 2^-m, with 2^m the size of the larger of |f| and the heights,
   // the direction by 2^-k, and t = t' 2^(m - k).
-  const int m = exponent_of(std::max(largest_coordinate(f), size)), k = std::ilogb(largest_coordinate(ray.direction));
+  const int m = exponent_of(std::max(largest_coordinate(f), size)),
+            k = std::ilogb(largest_coordinate(ray.direction));
   const Problem scaled{{scale_by_power_of_two(f, -m), scale_by_power_of_two(ray.direction, -k)},
                        vec3(0),
                        std::ldexp(q.b, -m),

@@ -32,7 +32,8 @@ Quadric paraboloid(const vec3& vertex, const vec3& top_centre, real top_radius, 
 // A hyperboloid of one sheet with its waist (radius waist_radius) at centre and its two ends
 // (radius end_radius > waist_radius) at centre -+ (end - centre). c = waist_radius^2: a waist
 // below k_min_length makes it subnormal (see intersect).
-Quadric hyperboloid(const vec3& centre, const vec3& end, real waist_radius, real end_radius, bool capped);
+Quadric hyperboloid(const vec3& centre, const vec3& end, real waist_radius, real end_radius,
+                    bool capped);
 
 // The cone as a quadric: apex at z = 0, rho^2 = k^2 z^2 up to the base at z = height.
 Quadric quadric_of(const Cone& cone);

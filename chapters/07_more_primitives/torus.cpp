@@ -11,27 +11,35 @@ namespace {
 struct Frame {
   vec3 center;
   Basis basis;
-  vec3 to_local(const vec3& v) const { return {glm::dot(v, basis.tangent), glm::dot(v, basis.bitangent), glm::dot(v, basis.normal)}; }
-  vec3 to_world(const vec3& v) const { return v.x * basis.tangent + v.y * basis.bitangent + v.z * basis.normal; }
+  vec3 to_local(const vec3& v) const {
+    return {glm::dot(v, basis.tangent), glm::dot(v, basis.bitangent), glm::dot(v, basis.normal)};
+  }
+  vec3 to_world(const vec3& v) const {
+    return v.x * basis.tangent + v.y * basis.bitangent + v.z * basis.normal;
+  }
 };
 
 bool valid(const Ray& ray, const Torus& torus) {
   const real R = torus.major_radius, r = torus.minor_radius;
-  return R > 0 && r >= k_min_tube_ratio * R && r < R && std::isfinite(R) && is_finite(torus.center) && is_finite(torus.axis) &&
-         largest_coordinate(torus.axis) > 0 && is_finite(ray.origin) && is_finite(ray.direction) &&
+  return R > 0 && r >= k_min_tube_ratio * R && r < R && std::isfinite(R) &&
+         is_finite(torus.center) && is_finite(torus.axis) && largest_coordinate(torus.axis) > 0 &&
+         is_finite(ray.origin) && is_finite(ray.direction) &&
          largest_coordinate(ray.direction) > 0;  // not |v|^2 > 0, which underflows for 1e-170
 }
 
-Frame frame_of(const Torus& torus) { return {torus.center, orthonormal_basis(unit_vector_of(torus.axis))}; }
+Frame frame_of(const Torus& torus) {
+  return {torus.center, orthonormal_basis(unit_vector_of(torus.axis))};
+}
 
 // (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + y^2) for p = o + s d, as a quartic in s.
 Quartic torus_quartic(const vec3& o, const vec3& d, real R, real r) {
   const real dd = glm::dot(d, d), od = glm::dot(o, d), oo = glm::dot(o, o);
   const real e = oo + R * R - r * r;
-  const real dxy = d.x * d.x + d.y * d.y, oxy_d = o.x * d.x + o.y * d.y, oxy = o.x * o.x + o.y * o.y;
+  const real dxy = d.x * d.x + d.y * d.y, oxy_d = o.x * d.x + o.y * d.y,
+             oxy = o.x * o.x + o.y * o.y;
   // (dd s^2 + 2 od s + e)^2 - 4 R^2 (dxy s^2 + 2 oxy_d s + oxy)
-  return {e * e - 4 * R * R * oxy, 4 * od * e - 8 * R * R * oxy_d, 4 * od * od + 2 * dd * e - 4 * R * R * dxy,
-          4 * dd * od, dd * dd};
+  return {e * e - 4 * R * R * oxy, 4 * od * e - 8 * R * R * oxy_d,
+          4 * od * od + 2 * dd * e - 4 * R * R * dxy, 4 * dd * od, dd * dd};
 }
 
 // The signed distance from a local point to the tube: |(rho - R, z)| - r with rho the distance
@@ -49,7 +57,8 @@ vec3 local_normal(const vec3& p, real R) {
 
 // The hit from the local point and R as solved, in units of 2^size: the normal is formed there
 // (at world scale R p.x underflowed for R below 1e-154 and tilted it), the point scaled back.
-HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R, int size) {
+HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R,
+                   int size) {
   const vec3 normal = frame.to_world(local_normal(local_point, R));
   const vec3 point = frame.center + frame.to_world(scale_by_power_of_two(local_point, size));
   if (!std::isfinite(t) || !is_finite(point) || !is_finite(normal)) return std::nullopt;
@@ -60,7 +69,8 @@ HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local
 
 real distance_to_surface(const vec3& point, const Torus& torus) {
   const Frame frame = frame_of(torus);
-  return local_distance(frame.to_local(point - frame.center), torus.major_radius, torus.minor_radius);
+  return local_distance(frame.to_local(point - frame.center), torus.major_radius,
+                        torus.minor_radius);
 }
 
 HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval) {
@@ -69,7 +79,8 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
   // Lengths in units of 2^size (R is then in [1, 2)) and the direction scaled by 2^-steep: both
   // exact, as powers of two, and the quartic's coefficients are then near 1 at any scale (R^4
   // overflowed beyond R = 1e77 and went subnormal below 1e-77).
-  const int size = std::ilogb(torus.major_radius), steep = std::ilogb(largest_coordinate(ray.direction));
+  const int size = std::ilogb(torus.major_radius),
+            steep = std::ilogb(largest_coordinate(ray.direction));
   const real R = std::ldexp(torus.major_radius, -size), r = std::ldexp(torus.minor_radius, -size);
   const vec3 o_local = scale_by_power_of_two(frame.to_local(ray.origin - frame.center), -size);
   const vec3 d_local = frame.to_local(scale_by_power_of_two(ray.direction, -steep));
@@ -86,7 +97,8 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
   // Rounding in o and in the squares is far below this relative margin.
   constexpr real k_bound_margin = 1e-9;
   if (closest_squared > bound * bound * (1 + k_bound_margin)) return std::nullopt;
-  const real w = std::sqrt(std::max(bound * bound - closest_squared, real(0))) + k_bound_margin * bound;
+  const real w =
+      std::sqrt(std::max(bound * bound - closest_squared, real(0))) + k_bound_margin * bound;
 
   const PolynomialRoots roots = polynomial_roots_in(torus_quartic(o, d, R, r), -w, w);
   for (int i = 0; i < roots.count; ++i) {
@@ -101,7 +113,8 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
       // The gradient of the signed distance is the unit normal: its slope along d is n . d.
       const real slope = glm::dot(local_normal(o + s * d, R), d);
       const real next = s - f / slope;
-      if (!std::isfinite(next) || !(std::abs(local_distance(o + next * d, R, r)) < std::abs(f))) break;
+      if (!std::isfinite(next) || !(std::abs(local_distance(o + next * d, R, r)) < std::abs(f)))
+        break;
       s = next;
     }
     const real t = std::ldexp((s0 + s) / length, size - steep);

@@ -22,9 +22,9 @@ inline constexpr real k_min_tube_ratio = 1e-6;
 
 struct Torus {
   vec3 center{0, 0, 0};
-  vec3 axis{0, 0, 1};  // need not be unit length
-  real major_radius = 1;    // R: from the centre to the middle of the tube
-  real minor_radius = 0.25; // r: of the tube, k_min_tube_ratio R <= r < R (a ring with a hole)
+  vec3 axis{0, 0, 1};        // need not be unit length
+  real major_radius = 1;     // R: from the centre to the middle of the tube
+  real minor_radius = 0.25;  // r: of the tube, k_min_tube_ratio R <= r < R (a ring with a hole)
 };
 
 // The nearest hit of ray with torus whose t lies inside interval, or std::nullopt. The normal

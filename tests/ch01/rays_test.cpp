@@ -8,6 +8,8 @@
 // purpose: not at the origin, not looking along an axis, up not perpendicular to the view,
 // fields of view other than 90 degrees, and sizes such as 320 x 180 and 37 x 23 whose aspect
 // ratio is not a whole number, so that no two mistakes give the same answer by coincidence.
+#include "rays.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -16,7 +18,6 @@
 #include <string>
 #include <vector>
 
-#include "rays.h"
 #include "rt/error.h"
 #include "rt_test.h"
 
@@ -42,18 +43,11 @@ constexpr real k_model_tolerance = 1e-9;
 // 1e-15 rad. 1e-9 rad is far below any mistake (half a pixel is more than 1e-3 rad here).
 constexpr real k_angle_tolerance = 1e-9;
 
-bool close(real a, real b, real tolerance) { return std::abs(a - b) <= tolerance * std::max(real(1), std::abs(b)); }
+bool close(real a, real b, real tolerance) {
+  return std::abs(a - b) <= tolerance * std::max(real(1), std::abs(b));
+}
 bool close(const vec3& a, const vec3& b, real tolerance) {
   return glm::length(a - b) <= tolerance * std::max(real(1), glm::length(b));
-}
-// How far a is from b, relative to b's size; infinite for NaN, so that it is the worst.
-real distance(const vec3& a, const vec3& b) {
-  const real d = glm::length(a - b) / std::max(real(1), glm::length(b));
-  return std::isnan(d) ? k_infinity : d;
-}
-real distance(real a, real b) {
-  const real d = std::abs(a - b) / std::max(real(1), std::abs(b));
-  return std::isnan(d) ? k_infinity : d;
 }
 
 // atan2 of |a x b| and a.b is accurate for small angles, where acos(a.b) is not.
@@ -70,25 +64,50 @@ std::string text(real x) { return num(x); }
 enum class Slip {
   none,
   // point_at
-  point_direction_normalized, point_t_clamped, point_origin_forgotten,
+  point_direction_normalized,
+  point_t_clamped,
+  point_origin_forgotten,
   // camera_frame
-  forward_not_normalized, forward_reversed, left_handed, right_not_normalized, up_not_orthogonalized,
-  up_as_given, up_flipped, degrees_as_radians, full_fov_as_half, aspect_ignored, aspect_inverted,
+  forward_not_normalized,
+  forward_reversed,
+  left_handed,
+  right_not_normalized,
+  up_not_orthogonalized,
+  up_as_given,
+  up_flipped,
+  degrees_as_radians,
+  full_fov_as_half,
+  aspect_ignored,
+  aspect_inverted,
   aspect_integer_division,
   // primary_ray
-  pixel_corner, y_not_flipped, x_flipped, half_sizes_ignored, eye_added, direction_not_normalized, origin_not_eye,
+  pixel_corner,
+  y_not_flipped,
+  x_flipped,
+  half_sizes_ignored,
+  eye_added,
+  direction_not_normalized,
+  origin_not_eye,
 };
 
-const std::initializer_list<Slip> k_point_slips = {Slip::point_direction_normalized, Slip::point_t_clamped,
-                                                   Slip::point_origin_forgotten};
-const std::initializer_list<Slip> k_frame_slips = {
-    Slip::forward_not_normalized, Slip::forward_reversed, Slip::left_handed,       Slip::right_not_normalized,
-    Slip::up_not_orthogonalized,  Slip::up_as_given,      Slip::up_flipped,        Slip::degrees_as_radians,
-    Slip::full_fov_as_half,       Slip::aspect_ignored,   Slip::aspect_inverted,   Slip::aspect_integer_division};
-const std::initializer_list<Slip> k_ray_slips = {Slip::pixel_corner,      Slip::y_not_flipped,
-                                                 Slip::x_flipped,         Slip::half_sizes_ignored,
-                                                 Slip::eye_added,         Slip::direction_not_normalized,
-                                                 Slip::origin_not_eye};
+const std::initializer_list<Slip> k_point_slips = {
+    Slip::point_direction_normalized, Slip::point_t_clamped, Slip::point_origin_forgotten};
+const std::initializer_list<Slip> k_frame_slips = {Slip::forward_not_normalized,
+                                                   Slip::forward_reversed,
+                                                   Slip::left_handed,
+                                                   Slip::right_not_normalized,
+                                                   Slip::up_not_orthogonalized,
+                                                   Slip::up_as_given,
+                                                   Slip::up_flipped,
+                                                   Slip::degrees_as_radians,
+                                                   Slip::full_fov_as_half,
+                                                   Slip::aspect_ignored,
+                                                   Slip::aspect_inverted,
+                                                   Slip::aspect_integer_division};
+const std::initializer_list<Slip> k_ray_slips = {
+    Slip::pixel_corner,       Slip::y_not_flipped, Slip::x_flipped,
+    Slip::half_sizes_ignored, Slip::eye_added,     Slip::direction_not_normalized,
+    Slip::origin_not_eye};
 std::vector<Slip> all_camera_slips() {
   std::vector<Slip> slips(k_frame_slips);
   slips.insert(slips.end(), k_ray_slips.begin(), k_ray_slips.end());
@@ -97,29 +116,52 @@ std::vector<Slip> all_camera_slips() {
 
 const char* name_of(Slip s) {
   switch (s) {
-    case Slip::none: return "no mistake";
-    case Slip::point_direction_normalized: return "point_at normalizes the direction";
-    case Slip::point_t_clamped: return "point_at clamps t to t >= 0";
-    case Slip::point_origin_forgotten: return "point_at forgets the origin";
-    case Slip::forward_not_normalized: return "forward not normalized";
-    case Slip::forward_reversed: return "forward = eye - look_at";
-    case Slip::left_handed: return "right = up x forward";
-    case Slip::right_not_normalized: return "right not normalized";
-    case Slip::up_not_orthogonalized: return "up' = normalize(up)";
-    case Slip::up_as_given: return "up' = up";
-    case Slip::up_flipped: return "up' = forward x right";
-    case Slip::degrees_as_radians: return "degrees passed to tan";
-    case Slip::full_fov_as_half: return "h = tan(fov)";
-    case Slip::aspect_ignored: return "w = h";
-    case Slip::aspect_inverted: return "w = h * height / width";
-    case Slip::aspect_integer_division: return "w = h * (width / height) in int";
-    case Slip::pixel_corner: return "the pixel's corner";
-    case Slip::y_not_flipped: return "y not flipped";
-    case Slip::x_flipped: return "x flipped";
-    case Slip::half_sizes_ignored: return "u, v not scaled by w, h";
-    case Slip::eye_added: return "the image-plane point as direction";
-    case Slip::direction_not_normalized: return "direction not normalized";
-    case Slip::origin_not_eye: return "origin (0, 0, 0)";
+    case Slip::none:
+      return "no mistake";
+    case Slip::point_direction_normalized:
+      return "point_at normalizes the direction";
+    case Slip::point_t_clamped:
+      return "point_at clamps t to t >= 0";
+    case Slip::point_origin_forgotten:
+      return "point_at forgets the origin";
+    case Slip::forward_not_normalized:
+      return "forward not normalized";
+    case Slip::forward_reversed:
+      return "forward = eye - look_at";
+    case Slip::left_handed:
+      return "right = up x forward";
+    case Slip::right_not_normalized:
+      return "right not normalized";
+    case Slip::up_not_orthogonalized:
+      return "up' = normalize(up)";
+    case Slip::up_as_given:
+      return "up' = up";
+    case Slip::up_flipped:
+      return "up' = forward x right";
+    case Slip::degrees_as_radians:
+      return "degrees passed to tan";
+    case Slip::full_fov_as_half:
+      return "h = tan(fov)";
+    case Slip::aspect_ignored:
+      return "w = h";
+    case Slip::aspect_inverted:
+      return "w = h * height / width";
+    case Slip::aspect_integer_division:
+      return "w = h * (width / height) in int";
+    case Slip::pixel_corner:
+      return "the pixel's corner";
+    case Slip::y_not_flipped:
+      return "y not flipped";
+    case Slip::x_flipped:
+      return "x flipped";
+    case Slip::half_sizes_ignored:
+      return "u, v not scaled by w, h";
+    case Slip::eye_added:
+      return "the image-plane point as direction";
+    case Slip::direction_not_normalized:
+      return "direction not normalized";
+    case Slip::origin_not_eye:
+      return "origin (0, 0, 0)";
   }
   return "?";
 }
@@ -130,66 +172,106 @@ std::string hint_of(Slip s) {
   const std::string frame = "; see docs/01_rays.md#building-the-cameras-frame";
   const std::string rays = "; see docs/01_rays.md#generating-primary-rays";
   switch (s) {
-    case Slip::none: return "";
+    case Slip::none:
+      return "";
     case Slip::point_direction_normalized:
-      return "hint: your point is o + t normalize(d): r(t) = o + t d uses the direction as it is, do not "
-             "normalize it (t counts whole directions); see docs/01_rays.md#exercise-1-the-point-on-a-ray";
+      return "hint: your point is o + t normalize(d): r(t) = o + t d uses the direction as it is, "
+             "do not "
+             "normalize it (t counts whole directions); see "
+             "docs/01_rays.md#exercise-1-the-point-on-a-ray";
     case Slip::point_t_clamped:
-      return "hint: your point for a negative t is the origin, as if t were clamped to t >= 0: point_at takes any "
-             "t, and a negative t is a point behind o on the same line; see docs/01_rays.md#the-ray-equation";
+      return "hint: your point for a negative t is the origin, as if t were clamped to t >= 0: "
+             "point_at takes any "
+             "t, and a negative t is a point behind o on the same line; see "
+             "docs/01_rays.md#the-ray-equation";
     case Slip::point_origin_forgotten:
-      return "hint: your point is t d, the origin forgotten: r(t) = o + t d; see docs/01_rays.md#the-ray-equation";
+      return "hint: your point is t d, the origin forgotten: r(t) = o + t d; see "
+             "docs/01_rays.md#the-ray-equation";
     case Slip::forward_not_normalized:
-      return "hint: your forward is look_at - eye, not unit length: forward = normalize(look_at - eye)" + frame;
+      return "hint: your forward is look_at - eye, not unit length: forward = normalize(look_at - "
+             "eye)" +
+             frame;
     case Slip::forward_reversed:
-      return "hint: your forward points from look_at back to the eye: forward = normalize(look_at - eye), "
-             "not eye - look_at" + frame;
+      return "hint: your forward points from look_at back to the eye: forward = normalize(look_at "
+             "- eye), "
+             "not eye - look_at" +
+             frame;
     case Slip::left_handed:
-      return "hint: your right is up x forward, which points left: right = normalize(forward x up); the order "
-             "of a cross product matters, b x a = -(a x b)" + frame;
+      return "hint: your right is up x forward, which points left: right = normalize(forward x "
+             "up); the order "
+             "of a cross product matters, b x a = -(a x b)" +
+             frame;
     case Slip::right_not_normalized:
-      return "hint: your right is forward x up without normalize: its length is the sine of the angle between "
-             "forward and up, not 1; right = normalize(forward x up)" + frame;
+      return "hint: your right is forward x up without normalize: its length is the sine of the "
+             "angle between "
+             "forward and up, not 1; right = normalize(forward x up)" +
+             frame;
     case Slip::up_not_orthogonalized:
-      return "hint: your up' is the given up, normalized; but the given up need not be perpendicular to the "
-             "view: up' = right x forward" + frame;
+      return "hint: your up' is the given up, normalized; but the given up need not be "
+             "perpendicular to the "
+             "view: up' = right x forward" +
+             frame;
     case Slip::up_as_given:
-      return "hint: your up' is the given up as it is; it need not be unit or perpendicular to the view: "
-             "up' = right x forward" + frame;
+      return "hint: your up' is the given up as it is; it need not be unit or perpendicular to the "
+             "view: "
+             "up' = right x forward" +
+             frame;
     case Slip::up_flipped:
       return "hint: your up' is forward x right, which points down: up' = right x forward" + frame;
     case Slip::degrees_as_radians:
-      return "hint: your h is tan(fov / 2) of the fov in degrees: the field of view is given in degrees; "
-             "h = half_height = tan(radians(fov) / 2)" + frame;
+      return "hint: your h is tan(fov / 2) of the fov in degrees: the field of view is given in "
+             "degrees; "
+             "h = half_height = tan(radians(fov) / 2)" +
+             frame;
     case Slip::full_fov_as_half:
-      return "hint: your h is tan(fov): the field of view is the FULL angle between the top and bottom edges, "
-             "so h = half_height = tan(fov / 2)" + frame;
+      return "hint: your h is tan(fov): the field of view is the FULL angle between the top and "
+             "bottom edges, "
+             "so h = half_height = tan(fov / 2)" +
+             frame;
     case Slip::aspect_ignored:
-      return "hint: your w equals h (half_width = half_height, the aspect ratio forgotten): pixels are square, "
-             "so w = h * width / height" + frame;
+      return "hint: your w equals h (half_width = half_height, the aspect ratio forgotten): pixels "
+             "are square, "
+             "so w = h * width / height" +
+             frame;
     case Slip::aspect_inverted:
-      return "hint: your w is h * height / width, the aspect ratio upside down: w = h * width / height" + frame;
+      return "hint: your w is h * height / width, the aspect ratio upside down: w = h * width / "
+             "height" +
+             frame;
     case Slip::aspect_integer_division:
-      return "hint: your w is h * (width / height) divided in int (37 / 23 = 1, 640 / 240 = 2): convert to "
-             "real before dividing, w = h * real(width) / real(height)" + frame;
+      return "hint: your w is h * (width / height) divided in int (37 / 23 = 1, 640 / 240 = 2): "
+             "convert to "
+             "real before dividing, w = h * real(width) / real(height)" +
+             frame;
     case Slip::pixel_corner:
-      return "hint: your ray goes through the pixel's corner (x, y); it must pass the pixel's centre "
-             "(x + 0.5, y + 0.5): u = 2 (x + 0.5) / width - 1, v = 1 - 2 (y + 0.5) / height" + rays;
+      return "hint: your ray goes through the pixel's corner (x, y); it must pass the pixel's "
+             "centre "
+             "(x + 0.5, y + 0.5): u = 2 (x + 0.5) / width - 1, v = 1 - 2 (y + 0.5) / height" +
+             rays;
     case Slip::y_not_flipped:
       return "hint: your v grows downwards: image y counts rows DOWN, up' points UP, so flip y: "
-             "v = 1 - 2 (y + 0.5) / height" + rays;
+             "v = 1 - 2 (y + 0.5) / height" +
+             rays;
     case Slip::x_flipped:
-      return "hint: your u is 1 - 2 (x + 0.5) / width, mirrored left to right: image x grows along right, "
-             "u = 2 (x + 0.5) / width - 1; only v is flipped" + rays;
+      return "hint: your u is 1 - 2 (x + 0.5) / width, mirrored left to right: image x grows along "
+             "right, "
+             "u = 2 (x + 0.5) / width - 1; only v is flipped" +
+             rays;
     case Slip::half_sizes_ignored:
-      return "hint: your ray goes through forward + u right + v up': scale by the image plane's half sizes, "
-             "direction = normalize(forward + u w right + v h up') with w = half_width, h = half_height" + rays;
+      return "hint: your ray goes through forward + u right + v up': scale by the image plane's "
+             "half sizes, "
+             "direction = normalize(forward + u w right + v h up') with w = half_width, h = "
+             "half_height" +
+             rays;
     case Slip::eye_added:
-      return "hint: your direction is the image-plane point eye + forward + u w right + v h up', normalized: "
-             "the direction is that point minus the eye, normalize(forward + u w right + v h up')" + rays;
+      return "hint: your direction is the image-plane point eye + forward + u w right + v h up', "
+             "normalized: "
+             "the direction is that point minus the eye, normalize(forward + u w right + v h up')" +
+             rays;
     case Slip::direction_not_normalized:
-      return "hint: your direction is forward + u w right + v h up' as it is: normalize the direction, so that "
-             "t is the distance from the eye" + rays;
+      return "hint: your direction is forward + u w right + v h up' as it is: normalize the "
+             "direction, so that "
+             "t is the distance from the eye" +
+             rays;
     case Slip::origin_not_eye:
       return "hint: your ray starts at (0, 0, 0): every primary ray starts at camera.eye" + rays;
   }
@@ -198,10 +280,14 @@ std::string hint_of(Slip s) {
 
 vec3 model_point(const Ray& ray, real t, Slip s) {
   switch (s) {
-    case Slip::point_direction_normalized: return ray.origin + t * glm::normalize(ray.direction);
-    case Slip::point_t_clamped: return ray.origin + std::max(t, real(0)) * ray.direction;
-    case Slip::point_origin_forgotten: return t * ray.direction;
-    default: return ray.origin + t * ray.direction;
+    case Slip::point_direction_normalized:
+      return ray.origin + t * glm::normalize(ray.direction);
+    case Slip::point_t_clamped:
+      return ray.origin + std::max(t, real(0)) * ray.direction;
+    case Slip::point_origin_forgotten:
+      return t * ray.direction;
+    default:
+      return ray.origin + t * ray.direction;
   }
 }
 
@@ -212,20 +298,22 @@ CameraFrame model_frame(const CameraSpec& spec, Slip s) {
   f.forward = spec.look_at - spec.eye;
   if (s == Slip::forward_reversed) f.forward = -f.forward;
   if (s != Slip::forward_not_normalized) f.forward = glm::normalize(f.forward);
-  f.right = s == Slip::left_handed ? glm::cross(spec.up, f.forward) : glm::cross(f.forward, spec.up);
+  f.right =
+      s == Slip::left_handed ? glm::cross(spec.up, f.forward) : glm::cross(f.forward, spec.up);
   if (s != Slip::right_not_normalized) f.right = glm::normalize(f.right);
   f.up = s == Slip::up_not_orthogonalized ? glm::normalize(spec.up)
-       : s == Slip::up_as_given           ? spec.up
-       : s == Slip::up_flipped            ? glm::cross(f.forward, f.right)
+         : s == Slip::up_as_given         ? spec.up
+         : s == Slip::up_flipped          ? glm::cross(f.forward, f.right)
                                           : glm::cross(f.right, f.forward);
   const real fov = radians(spec.vertical_fov_degrees);
   f.half_height = s == Slip::degrees_as_radians ? std::tan(spec.vertical_fov_degrees / 2)
-                : s == Slip::full_fov_as_half   ? std::tan(fov)
+                  : s == Slip::full_fov_as_half ? std::tan(fov)
                                                 : std::tan(fov / 2);
-  f.half_width = s == Slip::aspect_ignored          ? f.half_height
-               : s == Slip::aspect_inverted         ? f.half_height * real(spec.height) / real(spec.width)
-               : s == Slip::aspect_integer_division ? f.half_height * real(spec.width / spec.height)
-                                                    : f.half_height * real(spec.width) / real(spec.height);
+  f.half_width = s == Slip::aspect_ignored    ? f.half_height
+                 : s == Slip::aspect_inverted ? f.half_height * real(spec.height) / real(spec.width)
+                 : s == Slip::aspect_integer_division
+                     ? f.half_height * real(spec.width / spec.height)
+                     : f.half_height * real(spec.width) / real(spec.height);
   f.width = spec.width;
   f.height = spec.height;
   return f;
@@ -239,7 +327,8 @@ Ray model_ray(const CameraFrame& c, int x, int y, Slip s) {
   const real px = s == Slip::pixel_corner ? real(x) : real(x) + real(0.5);
   const real py = s == Slip::pixel_corner ? real(y) : real(y) + real(0.5);
   const real u = s == Slip::x_flipped ? 1 - 2 * px / real(c.width) : 2 * px / real(c.width) - 1;
-  const real v = s == Slip::y_not_flipped ? 2 * py / real(c.height) - 1 : 1 - 2 * py / real(c.height);
+  const real v =
+      s == Slip::y_not_flipped ? 2 * py / real(c.height) - 1 : 1 - 2 * py / real(c.height);
   const real w = s == Slip::half_sizes_ignored ? 1 : c.half_width;
   const real h = s == Slip::half_sizes_ignored ? 1 : c.half_height;
   vec3 through = c.forward + (u * w) * c.right + (v * h) * c.up;
@@ -254,9 +343,10 @@ bool reproduces(const Ray& model, const Ray& got) {
   return reproduces(model.origin, got.origin) && reproduces(model.direction, got.direction);
 }
 bool reproduces(const CameraFrame& m, const CameraFrame& g) {
-  return reproduces(m.eye, g.eye) && reproduces(m.forward, g.forward) && reproduces(m.right, g.right) &&
-         reproduces(m.up, g.up) && reproduces(m.half_height, g.half_height) &&
-         reproduces(m.half_width, g.half_width) && m.width == g.width && m.height == g.height;
+  return reproduces(m.eye, g.eye) && reproduces(m.forward, g.forward) &&
+         reproduces(m.right, g.right) && reproduces(m.up, g.up) &&
+         reproduces(m.half_height, g.half_height) && reproduces(m.half_width, g.half_width) &&
+         m.width == g.width && m.height == g.height;
 }
 
 // The hint of the first suspect whose model gives `got` on every case of the test (all cases,
@@ -264,13 +354,15 @@ bool reproduces(const CameraFrame& m, const CameraFrame& g) {
 // them), or `otherwise`. model(i, slip) is what code with that slip answers on case i.
 template <class Answer>
 std::string diagnosis(const std::vector<Answer>& got, const std::vector<Slip>& suspects,
-                      const std::function<Answer(std::size_t, Slip)>& model, const std::string& otherwise) {
+                      const std::function<Answer(std::size_t, Slip)>& model,
+                      const std::string& otherwise) {
   std::vector<test::Mistake<std::vector<Answer>>> mistakes;
   for (const Slip s : suspects)
     mistakes.push_back({name_of(s),
                         [&, s] {
                           std::vector<Answer> answers;
-                          for (std::size_t i = 0; i < got.size(); ++i) answers.push_back(model(i, s));
+                          for (std::size_t i = 0; i < got.size(); ++i)
+                            answers.push_back(model(i, s));
                           return answers;
                         },
                         hint_of(s)});
@@ -316,8 +408,9 @@ std::vector<CameraSpec> general_cameras() {
 
 std::string describe(const CameraSpec& s) {
   std::ostringstream out;
-  out << "camera eye " << str(s.eye) << "\n    look_at " << str(s.look_at) << "\n    up " << str(s.up) << ", fov "
-      << num(s.vertical_fov_degrees) << " degrees, " << s.width << " x " << s.height;
+  out << "camera eye " << str(s.eye) << "\n    look_at " << str(s.look_at) << "\n    up "
+      << str(s.up) << ", fov " << num(s.vertical_fov_degrees) << " degrees, " << s.width << " x "
+      << s.height;
   return out.str();
 }
 
@@ -332,7 +425,8 @@ enum class FrameFrom { page, your_camera_frame };
 std::vector<Ray> rays_of(const std::vector<PixelCase>& cases, FrameFrom from) {
   std::vector<Ray> rays;
   for (const PixelCase& c : cases) {
-    const CameraFrame frame = from == FrameFrom::page ? reference_frame(c.spec) : camera_frame(c.spec);
+    const CameraFrame frame =
+        from == FrameFrom::page ? reference_frame(c.spec) : camera_frame(c.spec);
     rays.push_back(primary_ray(frame, c.x, c.y));
   }
   return rays;
@@ -349,25 +443,30 @@ bool reproduces(const Shot& model, const Shot& got) {
   return reproduces(model.frame, got.frame) && reproduces(model.ray, got.ray);
 }
 
-std::string ray_diagnosis(const std::vector<PixelCase>& cases, const std::vector<Ray>& got, FrameFrom from,
-                          const std::string& otherwise) {
-  const std::vector<Slip> suspects = from == FrameFrom::page ? std::vector<Slip>(k_ray_slips) : all_camera_slips();
+std::string ray_diagnosis(const std::vector<PixelCase>& cases, const std::vector<Ray>& got,
+                          FrameFrom from, const std::string& otherwise) {
+  const std::vector<Slip> suspects =
+      from == FrameFrom::page ? std::vector<Slip>(k_ray_slips) : all_camera_slips();
   std::vector<Shot> shots;
   for (std::size_t i = 0; i < cases.size(); ++i)
-    shots.push_back({from == FrameFrom::page ? reference_frame(cases[i].spec) : camera_frame(cases[i].spec), got[i]});
+    shots.push_back(
+        {from == FrameFrom::page ? reference_frame(cases[i].spec) : camera_frame(cases[i].spec),
+         got[i]});
   return diagnosis<Shot>(
       shots, suspects,
       [&](std::size_t i, Slip s) {
         const PixelCase& c = cases[i];
-        const CameraFrame frame = from == FrameFrom::page ? reference_frame(c.spec) : model_frame(c.spec, s);
+        const CameraFrame frame =
+            from == FrameFrom::page ? reference_frame(c.spec) : model_frame(c.spec, s);
         return Shot{frame, model_ray(frame, c.x, c.y, s)};
       },
       otherwise);
 }
 
 std::string describe(const PixelCase& c, FrameFrom from) {
-  return "  " + describe(c.spec) + (from == FrameFrom::page ? " (frame from the page's formulas)" : "") +
-         ", pixel (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")\n";
+  return "  " + describe(c.spec) +
+         (from == FrameFrom::page ? " (frame from the page's formulas)" : "") + ", pixel (" +
+         std::to_string(c.x) + ", " + std::to_string(c.y) + ")\n";
 }
 
 }  // namespace
@@ -389,16 +488,19 @@ void check_points(const std::string& property, const std::vector<PointCase>& cas
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const PointCase& c = cases[i];
     const vec3 expected = c.ray.origin + c.t * c.ray.direction;
-    failures.record(close(got[i], expected, k_same_tolerance), distance(got[i], expected), [&] {
-      return "  ray o = " + str(c.ray.origin) + ", d = " + str(c.ray.direction) + ", t = " + num(c.t) +
-             "\n  expected o + t d = " + str(expected) + "\n  got                " + str(got[i]);
-    });
+    failures.record(close(got[i], expected, k_same_tolerance),
+                    test::relative_distance(got[i], expected), [&] {
+                      return "  ray o = " + str(c.ray.origin) + ", d = " + str(c.ray.direction) +
+                             ", t = " + num(c.t) + "\n  expected o + t d = " + str(expected) +
+                             "\n  got                " + str(got[i]);
+                    });
   }
   expect_none(failures, [&] {
-    return diagnosis<vec3>(got, std::vector<Slip>(k_point_slips),
-                           [&](std::size_t i, Slip s) { return model_point(cases[i].ray, cases[i].t, s); },
-                           "hint: r(t) = o + t d, for any t and with d as it is; see "
-                           "docs/01_rays.md#exercise-1-the-point-on-a-ray");
+    return diagnosis<vec3>(
+        got, std::vector<Slip>(k_point_slips),
+        [&](std::size_t i, Slip s) { return model_point(cases[i].ray, cases[i].t, s); },
+        "hint: r(t) = o + t d, for any t and with d as it is; see "
+        "docs/01_rays.md#exercise-1-the-point-on-a-ray");
   });
 }
 
@@ -407,14 +509,17 @@ const Ray k_ray_b{{-7, 0.125, 2}, {0.3, 0.4, -1.2}};
 
 }  // namespace
 
-TEST_CASE("t counts whole directions from the origin: the direction is used as it is, not normalized",
-          "[exercise][ch01]") {
-  check_points("point_at(ray, t) = o + t d",
-               {{k_ray_a, 0}, {k_ray_a, 1}, {k_ray_a, 2.5}, {k_ray_b, 1}, {k_ray_b, 0.1}, {k_ray_b, 7.25}});
+TEST_CASE(
+    "t counts whole directions from the origin: the direction is used as it is, not normalized",
+    "[exercise][ch01]") {
+  check_points(
+      "point_at(ray, t) = o + t d",
+      {{k_ray_a, 0}, {k_ray_a, 1}, {k_ray_a, 2.5}, {k_ray_b, 1}, {k_ray_b, 0.1}, {k_ray_b, 7.25}});
 }
 
 TEST_CASE("a negative t is a point behind the ray's origin, on the same line", "[exercise][ch01]") {
-  check_points("point_at(ray, t) = o + t d for t < 0", {{k_ray_a, -2}, {k_ray_a, -0.375}, {k_ray_b, -10.5}});
+  check_points("point_at(ray, t) = o + t d for t < 0",
+               {{k_ray_a, -2}, {k_ray_a, -0.375}, {k_ray_b, -10.5}});
 }
 
 // --- Exercise 2: the camera's frame ---------------------------------------------------------
@@ -433,50 +538,64 @@ void check_frame_field(const std::string& property, const std::string& formula, 
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const auto expected = field(reference_frame(specs[i]));
     const auto answer = field(got[i]);
-    failures.record(close(answer, expected, k_same_tolerance), distance(answer, expected), [&] {
-      std::ostringstream out;
-      out << "  " << describe(specs[i]) << "\n  expected " << formula << " = " << text(expected)
-          << "\n  got " << text(answer);
-      return out.str();
-    });
+    failures.record(close(answer, expected, k_same_tolerance),
+                    test::relative_distance(answer, expected), [&] {
+                      std::ostringstream out;
+                      out << "  " << describe(specs[i]) << "\n  expected " << formula << " = "
+                          << text(expected) << "\n  got " << text(answer);
+                      return out.str();
+                    });
   }
   expect_none(failures, [&] {
-    return diagnosis<CameraFrame>(got, std::vector<Slip>(k_frame_slips),
-                                  [&](std::size_t i, Slip s) { return model_frame(specs[i], s); }, otherwise);
+    return diagnosis<CameraFrame>(
+        got, std::vector<Slip>(k_frame_slips),
+        [&](std::size_t i, Slip s) { return model_frame(specs[i], s); }, otherwise);
   });
 }
 
 }  // namespace
 
 TEST_CASE("forward is the unit vector from the eye towards look_at", "[exercise][ch01]") {
-  check_frame_field("forward = normalize(look_at - eye)", "forward", [](const CameraFrame& f) { return f.forward; },
-                    "hint: forward = normalize(look_at - eye); see docs/01_rays.md#building-the-cameras-frame");
+  check_frame_field(
+      "forward = normalize(look_at - eye)", "forward",
+      [](const CameraFrame& f) { return f.forward; },
+      "hint: forward = normalize(look_at - eye); see docs/01_rays.md#building-the-cameras-frame");
 }
 
-TEST_CASE("right is forward x up, normalized: perpendicular to the view and to the given up, to the image's right",
+TEST_CASE(
+    "right is forward x up, normalized: perpendicular to the view and to the given up, to the "
+    "image's right",
+    "[exercise][ch01]") {
+  check_frame_field(
+      "right = normalize(forward x up)", "right", [](const CameraFrame& f) { return f.right; },
+      "hint: right = normalize(forward x up), with the normalized forward and the given up; see "
+      "docs/01_rays.md#building-the-cameras-frame");
+}
+
+TEST_CASE("up' is right x forward: perpendicular to the view, on the side of the given up",
           "[exercise][ch01]") {
-  check_frame_field("right = normalize(forward x up)", "right", [](const CameraFrame& f) { return f.right; },
-                    "hint: right = normalize(forward x up), with the normalized forward and the given up; see "
-                    "docs/01_rays.md#building-the-cameras-frame");
+  check_frame_field(
+      "up' = right x forward", "up'", [](const CameraFrame& f) { return f.up; },
+      "hint: up' = right x forward, from the unit right and forward (so it is unit too); see "
+      "docs/01_rays.md#building-the-cameras-frame");
 }
 
-TEST_CASE("up' is right x forward: perpendicular to the view, on the side of the given up", "[exercise][ch01]") {
-  check_frame_field("up' = right x forward", "up'", [](const CameraFrame& f) { return f.up; },
-                    "hint: up' = right x forward, from the unit right and forward (so it is unit too); see "
-                    "docs/01_rays.md#building-the-cameras-frame");
-}
-
-TEST_CASE("the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle", "[exercise][ch01]") {
-  check_frame_field("half_height h = tan(fov / 2)", "h", [](const CameraFrame& f) { return f.half_height; },
-                    "hint: h = half_height = tan(fov / 2), with fov converted from degrees to radians; see "
-                    "docs/01_rays.md#building-the-cameras-frame");
-}
-
-TEST_CASE("the image plane is 2 w wide: w = h * width / height, for 320 x 180, 37 x 23, 640 x 240 and 180 x 320",
+TEST_CASE("the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle",
           "[exercise][ch01]") {
-  check_frame_field("half_width w = h * width / height", "w", [](const CameraFrame& f) { return f.half_width; },
-                    "hint: w = half_width = h * width / height (square pixels), in real arithmetic; see "
-                    "docs/01_rays.md#building-the-cameras-frame");
+  check_frame_field(
+      "half_height h = tan(fov / 2)", "h", [](const CameraFrame& f) { return f.half_height; },
+      "hint: h = half_height = tan(fov / 2), with fov converted from degrees to radians; see "
+      "docs/01_rays.md#building-the-cameras-frame");
+}
+
+TEST_CASE(
+    "the image plane is 2 w wide: w = h * width / height, for 320 x 180, 37 x 23, 640 x 240 and "
+    "180 x 320",
+    "[exercise][ch01]") {
+  check_frame_field(
+      "half_width w = h * width / height", "w", [](const CameraFrame& f) { return f.half_width; },
+      "hint: w = half_width = h * width / height (square pixels), in real arithmetic; see "
+      "docs/01_rays.md#building-the-cameras-frame");
 }
 
 TEST_CASE("the frame keeps the eye and the image size", "[exercise][ch01]") {
@@ -486,17 +605,19 @@ TEST_CASE("the frame keeps the eye and the image size", "[exercise][ch01]") {
     const CameraFrame f = camera_frame(s);
     const bool ok = f.eye == s.eye && f.width == s.width && f.height == s.height;
     failures.record(ok, 1, [&] {
-      return "  " + describe(s) + "\n  got eye " + str(f.eye) + ", " + std::to_string(f.width) + " x " +
-             std::to_string(f.height);
+      return "  " + describe(s) + "\n  got eye " + str(f.eye) + ", " + std::to_string(f.width) +
+             " x " + std::to_string(f.height);
     });
   }
   expect_none(failures, [] {
-    return std::string("hint: copy eye, width and height from the camera into the frame; see "
-                       "docs/01_rays.md#exercise-2-the-cameras-frame");
+    return std::string(
+        "hint: copy eye, width and height from the camera into the frame; see "
+        "docs/01_rays.md#exercise-2-the-cameras-frame");
   });
 }
 
-TEST_CASE("the camera frame is orthonormal and right-handed for 200 random cameras", "[exercise][ch01]") {
+TEST_CASE("the camera frame is orthonormal and right-handed for 200 random cameras",
+          "[exercise][ch01]") {
   Random rng(0x01f7a3e);
   std::vector<CameraSpec> specs;
   while (specs.size() < 200) {
@@ -505,39 +626,50 @@ TEST_CASE("the camera frame is orthonormal and right-handed for 200 random camer
     spec.look_at = spec.eye + rng.unit_vector() * rng.uniform(0.01, 10);
     spec.up = rng.unit_vector() * rng.uniform(0.1, 3);
     // Keep up away from the view, so that the models' frames are well conditioned.
-    if (glm::length(glm::cross(glm::normalize(spec.up), glm::normalize(spec.look_at - spec.eye))) < 0.1) continue;
+    if (glm::length(glm::cross(glm::normalize(spec.up), glm::normalize(spec.look_at - spec.eye))) <
+        0.1)
+      continue;
     specs.push_back(spec);
   }
   std::vector<CameraFrame> got;
   for (const CameraSpec& s : specs) got.push_back(camera_frame(s));
-  test::Failures failures("forward, right, up' unit, perpendicular, cross(right, forward) = up', up' towards up");
+  test::Failures failures(
+      "forward, right, up' unit, perpendicular, cross(right, forward) = up', up' towards up");
   for (std::size_t i = 0; i < specs.size(); ++i) {
     const CameraFrame& f = got[i];
-    const real errors[] = {std::abs(glm::length(f.forward) - 1), std::abs(glm::length(f.right) - 1),
-                           std::abs(glm::length(f.up) - 1),      std::abs(glm::dot(f.forward, f.right)),
-                           std::abs(glm::dot(f.forward, f.up)),  std::abs(glm::dot(f.right, f.up)),
+    const real errors[] = {std::abs(glm::length(f.forward) - 1),
+                           std::abs(glm::length(f.right) - 1),
+                           std::abs(glm::length(f.up) - 1),
+                           std::abs(glm::dot(f.forward, f.right)),
+                           std::abs(glm::dot(f.forward, f.up)),
+                           std::abs(glm::dot(f.right, f.up)),
                            glm::length(glm::cross(f.right, f.forward) - f.up)};
     real worst = 0;
     for (const real e : errors) worst = std::isnan(e) ? k_infinity : std::max(worst, e);
     const bool leans_up = glm::dot(f.up, specs[i].up) > 0;
-    const bool looks_at = close(f.forward, glm::normalize(specs[i].look_at - specs[i].eye), k_same_tolerance);
-    failures.record(worst <= k_unit_tolerance && leans_up && looks_at, leans_up && looks_at ? worst : k_infinity,
-                    [&] {
-                      return "  " + describe(specs[i]) + "\n  got forward " + str(f.forward) + "\n      right " +
-                             str(f.right) + "\n      up' " + str(f.up) + "\n  worst |length - 1|, |dot| or "
-                             "|right x forward - up'| = " + num(worst) + (leans_up ? "" : "; up' leans away from up") +
+    const bool looks_at =
+        close(f.forward, glm::normalize(specs[i].look_at - specs[i].eye), k_same_tolerance);
+    failures.record(worst <= k_unit_tolerance && leans_up && looks_at,
+                    leans_up && looks_at ? worst : k_infinity, [&] {
+                      return "  " + describe(specs[i]) + "\n  got forward " + str(f.forward) +
+                             "\n      right " + str(f.right) + "\n      up' " + str(f.up) +
+                             "\n  worst |length - 1|, |dot| or "
+                             "|right x forward - up'| = " +
+                             num(worst) + (leans_up ? "" : "; up' leans away from up") +
                              (looks_at ? "" : "; forward is not normalize(look_at - eye)");
                     });
   }
   expect_none(failures, [&] {
-    return diagnosis<CameraFrame>(got, std::vector<Slip>(k_frame_slips),
-                                  [&](std::size_t i, Slip s) { return model_frame(specs[i], s); },
-                                  "hint: forward = normalize(look_at - eye), right = normalize(forward x up), "
-                                  "up' = right x forward; see docs/01_rays.md#building-the-cameras-frame");
+    return diagnosis<CameraFrame>(
+        got, std::vector<Slip>(k_frame_slips),
+        [&](std::size_t i, Slip s) { return model_frame(specs[i], s); },
+        "hint: forward = normalize(look_at - eye), right = normalize(forward x up), "
+        "up' = right x forward; see docs/01_rays.md#building-the-cameras-frame");
   });
 }
 
-TEST_CASE("an invalid camera is rejected with a message that says what is wrong", "[exercise][ch01]") {
+TEST_CASE("an invalid camera is rejected with a message that says what is wrong",
+          "[exercise][ch01]") {
   struct Invalid {
     CameraSpec spec;
     const char* what;            // what is wrong with it
@@ -555,8 +687,11 @@ TEST_CASE("an invalid camera is rejected with a message that says what is wrong"
   add("up against the view", "parallel", [](CameraSpec& s) { s.up = s.eye - s.look_at; });
   add("up zero", "up", [](CameraSpec& s) { s.up = {0, 0, 0}; });
   for (const real fov : {0.0, -30.0, 180.0, 270.0, std::nan("")})
-    add(fov == 0 ? "fov 0" : fov < 0 ? "fov negative" : fov >= 180 ? "fov 180 or more" : "fov NaN", "field of view",
-        [fov](CameraSpec& s) { s.vertical_fov_degrees = fov; });
+    add(fov == 0     ? "fov 0"
+        : fov < 0    ? "fov negative"
+        : fov >= 180 ? "fov 180 or more"
+                     : "fov NaN",
+        "field of view", [fov](CameraSpec& s) { s.vertical_fov_degrees = fov; });
   add("width 0", "size", [](CameraSpec& s) { s.width = 0; });
   add("height -1", "size", [](CameraSpec& s) { s.height = -1; });
   add("eye NaN", "eye", [](CameraSpec& s) { s.eye.x = std::nan(""); });
@@ -574,18 +709,24 @@ TEST_CASE("an invalid camera is rejected with a message that says what is wrong"
       message = e.what();
     }
     accepted += thrown ? 0 : 1;
-    failures.record(thrown && message.find(c.expected_words) != std::string::npos, thrown ? 1 : 2, [&] {
-      return std::string("  ") + c.what + ": " + describe(c.spec) + "\n  expected rt::invalid_input saying \"" +
-             c.expected_words + "\"\n  got " + (thrown ? "\"" + message + "\"" : std::string("a frame, no exception"));
-    });
+    failures.record(
+        thrown && message.find(c.expected_words) != std::string::npos, thrown ? 1 : 2, [&] {
+          return std::string("  ") + c.what + ": " + describe(c.spec) +
+                 "\n  expected rt::invalid_input saying \"" + c.expected_words + "\"\n  got " +
+                 (thrown ? "\"" + message + "\"" : std::string("a frame, no exception"));
+        });
   }
   expect_none(failures, [&] {
-    return accepted > 0 ? std::string("hint: camera_frame returned a frame for a camera that cannot work: first "
-                                      "call validate(spec) (rt::validate), which throws rt::invalid_input with a "
-                                      "clear message; "
-                                      "see docs/01_rays.md#exercise-2-the-cameras-frame")
-                        : std::string("hint: let rt::validate(spec)'s exception through unchanged, its message names "
-                                      "the field; see docs/01_rays.md#exercise-2-the-cameras-frame");
+    return accepted > 0
+               ? std::string(
+                     "hint: camera_frame returned a frame for a camera that cannot work: first "
+                     "call validate(spec) (rt::validate), which throws rt::invalid_input with a "
+                     "clear message; "
+                     "see docs/01_rays.md#exercise-2-the-cameras-frame")
+               : std::string(
+                     "hint: let rt::validate(spec)'s exception through unchanged, its message "
+                     "names "
+                     "the field; see docs/01_rays.md#exercise-2-the-cameras-frame");
   });
 }
 
@@ -597,8 +738,8 @@ namespace {
 
 // Checks the rays of `cases` against a property `ok(case, ray) -> badness (0 when right)`.
 template <class Badness, class Describe>
-void check_rays(const std::string& property, const std::vector<PixelCase>& cases, FrameFrom from, Badness badness,
-                Describe describe_wrong, const std::string& otherwise) {
+void check_rays(const std::string& property, const std::vector<PixelCase>& cases, FrameFrom from,
+                Badness badness, Describe describe_wrong, const std::string& otherwise) {
   const std::vector<Ray> got = rays_of(cases, from);
   test::Failures failures(property);
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -624,14 +765,17 @@ TEST_CASE("the centre pixel of an odd-sized image looks along forward", "[exerci
   check_rays(
       "the ray through the centre pixel is along forward", cases, FrameFrom::page,
       [](const PixelCase& c, const Ray& r) {
-        return beyond(angle_between(r.direction, reference_frame(c.spec).forward), k_angle_tolerance);
+        return beyond(angle_between(r.direction, reference_frame(c.spec).forward),
+                      k_angle_tolerance);
       },
       [](const PixelCase& c, const Ray& r) {
-        return "  expected direction forward = " + str(reference_frame(c.spec).forward) + "\n  got " +
-               str(r.direction) + ", " + num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) +
+        return "  expected direction forward = " + str(reference_frame(c.spec).forward) +
+               "\n  got " + str(r.direction) + ", " +
+               num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) +
                " degrees off";
       },
-      "hint: the centre pixel's centre is at u = v = 0, so its ray is forward: u = 2 (x + 0.5) / width - 1, "
+      "hint: the centre pixel's centre is at u = v = 0, so its ray is forward: u = 2 (x + 0.5) / "
+      "width - 1, "
       "v = 1 - 2 (y + 0.5) / height; see docs/01_rays.md#generating-primary-rays");
 }
 
@@ -642,16 +786,21 @@ TEST_CASE("every primary ray starts at the eye and has a unit direction", "[exer
       for (int x = 0; x < s.width; ++x) cases.push_back({s, x, y});
   check_rays(
       "the ray starts at camera.eye", cases, FrameFrom::page,
-      [](const PixelCase& c, const Ray& r) { return beyond(distance(r.origin, c.spec.eye), 0); },
+      [](const PixelCase& c, const Ray& r) {
+        return beyond(test::relative_distance(r.origin, c.spec.eye), 0);
+      },
       [](const PixelCase& c, const Ray& r) {
         return "  expected origin " + str(c.spec.eye) + "\n  got " + str(r.origin);
       },
       "hint: every primary ray starts at camera.eye; see docs/01_rays.md#generating-primary-rays");
   check_rays(
       "|direction| = 1", cases, FrameFrom::page,
-      [](const PixelCase&, const Ray& r) { return beyond(glm::length(r.direction) - 1, k_unit_tolerance); },
       [](const PixelCase&, const Ray& r) {
-        return "  got direction " + str(r.direction) + " of length " + num(glm::length(r.direction));
+        return beyond(glm::length(r.direction) - 1, k_unit_tolerance);
+      },
+      [](const PixelCase&, const Ray& r) {
+        return "  got direction " + str(r.direction) + " of length " +
+               num(glm::length(r.direction));
       },
       "hint: normalize the direction, so that t is the distance from the eye; see "
       "docs/01_rays.md#generating-primary-rays");
@@ -683,7 +832,8 @@ TEST_CASE("the top row looks up and the bottom row looks down", "[exercise][ch01
         return "  expected direction.up' " + std::string(c.y == 0 ? "> 0" : "< 0") + "\n  got " +
                num(along(c, r, &CameraFrame::up)) + " (direction " + str(r.direction) + ")";
       },
-      "hint: image y counts rows DOWN, up' points UP: v = 1 - 2 (y + 0.5) / height, and the ray goes along "
+      "hint: image y counts rows DOWN, up' points UP: v = 1 - 2 (y + 0.5) / height, and the ray "
+      "goes along "
       "+v h up'; see docs/01_rays.md#generating-primary-rays");
 }
 
@@ -696,17 +846,19 @@ TEST_CASE("the left column looks left and the right column looks right", "[exerc
       cases.push_back({s, s.width - 1, y});
     }
   check_rays(
-      "the left column's rays have direction.right < 0, the right column's > 0", cases, FrameFrom::your_camera_frame,
+      "the left column's rays have direction.right < 0, the right column's > 0", cases,
+      FrameFrom::your_camera_frame,
       [](const PixelCase& c, const Ray& r) {
         const real a = along(c, r, &CameraFrame::right);
         return (c.x == 0 ? a < 0 : a > 0) ? 0 : std::isnan(a) ? k_infinity : 1 + std::abs(a);
       },
       [](const PixelCase& c, const Ray& r) {
-        return "  expected direction.right " + std::string(c.x == 0 ? "< 0" : "> 0") + " for right = " +
-               str(reference_frame(c.spec).right) + "\n  got " + num(along(c, r, &CameraFrame::right)) +
-               " (direction " + str(r.direction) + ")";
+        return "  expected direction.right " + std::string(c.x == 0 ? "< 0" : "> 0") +
+               " for right = " + str(reference_frame(c.spec).right) + "\n  got " +
+               num(along(c, r, &CameraFrame::right)) + " (direction " + str(r.direction) + ")";
       },
-      "hint: image x grows along right = normalize(forward x up): u = 2 (x + 0.5) / width - 1, and the ray goes "
+      "hint: image x grows along right = normalize(forward x up): u = 2 (x + 0.5) / width - 1, and "
+      "the ray goes "
       "along +u w right; see docs/01_rays.md#generating-primary-rays");
 }
 
@@ -720,47 +872,60 @@ TEST_CASE("mirror pixels get mirror rays", "[exercise][ch01]") {
       cases.push_back({s, s.width - 1 - x, s.height - 1 - y});
     }
   const std::vector<Ray> got = rays_of(cases, FrameFrom::page);
-  test::Failures failures("mirror pixels: direction.right and direction.up' opposite, direction.forward equal");
+  test::Failures failures(
+      "mirror pixels: direction.right and direction.up' opposite, direction.forward equal");
   for (std::size_t i = 0; i < cases.size(); i += 2) {
     const Ray& a = got[i];
     const Ray& b = got[i + 1];
-    const real errors[] = {along(cases[i], a, &CameraFrame::right) + along(cases[i + 1], b, &CameraFrame::right),
-                           along(cases[i], a, &CameraFrame::up) + along(cases[i + 1], b, &CameraFrame::up),
-                           along(cases[i], a, &CameraFrame::forward) - along(cases[i + 1], b, &CameraFrame::forward)};
+    const real errors[] = {
+        along(cases[i], a, &CameraFrame::right) + along(cases[i + 1], b, &CameraFrame::right),
+        along(cases[i], a, &CameraFrame::up) + along(cases[i + 1], b, &CameraFrame::up),
+        along(cases[i], a, &CameraFrame::forward) - along(cases[i + 1], b, &CameraFrame::forward)};
     real worst = 0;
     for (const real e : errors) worst = std::max(worst, beyond(e, k_same_tolerance));
     failures.record(worst == 0, worst, [&] {
-      return describe(cases[i], FrameFrom::page) + "  and its mirror pixel (" + std::to_string(cases[i + 1].x) +
-             ", " + std::to_string(cases[i + 1].y) + ")\n  got directions " + str(a.direction) + " and " +
-             str(b.direction) + "\n  sums along right and up', difference along forward: " + num(errors[0]) + ", " +
+      return describe(cases[i], FrameFrom::page) + "  and its mirror pixel (" +
+             std::to_string(cases[i + 1].x) + ", " + std::to_string(cases[i + 1].y) +
+             ")\n  got directions " + str(a.direction) + " and " + str(b.direction) +
+             "\n  sums along right and up', difference along forward: " + num(errors[0]) + ", " +
              num(errors[1]) + ", " + num(errors[2]);
     });
   }
   expect_none(failures, [&] {
-    return ray_diagnosis(cases, got, FrameFrom::page,
-                         "hint: the ray goes through the pixel's centre (x + 0.5, y + 0.5); then u and v of mirror "
-                         "pixels are opposite; see docs/01_rays.md#generating-primary-rays");
+    return ray_diagnosis(
+        cases, got, FrameFrom::page,
+        "hint: the ray goes through the pixel's centre (x + 0.5, y + 0.5); then u and v of mirror "
+        "pixels are opposite; see docs/01_rays.md#generating-primary-rays");
   });
 }
 
-TEST_CASE("a ray through any pixel has direction normalize(forward + u w right + v h up')", "[exercise][ch01]") {
+TEST_CASE("a ray through any pixel has direction normalize(forward + u w right + v h up')",
+          "[exercise][ch01]") {
   std::vector<PixelCase> cases;
   for (const CameraSpec& s : general_cameras())
-    for (auto [x, y] : {std::pair{0, 0}, {s.width - 1, 1}, {s.width / 3, s.height - 1}, {s.width / 2 + 3, s.height / 4},
+    for (auto [x, y] : {std::pair{0, 0},
+                        {s.width - 1, 1},
+                        {s.width / 3, s.height - 1},
+                        {s.width / 2 + 3, s.height / 4},
                         {-3, s.height + 2}})  // the last one outside the image: extrapolated
       cases.push_back({s, x, y});
   check_rays(
       "direction = normalize(forward + u w right + v h up')", cases, FrameFrom::page,
       [](const PixelCase& c, const Ray& r) {
-        return beyond(distance(r.direction, model_ray(reference_frame(c.spec), c.x, c.y, Slip::none).direction),
-                      k_same_tolerance);
+        return beyond(
+            test::relative_distance(
+                r.direction, model_ray(reference_frame(c.spec), c.x, c.y, Slip::none).direction),
+            k_same_tolerance);
       },
       [](const PixelCase& c, const Ray& r) {
-        return "  expected direction " + str(model_ray(reference_frame(c.spec), c.x, c.y, Slip::none).direction) +
+        return "  expected direction " +
+               str(model_ray(reference_frame(c.spec), c.x, c.y, Slip::none).direction) +
                "\n  got                " + str(r.direction);
       },
-      "hint: u = 2 (x + 0.5) / width - 1, v = 1 - 2 (y + 0.5) / height, direction = normalize(forward + u w right "
-      "+ v h up') with w = half_width, h = half_height; see docs/01_rays.md#generating-primary-rays");
+      "hint: u = 2 (x + 0.5) / width - 1, v = 1 - 2 (y + 0.5) / height, direction = "
+      "normalize(forward + u w right "
+      "+ v h up') with w = half_width, h = half_height; see "
+      "docs/01_rays.md#generating-primary-rays");
 }
 
 // --- The whole camera: camera_frame and primary_ray together ---------------------------------
@@ -774,24 +939,30 @@ real edge_angle(real fov, int rows) { return std::atan((1 - real(1) / rows) * st
 
 }  // namespace
 
-TEST_CASE("the top and bottom rows make half the field of view's angle with forward, less half a pixel",
-          "[exercise][ch01]") {
+TEST_CASE(
+    "the top and bottom rows make half the field of view's angle with forward, less half a pixel",
+    "[exercise][ch01]") {
   std::vector<PixelCase> cases;
   for (const real fov : {30.0, 50.0, 75.0, 130.0}) {
     const CameraSpec s = oblique(97, 81, fov);
     cases.push_back({s, 48, 0});
     cases.push_back({s, 48, 80});
   }
-  const auto expected = [](const PixelCase& c) { return edge_angle(radians(c.spec.vertical_fov_degrees), 81); };
+  const auto expected = [](const PixelCase& c) {
+    return edge_angle(radians(c.spec.vertical_fov_degrees), 81);
+  };
   check_rays(
-      "the angle between forward and the top and bottom row's rays is atan((1 - 1/height) tan(fov / 2))", cases,
-      FrameFrom::your_camera_frame,
+      "the angle between forward and the top and bottom row's rays is atan((1 - 1/height) tan(fov "
+      "/ 2))",
+      cases, FrameFrom::your_camera_frame,
       [&](const PixelCase& c, const Ray& r) {
-        return beyond(angle_between(r.direction, reference_frame(c.spec).forward) - expected(c), k_angle_tolerance);
+        return beyond(angle_between(r.direction, reference_frame(c.spec).forward) - expected(c),
+                      k_angle_tolerance);
       },
       [&](const PixelCase& c, const Ray& r) {
         return "  expected " + num(degrees(expected(c))) + " degrees from forward\n  got      " +
-               num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) + " degrees";
+               num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) +
+               " degrees";
       },
       "hint: h = half_height = tan(fov / 2) with the fov in radians, and the row's centre is at "
       "v = 1 - 2 (y + 0.5) / height; see docs/01_rays.md#building-the-cameras-frame");
@@ -800,7 +971,8 @@ TEST_CASE("the top and bottom rows make half the field of view's angle with forw
 TEST_CASE("corner rays make the right angle with forward", "[exercise][ch01]") {
   std::vector<PixelCase> cases;
   for (const CameraSpec& s : {oblique(320, 180, 75), oblique(37, 23, 50), oblique(640, 240, 30)})
-    for (auto [x, y] : {std::pair{0, 0}, {s.width - 1, 0}, {0, s.height - 1}, {s.width - 1, s.height - 1}})
+    for (auto [x, y] :
+         {std::pair{0, 0}, {s.width - 1, 0}, {0, s.height - 1}, {s.width - 1, s.height - 1}})
       cases.push_back({s, x, y});
   // The corner pixel's centre is half a pixel inside both edges of the image plane.
   const auto expected = [](const PixelCase& c) {
@@ -810,15 +982,19 @@ TEST_CASE("corner rays make the right angle with forward", "[exercise][ch01]") {
     return std::atan(std::sqrt(u * u + v * v));
   };
   check_rays(
-      "a corner pixel's ray is atan(sqrt((u w)^2 + (v h)^2)) from forward", cases, FrameFrom::your_camera_frame,
+      "a corner pixel's ray is atan(sqrt((u w)^2 + (v h)^2)) from forward", cases,
+      FrameFrom::your_camera_frame,
       [&](const PixelCase& c, const Ray& r) {
-        return beyond(angle_between(r.direction, reference_frame(c.spec).forward) - expected(c), k_angle_tolerance);
+        return beyond(angle_between(r.direction, reference_frame(c.spec).forward) - expected(c),
+                      k_angle_tolerance);
       },
       [&](const PixelCase& c, const Ray& r) {
         return "  expected " + num(degrees(expected(c))) + " degrees from forward\n  got      " +
-               num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) + " degrees";
+               num(degrees(angle_between(r.direction, reference_frame(c.spec).forward))) +
+               " degrees";
       },
-      "hint: w = h * width / height, h = tan(fov / 2), and the ray goes through the pixel's centre; see "
+      "hint: w = h * width / height, h = tan(fov / 2), and the ray goes through the pixel's "
+      "centre; see "
       "docs/01_rays.md#generating-primary-rays");
 }
 
@@ -836,21 +1012,26 @@ TEST_CASE("a wide image sees more sideways than upwards: pixels are square", "[e
   const auto on_plane = [&](std::size_t i) {
     return got[i].direction / along(cases[i], got[i], &CameraFrame::forward);
   };
-  test::Failures failures("a pixel is as wide (along right) as it is high (along up') on the image plane");
+  test::Failures failures(
+      "a pixel is as wide (along right) as it is high (along up') on the image plane");
   for (std::size_t i = 0; i < cases.size(); i += 3) {
-    const real width = glm::dot(on_plane(i + 1) - on_plane(i), reference_frame(cases[i].spec).right);
+    const real width =
+        glm::dot(on_plane(i + 1) - on_plane(i), reference_frame(cases[i].spec).right);
     const real height = glm::dot(on_plane(i) - on_plane(i + 2), reference_frame(cases[i].spec).up);
     const real expected = 2 * reference_frame(cases[i].spec).half_height / cases[i].spec.height;
-    const real badness = std::max(beyond(distance(width, expected), k_same_tolerance * 1e3),
-                                  beyond(distance(height, expected), k_same_tolerance * 1e3));
+    const real badness =
+        std::max(beyond(test::relative_distance(width, expected), k_same_tolerance * 1e3),
+                 beyond(test::relative_distance(height, expected), k_same_tolerance * 1e3));
     failures.record(badness == 0, badness, [&] {
-      return describe(cases[i], FrameFrom::your_camera_frame) + "  expected a pixel 2 h / height = " + num(expected) +
-             " wide and high\n  got " + num(width) + " wide, " + num(height) + " high";
+      return describe(cases[i], FrameFrom::your_camera_frame) +
+             "  expected a pixel 2 h / height = " + num(expected) + " wide and high\n  got " +
+             num(width) + " wide, " + num(height) + " high";
     });
   }
   expect_none(failures, [&] {
     return ray_diagnosis(cases, got, FrameFrom::your_camera_frame,
-                         "hint: w = h * width / height for u, h for v; see docs/01_rays.md#building-the-cameras-frame");
+                         "hint: w = h * width / height for u, h for v; see "
+                         "docs/01_rays.md#building-the-cameras-frame");
   });
 }
 
@@ -858,7 +1039,8 @@ TEST_CASE("extreme but valid cameras still give finite unit rays", "[exercise][c
   CameraSpec far_away = oblique(9, 9, 60);
   far_away.eye += vec3(1e12, -1e12, 1e12);
   far_away.look_at += vec3(1e12, -1e12, 1e12);
-  CameraSpec tilted = camera({0.5, -1, 2}, {0.5, -1, 1}, {0, 1e-5, -1}, 60, 9, 7);  // up almost along the view
+  CameraSpec tilted =
+      camera({0.5, -1, 2}, {0.5, -1, 1}, {0, 1e-5, -1}, 60, 9, 7);  // up almost along the view
   std::vector<PixelCase> cases;
   for (const CameraSpec& s : {oblique(9, 9, 179.9), oblique(9, 9, 1e-4), far_away, tilted})
     for (int y = 0; y < s.height; ++y)
@@ -866,11 +1048,14 @@ TEST_CASE("extreme but valid cameras still give finite unit rays", "[exercise][c
   check_rays(
       "the direction is finite and |direction| = 1", cases, FrameFrom::your_camera_frame,
       [](const PixelCase&, const Ray& r) {
-        return is_finite(r.direction) ? beyond(glm::length(r.direction) - 1, k_unit_tolerance) : k_infinity;
+        return is_finite(r.direction) ? beyond(glm::length(r.direction) - 1, k_unit_tolerance)
+                                      : k_infinity;
       },
       [](const PixelCase&, const Ray& r) {
-        return "  got direction " + str(r.direction) + " of length " + num(glm::length(r.direction));
+        return "  got direction " + str(r.direction) + " of length " +
+               num(glm::length(r.direction));
       },
-      "hint: normalize forward, right and the direction; nothing here divides by a number that can be zero; see "
+      "hint: normalize forward, right and the direction; nothing here divides by a number that can "
+      "be zero; see "
       "docs/01_rays.md#precision");
 }

@@ -4,13 +4,14 @@
 // A failing check prints the case in full precision, what was expected, what came back, and
 // the hint of the typical mistake that reproduces the answer (sphere_models.h). Sets of many
 // cases report one failure per property: how many cases fail, and the worst one.
+#include "sphere.h"
+
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
 #include <vector>
 
 #include "rt_test.h"
-#include "sphere.h"
 #include "sphere_cases.h"
 #include "sphere_models.h"
 
@@ -23,10 +24,11 @@ using rt::test::str;
 namespace {
 
 // One case, all outputs (or those in `checked`), one message: true when it passes.
-bool check_case(const Ray& ray, const Sphere& sphere, const Interval& interval, const std::string& otherwise,
-                Checked checked = k_all) {
+bool check_case(const Ray& ray, const Sphere& sphere, const Interval& interval,
+                const std::string& otherwise, Checked checked = k_all) {
   const HitResult got = intersect(ray, sphere, interval);
-  const std::optional<Failure> failure = examine(ray, sphere, interval, got, expected_hit(ray, sphere, interval), otherwise, checked);
+  const std::optional<Failure> failure =
+      examine(ray, sphere, interval, got, expected_hit(ray, sphere, interval), otherwise, checked);
   RT_EXPECT(!failure, [&] { return failure->message; });
   return !failure;
 }
@@ -41,7 +43,8 @@ void expect_properties(std::initializer_list<const Failures*> properties) {
     if (f->none()) continue;
     const std::string report = f->report();
     RT_EXPECT(false, [&] {
-      return shown ? "also: " + report.substr(0, report.find("; the worst")) + " (the worst is shown once the above passes)"
+      return shown ? "also: " + report.substr(0, report.find("; the worst")) +
+                         " (the worst is shown once the above passes)"
                    : report;
     });
     shown = true;
@@ -55,14 +58,18 @@ void expect_properties(std::initializer_list<const Failures*> properties) {
 // not along an axis, so that the typical mistakes do not coincide with the right answer (r = 1
 // hides an unnormalized normal, |d| = 1 a missing a = d.d) or with each other.
 
-TEST_CASE("a ray aimed at the centre hits the near side at its distance minus the radius", "[exercise][ch02]") {
+TEST_CASE("a ray aimed at the centre hits the near side at its distance minus the radius",
+          "[exercise][ch02]") {
   // |f| = 1.47 and r = 1.3, |d| = 1.1: t = (|f| - r) / |d| = 0.155, entering, n = f / |f|.
   const Sphere sphere{{1.5, -0.75, -2}, 1.3};
   const vec3 f{0.6, -0.9, 1.0};
   check_case({sphere.center + f, -0.75 * f}, sphere, Interval::in_front(),
-             "hint: aimed at the centre from outside, t = t1 = (|f| - r) / |d|, the near root: half-b form "
-             "(-b' - sqrt(D')) / a with b' = f.d, D' = b'^2 - a c (textbook form (-b - sqrt(D)) / 2a with b = 2 f.d); "
-             "the point is o + t d, the normal (p - c) / r, front_face true; " + std::string(k_see_solving));
+             "hint: aimed at the centre from outside, t = t1 = (|f| - r) / |d|, the near root: "
+             "half-b form "
+             "(-b' - sqrt(D')) / a with b' = f.d, D' = b'^2 - a c (textbook form (-b - sqrt(D)) / "
+             "2a with b = 2 f.d); "
+             "the point is o + t d, the normal (p - c) / r, front_face true; " +
+                 std::string(k_see_solving));
 }
 
 TEST_CASE("a ray that passes beside the sphere misses it", "[exercise][ch02]") {
@@ -70,10 +77,14 @@ TEST_CASE("a ray that passes beside the sphere misses it", "[exercise][ch02]") {
   Random rng(0x02b5e);
   const vec3 origin{2.5, -1.75, 3.25};
   const std::string why =
-      "hint: the line passes the centre farther than r: D' = a (r^2 - |l|^2) < 0 (half-b form; D = b^2 - 4ac < 0 in "
-      "the textbook form), a miss; " + std::string(k_see_solving);
+      "hint: the line passes the centre farther than r: D' = a (r^2 - |l|^2) < 0 (half-b form; D = "
+      "b^2 - 4ac < 0 in "
+      "the textbook form), a miss; " +
+      std::string(k_see_solving);
   for (const real impact : {1.07, 1.6, 3.0})
-    if (!check_case(ray_with_impact(origin, sphere, impact * sphere.radius, rng), sphere, Interval::in_front(), why)) break;
+    if (!check_case(ray_with_impact(origin, sphere, impact * sphere.radius, rng), sphere,
+                    Interval::in_front(), why))
+      break;
 }
 
 TEST_CASE("a ray tangent to the sphere touches it once", "[exercise][ch02]") {
@@ -81,45 +92,59 @@ TEST_CASE("a ray tangent to the sphere touches it once", "[exercise][ch02]") {
   // D' = b'^2 - a c = 0 exactly (and l = (0, 2, 1.5), |l| = r), the double root t = 2.
   const Sphere sphere{{1.25, -0.5, 2}, 2.5};
   check_case({sphere.center + vec3(0, -4, 9.5), {0, 3, -4}}, sphere, Interval::in_front(),
-             "hint: a tangent ray has the double root t = -b' / a (half-b form; -b / 2a in the textbook form), "
-             "D = 0: one hit, entering; " + std::string(k_see_solving));
+             "hint: a tangent ray has the double root t = -b' / a (half-b form; -b / 2a in the "
+             "textbook form), "
+             "D = 0: one hit, entering; " +
+                 std::string(k_see_solving));
 }
 
 TEST_CASE("a ray that starts inside the sphere hits the far side from within", "[exercise][ch02]") {
   const Sphere sphere{{0.75, -1.5, 2.25}, 2.2};
-  check_case({sphere.center + vec3(0.4, 0.7, -0.3), {1.17, -0.455, 0.78}}, sphere, Interval::in_front(),
-             "hint: from inside, c < 0 and the near root t1 is behind the origin: take the far root t2, where the "
-             "ray leaves (front_face = false, the normal still outward); " + std::string(k_see_solving));
+  check_case({sphere.center + vec3(0.4, 0.7, -0.3), {1.17, -0.455, 0.78}}, sphere,
+             Interval::in_front(),
+             "hint: from inside, c < 0 and the near root t1 is behind the origin: take the far "
+             "root t2, where the "
+             "ray leaves (front_face = false, the normal still outward); " +
+                 std::string(k_see_solving));
 }
 
 TEST_CASE("a sphere behind the ray is missed", "[exercise][ch02]") {
   const Sphere sphere{{0.5, 1.25, -0.75}, 1.4};
   const std::string why =
-      "hint: both roots are negative, the sphere is behind the origin: a negative t is no hit (in_front() is "
-      "(0, infinity)); " + std::string(k_see_solving);
+      "hint: both roots are negative, the sphere is behind the origin: a negative t is no hit "
+      "(in_front() is "
+      "(0, infinity)); " +
+      std::string(k_see_solving);
   const vec3 f{1.9, -1.3, 2.6};
   // Leaving along the line through (near) the centre, and obliquely; both lines meet the sphere.
-  if (check_case({sphere.center + f, 0.8 * f + vec3(0.1, 0.05, -0.02)}, sphere, Interval::in_front(), why))
+  if (check_case({sphere.center + f, 0.8 * f + vec3(0.1, 0.05, -0.02)}, sphere,
+                 Interval::in_front(), why))
     check_case({sphere.center + f, vec3(0.45, -0.6, 1.3)}, sphere, Interval::in_front(), why);
 }
 
-TEST_CASE("the interval's ends decide: open ends exclude, closed ends include, a far end cuts off", "[exercise][ch02]") {
+TEST_CASE("the interval's ends decide: open ends exclude, closed ends include, a far end cuts off",
+          "[exercise][ch02]") {
   // f = -5 d with d = (3, 0, -4), |d| = 5, r = 10: the roots are exactly 3 and 7 (l = 0).
   const Sphere sphere{{1.25, -0.5, 2}, 10};
   const Ray ray{sphere.center + vec3(-15, 0, 20), {3, 0, -4}};
   const std::string why =
-      "hint: with the roots t1 = 3 and t2 = 7, the answer is t1 if interval.contains(t1), else t2 if "
+      "hint: with the roots t1 = 3 and t2 = 7, the answer is t1 if interval.contains(t1), else t2 "
+      "if "
       "interval.contains(t2), else a miss; see docs/02_sphere.md#the-exercise";
-  for (const Interval& interval : {Interval::closed(0, 3), Interval::open(0, 3), Interval::open(0, 2.5), Interval::open(3, 10),
-                                   Interval::closed_open(7, 8), Interval::open(7, 8), Interval::open(3.5, 6.5),
-                                   Interval::open_closed(-1, 3)})
+  for (const Interval& interval :
+       {Interval::closed(0, 3), Interval::open(0, 3), Interval::open(0, 2.5), Interval::open(3, 10),
+        Interval::closed_open(7, 8), Interval::open(7, 8), Interval::open(3.5, 6.5),
+        Interval::open_closed(-1, 3)})
     if (!check_case(ray, sphere, interval, why)) break;
 }
 
-TEST_CASE("the direction need not be unit length: t scales, the hit point does not", "[exercise][ch02]") {
+TEST_CASE("the direction need not be unit length: t scales, the hit point does not",
+          "[exercise][ch02]") {
   const Sphere sphere{{0.5, -0.25, -4}, 1.5};
   const vec3 unit = glm::normalize(vec3(0.1, -0.05, -1));
-  const std::string why = "hint: t scales as 1 / |d|: keep a = d.d in the formula; see docs/02_sphere.md#inserting-the-ray";
+  const std::string why =
+      "hint: t scales as 1 / |d|: keep a = d.d in the formula; see "
+      "docs/02_sphere.md#inserting-the-ray";
   for (real scale : {0.37, 3.0, 1e-3, 1e5})
     if (!check_case({{0.25, 0.125, 0.5}, scale * unit}, sphere, Interval::in_front(), why)) break;
 }
@@ -129,13 +154,15 @@ TEST_CASE("the normal is the outward unit vector at the hit point", "[exercise][
   Random rng(0x02a11);
   Failures failures("the normal of a hit from outside");
   for (int i = 0; i < 500; ++i) {
-    const Ray ray = ray_with_impact(sphere.center + 10.0 * rng.unit_vector(), sphere, rng.uniform(0, 2.4), rng);
+    const Ray ray =
+        ray_with_impact(sphere.center + 10.0 * rng.unit_vector(), sphere, rng.uniform(0, 2.4), rng);
     const HitResult got = intersect(ray, sphere, Interval::in_front());
-    const std::optional<Failure> f =
-        examine(ray, sphere, Interval::in_front(), got, expected_hit(ray, sphere, Interval::in_front()),
-                "hint: the normal is n = (p - c) / r = normalize(f + t d): unit length and pointing outward; see "
-                "docs/02_sphere.md#the-normal-and-front_face",
-                Checked{true, false, false, true, false});
+    const std::optional<Failure> f = examine(ray, sphere, Interval::in_front(), got,
+                                             expected_hit(ray, sphere, Interval::in_front()),
+                                             "hint: the normal is n = (p - c) / r = normalize(f + "
+                                             "t d): unit length and pointing outward; see "
+                                             "docs/02_sphere.md#the-normal-and-front_face",
+                                             Checked{true, false, false, true, false});
     failures.record(!f, f ? f->badness : 0, [&] { return f->message; });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -154,20 +181,24 @@ HitResult reference_hit(const SphereCase& c, bool far_root) {
   return Hit{far_root ? c.t_far : (c.t_near > 0 ? c.t_near : c.t_far), {}, {}, true};
 }
 
-std::string show_case(const SphereCase& c, const Interval& interval, const HitResult& expected, const HitResult& got) {
-  return "  " + show(c.ray, c.sphere, interval) + "\n  expected " + (expected ? "t = " + num(expected->t) : "a miss") +
-         "\n  got      " + (got ? "t = " + num(got->t) : "a miss") + "\n";
+std::string show_case(const SphereCase& c, const Interval& interval, const HitResult& expected,
+                      const HitResult& got) {
+  return "  " + show(c.ray, c.sphere, interval) + "\n  expected " +
+         (expected ? "t = " + num(expected->t) : "a miss") + "\n  got      " +
+         (got ? "t = " + num(got->t) : "a miss") + "\n";
 }
 
 // Hit or miss over a set, in_front(): one failure, the first wrong case. True when none.
-bool check_decisions(const std::vector<SphereCase>& cases, const std::string& property, const std::string& otherwise) {
+bool check_decisions(const std::vector<SphereCase>& cases, const std::string& property,
+                     const std::string& otherwise) {
   Failures failures(property);
   for (const SphereCase& c : cases) {
     const HitResult got = intersect(c.ray, c.sphere, Interval::in_front());
     const HitResult expected = reference_hit(c, false);
     failures.record(got.has_value() == expected.has_value(), 1, [&] {
       return show_case(c, Interval::in_front(), expected, got) +
-             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, expected, Output::hit_or_miss, otherwise);
+             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, expected,
+                           Output::hit_or_miss, otherwise);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -176,18 +207,21 @@ bool check_decisions(const std::vector<SphereCase>& cases, const std::string& pr
 
 // The relative error of t over a set (the near root over all t, or the far root alone), as
 // worst_relative_error measures it: one failure, the worst case.
-Failures check_t(const std::vector<SphereCase>& cases, bool far_root, real tolerance, const std::string& property,
-                 const std::string& otherwise) {
+Failures check_t(const std::vector<SphereCase>& cases, bool far_root, real tolerance,
+                 const std::string& property, const std::string& otherwise) {
   Failures failures(property + " (tolerance " + num(tolerance) + ")");
   for (const SphereCase& c : cases) {
-    const Interval interval = far_root ? Interval::open(c.t_near + (c.t_far - c.t_near) / 2, k_infinity)
-                                       : Interval::closed(-k_infinity, k_infinity);
+    const Interval interval = far_root
+                                  ? Interval::open(c.t_near + (c.t_far - c.t_near) / 2, k_infinity)
+                                  : Interval::closed(-k_infinity, k_infinity);
     const HitResult got = intersect(c.ray, c.sphere, interval);
-    const HitResult want = Hit{far_root ? c.t_far : c.t_near, {}, {}, true};  // the sets' rays all meet the sphere
+    const HitResult want =
+        Hit{far_root ? c.t_far : c.t_near, {}, {}, true};  // the sets' rays all meet the sphere
     const real error = got ? std::abs(got->t - want->t) / std::abs(want->t) : k_infinity;
     failures.record(error <= tolerance, std::isnan(error) ? k_infinity : error, [&] {
       return show_case(c, interval, want, got) + "  relative error " + num(error) + "\n" +
-             diagnose_hard(c.ray, c.sphere, interval, got, want, got ? Output::t : Output::hit_or_miss, otherwise);
+             diagnose_hard(c.ray, c.sphere, interval, got, want,
+                           got ? Output::t : Output::hit_or_miss, otherwise);
     });
   }
   return failures;
@@ -196,20 +230,29 @@ Failures check_t(const std::vector<SphereCase>& cases, bool far_root, real toler
 // The sets must be hard: the textbook formula really fails them (a check of the sets, not of
 // your code).
 void expect_textbook_fails(bool fails, const std::string& what) {
-  RT_EXPECT(fails, [&] { return "the set is not hard any more: the textbook formula passes it (" + what + ")"; });
+  RT_EXPECT(fails, [&] {
+    return "the set is not hard any more: the textbook formula passes it (" + what + ")";
+  });
 }
 
 }  // namespace
 
-TEST_CASE("a small sphere far away: hit or miss is decided right over the whole silhouette", "[exercise][ch02]") {
+TEST_CASE("a small sphere far away: hit or miss is decided right over the whole silhouette",
+          "[exercise][ch02]") {
   for (auto [distance, radius] : {std::pair{1e6, 1e-3}, {1e8, 1.0}, {1e4, 1e-5}}) {
     const auto cases = far_sphere_cases(distance, radius, 2000, 0x02f4a);
     const int textbook = wrong_decisions(cases, intersect_textbook);
-    expect_textbook_fails(textbook > 20, "wrong decisions " + std::to_string(textbook) + " of 2000");
+    expect_textbook_fails(textbook > 20,
+                          "wrong decisions " + std::to_string(textbook) + " of 2000");
     const std::string set = "sphere of radius " + num(radius) + " at distance " + num(distance);
-    const bool ok = check_decisions(cases, "hit or miss, " + set + " (the textbook formula gets " + std::to_string(textbook) + " wrong)",
-                    "hint: near the silhouette hit or miss depends on D' = a (r - |l|)(r + |l|) (half-b form) with "
-                    "l = f - (f.d / d.d) d; see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
+    const bool ok =
+        check_decisions(cases,
+                        "hit or miss, " + set + " (the textbook formula gets " +
+                            std::to_string(textbook) + " wrong)",
+                        "hint: near the silhouette hit or miss depends on D' = a (r - |l|)(r + "
+                        "|l|) (half-b form) with "
+                        "l = f - (f.d / d.d) d; see "
+                        "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
     if (!ok) break;  // one set's message is enough
   }
 }
@@ -222,19 +265,26 @@ TEST_CASE("a small sphere far away: t is accurate relative to the radius", "[exe
   // formula's error is some 1e-2 of it.
   constexpr real k_t_tolerance = 1e-5;
   real worst_textbook = 0;
-  Failures failures("|t - exact| |d| / r, sphere of radius 1e-3 at 1e6 (tolerance " + num(k_t_tolerance) + ")");
+  Failures failures("|t - exact| |d| / r, sphere of radius 1e-3 at 1e6 (tolerance " +
+                    num(k_t_tolerance) + ")");
   for (const SphereCase& c : cases) {
     const real length = glm::length(c.ray.direction);
-    const auto error = [&](const HitResult& h) { return h ? std::abs(h->t - c.t_near) * length / c.sphere.radius : k_infinity; };
-    worst_textbook = std::max(worst_textbook, error(intersect_textbook(c.ray, c.sphere, Interval::in_front())));
+    const auto error = [&](const HitResult& h) {
+      return h ? std::abs(h->t - c.t_near) * length / c.sphere.radius : k_infinity;
+    };
+    worst_textbook =
+        std::max(worst_textbook, error(intersect_textbook(c.ray, c.sphere, Interval::in_front())));
     const HitResult got = intersect(c.ray, c.sphere, Interval::in_front());
     const real e = error(got);
     failures.record(e <= k_t_tolerance, std::isnan(e) ? k_infinity : e, [&] {
       const HitResult want = Hit{c.t_near, {}, {}, true};
       return show_case(c, Interval::in_front(), want, got) + "  error " + num(e) + " radii\n" +
-             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, want, got ? Output::t : Output::hit_or_miss,
-                           "hint: the error in the discriminant moves t by its square root: use D' = a (r - |l|)(r + |l|) "
-                           "(Hearn and Baker); see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
+             diagnose_hard(c.ray, c.sphere, Interval::in_front(), got, want,
+                           got ? Output::t : Output::hit_or_miss,
+                           "hint: the error in the discriminant moves t by its square root: use D' "
+                           "= a (r - |l|)(r + |l|) "
+                           "(Hearn and Baker); see "
+                           "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
     });
   }
   expect_textbook_fails(worst_textbook > 1e-2, "its error " + num(worst_textbook) + " radii");
@@ -245,18 +295,21 @@ namespace {
 // Relative errors of t the stable formula stays within on the hard sets (it reaches 1.4e-15,
 // 7.4e-14 and 1.9e-14 of them, docs/02_sphere.md#precision), with room for a careful
 // different order of operations; the textbook formula is off by 1e-7 to 1e+2 there.
-constexpr real k_near_t_tolerance = 1e-12;   // origins 1e-6 to 1e-12 radii off the surface
-constexpr real k_tiny_t_tolerance = 1e-9;    // on the surface: t is c / q with c exact to a few ulps
-constexpr real k_far_t_tolerance = 1e-13;    // the far root q / a does not cancel at all
-constexpr real k_ground_t_tolerance = 1e-12; // a huge ground sphere seen from close by
+constexpr real k_near_t_tolerance = 1e-12;  // origins 1e-6 to 1e-12 radii off the surface
+constexpr real k_tiny_t_tolerance = 1e-9;   // on the surface: t is c / q with c exact to a few ulps
+constexpr real k_far_t_tolerance = 1e-13;   // the far root q / a does not cancel at all
+constexpr real k_ground_t_tolerance = 1e-12;  // a huge ground sphere seen from close by
 
 const char* const k_near_surface_fallback =
-    "hint: near the surface c = f.f - r^2 cancels (compute it with rt::power_of_point), and so does the near root "
-    "(-b' - sqrt(D')) / a (half-b form): take q = -(b' + sign(b') sqrt(D')), t = c / q (textbook form, b = 2 f.d: "
+    "hint: near the surface c = f.f - r^2 cancels (compute it with rt::power_of_point), and so "
+    "does the near root "
+    "(-b' - sqrt(D')) / a (half-b form): take q = -(b' + sign(b') sqrt(D')), t = c / q (textbook "
+    "form, b = 2 f.d: "
     "q = -(b + sign(b) sqrt(D)) / 2); see docs/02_sphere.md#c-c-itself-cancels-near-the-surface";
 }  // namespace
 
-TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny distance", "[exercise][ch02]") {
+TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny distance",
+          "[exercise][ch02]") {
   std::vector<SphereCase> cases;
   for (real scale : {1.0, 1e4})
     for (real hair : {1e-6, 1e-9, 1e-12}) {
@@ -265,24 +318,31 @@ TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny di
     }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
   expect_textbook_fails(textbook > 1e-6, "its relative error " + num(textbook));
-  const Failures near = check_t(cases, false, k_near_t_tolerance, "relative error of the near t from 1e-6 to 1e-12 radii off the surface",
-                                k_near_surface_fallback);
+  const Failures near =
+      check_t(cases, false, k_near_t_tolerance,
+              "relative error of the near t from 1e-6 to 1e-12 radii off the surface",
+              k_near_surface_fallback);
   expect_properties({&near});
 }
 
-TEST_CASE("a ray that starts on the surface finds the surface at its origin and the far side beyond", "[exercise][ch02]") {
+TEST_CASE(
+    "a ray that starts on the surface finds the surface at its origin and the far side beyond",
+    "[exercise][ch02]") {
   // The rounded origin is a little inside or outside; the reference knows which.
   const auto cases = near_surface_cases(10, 0, 1000, 0x02ba2);
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
   expect_textbook_fails(textbook > 1e-2, "its relative error " + num(textbook));
-  const Failures near = check_t(cases, false, k_tiny_t_tolerance, "relative error of the tiny near t", k_near_surface_fallback);
-  const Failures far = check_t(cases, true, k_far_t_tolerance, "relative error of the far t",
-          "hint: the far root q / a (half-b form) must not be disturbed by the near one; see "
-          "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-roots-cancel");
+  const Failures near = check_t(cases, false, k_tiny_t_tolerance,
+                                "relative error of the tiny near t", k_near_surface_fallback);
+  const Failures far = check_t(
+      cases, true, k_far_t_tolerance, "relative error of the far t",
+      "hint: the far root q / a (half-b form) must not be disturbed by the near one; see "
+      "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-roots-cancel");
   expect_properties({&near, &far});
 }
 
-TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right distance", "[exercise][ch02]") {
+TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right distance",
+          "[exercise][ch02]") {
   std::vector<SphereCase> cases;
   for (real radius : {1e6, 6.4e6 /* the Earth, in metres */, 1e9}) {
     const auto some = ground_cases(radius, 500, 0x02a7d);
@@ -290,18 +350,24 @@ TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right 
   }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
   expect_textbook_fails(textbook > 1e-9, "its relative error " + num(textbook));
-  const Failures ground = check_t(cases, false, k_ground_t_tolerance, "relative error of the distance to a ground of radius 1e6 to 1e9",
+  const Failures ground = check_t(cases, false, k_ground_t_tolerance,
+                                  "relative error of the distance to a ground of radius 1e6 to 1e9",
                                   k_near_surface_fallback);
   expect_properties({&ground});
 }
 
-TEST_CASE("grazing rays from far away: hit or miss is decided right a hair inside and outside", "[exercise][ch02]") {
+TEST_CASE("grazing rays from far away: hit or miss is decided right a hair inside and outside",
+          "[exercise][ch02]") {
   const auto cases = grazing_cases(4000, 0x026a2);
   const int textbook = wrong_decisions(cases, intersect_textbook);
   expect_textbook_fails(textbook > 50, "wrong decisions " + std::to_string(textbook) + " of 4000");
-  check_decisions(cases, "hit or miss of grazing rays (the textbook formula gets " + std::to_string(textbook) + " wrong)",
-                  "hint: at the silhouette D' is the difference of two large numbers; compute it as a (r - |l|)(r + |l|) "
-                  "(Hearn and Baker); see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
+  check_decisions(cases,
+                  "hit or miss of grazing rays (the textbook formula gets " +
+                      std::to_string(textbook) + " wrong)",
+                  "hint: at the silhouette D' is the difference of two large numbers; compute it "
+                  "as a (r - |l|)(r + |l|) "
+                  "(Hearn and Baker); see "
+                  "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
 }
 
 TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "[exercise][ch02]") {
@@ -331,13 +397,16 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
   };
   Failures failures("degenerate input is a miss");
   for (const Bad& b : bad)
-    for (const Interval& interval : {Interval::in_front(), Interval::closed(-inf, inf), Interval::closed(0, inf)}) {
+    for (const Interval& interval :
+         {Interval::in_front(), Interval::closed(-inf, inf), Interval::closed(0, inf)}) {
       const HitResult hit = intersect(b.ray, b.sphere, interval);
       failures.record(!hit, 1, [&] {
-        return std::string("  ") + b.what + ": " + show(b.ray, b.sphere, interval) + "\n  expected a miss\n  got      " +
-               show(hit) +
-               "\nhint: check the input first (radius > 0 and finite, finite coordinates whose absolute values add up to "
-               "less than k_max_coordinate, d.d > 0), and that t is finite; see docs/02_sphere.md#the-exercise";
+        return std::string("  ") + b.what + ": " + show(b.ray, b.sphere, interval) +
+               "\n  expected a miss\n  got      " + show(hit) +
+               "\nhint: check the input first (radius > 0 and finite, finite coordinates whose "
+               "absolute values add up to "
+               "less than k_max_coordinate, d.d > 0), and that t is finite; see "
+               "docs/02_sphere.md#the-exercise";
       });
     }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -353,17 +422,20 @@ constexpr real k_normal_length_tolerance = 4 * k_eps;
 constexpr real k_t_radii = 1e-6;
 }  // namespace
 
-TEST_CASE("random rays at every scale: hits lie on the surface, normals face out, t is the nearest", "[exercise][ch02]") {
+TEST_CASE("random rays at every scale: hits lie on the surface, normals face out, t is the nearest",
+          "[exercise][ch02]") {
   Random rng(0x02d0e);
   int hits = 0;
   Failures decided("hit or miss"), on_surface("the point on the surface (64 ulps)"),
-      unit("|n| = 1 within 4 eps"), outward("the normal points outward"), nearest("t is the nearest root in front"),
-      face("front_face");
+      unit("|n| = 1 within 4 eps"), outward("the normal points outward"),
+      nearest("t is the nearest root in front"), face("front_face");
   for (int i = 0; i < 20000; ++i) {
     const real scale = std::pow(10.0, rng.uniform(-3, 6));
-    const Sphere sphere{scale * vec3(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)),
-                        scale * rng.uniform(0.1, 3)};
-    const vec3 origin = scale * vec3(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-20, 20));
+    const Sphere sphere{
+        scale * vec3(rng.uniform(-10, 10), rng.uniform(-10, 10), rng.uniform(-10, 10)),
+        scale * rng.uniform(0.1, 3)};
+    const vec3 origin =
+        scale * vec3(rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-20, 20));
     const Ray ray = ray_with_impact(origin, sphere, sphere.radius * rng.uniform(0, 1.3), rng);
     const Ray scaled{ray.origin, ray.direction * std::pow(10.0, rng.uniform(-3, 3))};
     const SphereCase exact = reference_case(scaled, sphere);
@@ -373,50 +445,62 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
     const HitResult expected = expected_hit(scaled, sphere, in_front);
     const auto describe = [&](const std::string& what, Output o, const std::string& otherwise) {
       return [&, what, o, otherwise] {
-        return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  expected " + show(expected, o) +
-               "\n  got      " + show(got, o) + (what.empty() ? "" : "\n  " + what) + "\n" +
+        return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) +
+               "\n  expected " + show(expected, o) + "\n  got      " + show(got, o) +
+               (what.empty() ? "" : "\n  " + what) + "\n" +
                diagnose_regular(scaled, sphere, in_front, got, expected, o, otherwise);
       };
     };
     decided.record(got.has_value() == expected.has_value(), 1,
-                   describe("", Output::hit_or_miss, "hint: hit or miss is decided by D' >= 0 and the interval; see "
-                                                     "docs/02_sphere.md#solving-it"));
+                   describe("", Output::hit_or_miss,
+                            "hint: hit or miss is decided by D' >= 0 and the interval; see "
+                            "docs/02_sphere.md#solving-it"));
     if (!got || !expected) continue;
     ++hits;
     const real magnitude = glm::length(sphere.center) + sphere.radius + glm::length(scaled.origin);
-    const real off_surface = std::abs(glm::length(got->point - sphere.center) - sphere.radius) / (k_eps * magnitude);
-    on_surface.record(off_surface <= k_surface_ulps, off_surface,
-                      describe("|p - c| - r is " + num(off_surface) + " ulps of |c| + r + |o|", Output::point,
-                               "hint: the point must lie on the sphere: c + r n with n = normalize(f + t d); see "
-                               "docs/02_sphere.md#the-normal-and-front_face"));
+    const real off_surface =
+        std::abs(glm::length(got->point - sphere.center) - sphere.radius) / (k_eps * magnitude);
+    on_surface.record(
+        off_surface <= k_surface_ulps, off_surface,
+        describe("|p - c| - r is " + num(off_surface) + " ulps of |c| + r + |o|", Output::point,
+                 "hint: the point must lie on the sphere: c + r n with n = normalize(f + t d); see "
+                 "docs/02_sphere.md#the-normal-and-front_face"));
     const real length_error = std::abs(glm::length(got->normal) - 1);
     unit.record(length_error <= k_normal_length_tolerance, length_error, [&] {
       // Diagnosed from the answer's own t: the normal (p - c) / r from p = o + t d, as rounded.
       const vec3 p = scaled.origin + got->t * scaled.direction;
-      const bool unprojected = glm::length(got->normal - (p - sphere.center) / sphere.radius) <= 8 * k_eps;
-      std::string hint = unprojected ? hint_of(Slip::normal_unprojected)
-                                     : diagnose_regular(scaled, sphere, in_front, got, expected, Output::normal,
-                                                        "hint: the normal must have unit length: normalize(f + t d); see "
-                                                        "docs/02_sphere.md#the-normal-and-front_face");
-      return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  got " + show(got, Output::normal) +
-             "\n" + hint;
+      const bool unprojected =
+          glm::length(got->normal - (p - sphere.center) / sphere.radius) <= 8 * k_eps;
+      std::string hint =
+          unprojected
+              ? hint_of(Slip::normal_unprojected)
+              : diagnose_regular(scaled, sphere, in_front, got, expected, Output::normal,
+                                 "hint: the normal must have unit length: normalize(f + t d); see "
+                                 "docs/02_sphere.md#the-normal-and-front_face");
+      return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  got " +
+             show(got, Output::normal) + "\n" + hint;
     });
     outward.record(glm::dot(got->normal, got->point - sphere.center) > 0, 1,
                    describe("n.(p - c) <= 0", Output::normal,
-                            "hint: the normal points outward, (p - c) / r; see docs/02_sphere.md#the-normal-and-front_face"));
+                            "hint: the normal points outward, (p - c) / r; see "
+                            "docs/02_sphere.md#the-normal-and-front_face"));
     const real t_error = std::abs(got->t - expected->t) * glm::length(scaled.direction);
     const real t_allowed = k_t_radii * sphere.radius + k_surface_ulps * k_eps * magnitude;
-    nearest.record(t_error <= t_allowed, t_error / t_allowed,
-                   describe("|t - exact| |d| = " + num(t_error) + ", allowed " + num(t_allowed), Output::t,
-                            "hint: t is the near root if it is in front, else the far root; see "
-                            "docs/02_sphere.md#solving-it"));
+    nearest.record(
+        t_error <= t_allowed, t_error / t_allowed,
+        describe("|t - exact| |d| = " + num(t_error) + ", allowed " + num(t_allowed), Output::t,
+                 "hint: t is the near root if it is in front, else the far root; see "
+                 "docs/02_sphere.md#solving-it"));
     face.record(got->front_face == expected->front_face, 1,
                 describe("", Output::front_face,
-                         "hint: front_face is true for the near root (entering), false for the far root (leaving); see "
+                         "hint: front_face is true for the near root (entering), false for the far "
+                         "root (leaving); see "
                          "docs/02_sphere.md#the-normal-and-front_face"));
   }
   expect_properties({&decided, &nearest, &on_surface, &unit, &outward, &face});
-  RT_EXPECT(hits > 5000, [&] { return "only " + std::to_string(hits) + " of the random rays hit: the set is broken"; });
+  RT_EXPECT(hits > 5000, [&] {
+    return "only " + std::to_string(hits) + " of the random rays hit: the set is broken";
+  });
 }
 
 // --- The whole range of double ---------------------------------------------------------------
@@ -469,8 +553,10 @@ constexpr real k_range_normal_tolerance = 1e-12;
 
 }  // namespace
 
-TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size",
-          "[exercise][ch02]") {
+TEST_CASE(
+    "a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 long or 1e-301 short, is "
+    "hit as at unit size",
+    "[exercise][ch02]") {
   Random rng(0x02e10);
   const std::vector<SphereCase> unit_cases = unit_sized_cases(rng);
   // 2^478 = 7.8e143 and 2^-478: coordinates of up to 10 stay below k_max_coordinate = 1e150.
@@ -481,13 +567,17 @@ TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 l
     for (const int k : direction_exponents) {
       if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
       for (const SphereCase& unit : unit_cases) {
-        const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m), std::ldexp(unit.sphere.radius, m)};
-        const Ray ray{scale_by_power_of_two(unit.ray.origin, m), scale_by_power_of_two(unit.ray.direction, k)};
+        const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m),
+                            std::ldexp(unit.sphere.radius, m)};
+        const Ray ray{scale_by_power_of_two(unit.ray.origin, m),
+                      scale_by_power_of_two(unit.ray.direction, k)};
         const bool expected = unit.hit && (unit.t_near > 0 || unit.t_far > 0);
         const real t_unit = unit.t_near > 0 ? unit.t_near : unit.t_far;
         const real t_expected = std::ldexp(t_unit, m - k);
         const vec3 normal_expected =
-            expected ? (unit.ray.origin + t_unit * unit.ray.direction - unit.sphere.center) / unit.sphere.radius : vec3(0);
+            expected ? (unit.ray.origin + t_unit * unit.ray.direction - unit.sphere.center) /
+                           unit.sphere.radius
+                     : vec3(0);
         const HitResult hit = intersect(ray, sphere, Interval::in_front());
         real badness = 0;
         if (hit.has_value() != expected) {
@@ -495,32 +585,47 @@ TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 l
         } else if (hit) {
           const real t_error = std::abs(hit->t - t_expected) / t_expected;
           const real normal_error = glm::length(hit->normal - normal_expected);
-          badness = std::isnan(t_error + normal_error) ? k_infinity : std::max(t_error, normal_error);
+          badness =
+              std::isnan(t_error + normal_error) ? k_infinity : std::max(t_error, normal_error);
           if (hit->front_face != (unit.t_near > 0)) badness = k_infinity;
         }
         const bool ok = badness <= k_range_t_tolerance && badness <= k_range_normal_tolerance;
         failures.record(ok, badness, [&] {
           std::ostringstream out;
-          out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray " << str(ray.origin) << " + t "
-              << str(ray.direction) << ", sphere " << str(sphere.center) << " r " << num(sphere.radius) << "\n";
-          out << "  expected " << (expected ? "a hit at t = " + num(t_expected) : std::string("a miss"));
-          if (expected) out << (unit.t_near > 0 ? " (entering)" : " (leaving)") << ", n = " << str(normal_expected);
-          out << "\n  got      " << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal) : std::string("a miss"))
+          out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray "
+              << str(ray.origin) << " + t " << str(ray.direction) << ", sphere "
+              << str(sphere.center) << " r " << num(sphere.radius) << "\n";
+          out << "  expected "
+              << (expected ? "a hit at t = " + num(t_expected) : std::string("a miss"));
+          if (expected)
+            out << (unit.t_near > 0 ? " (entering)" : " (leaving)")
+                << ", n = " << str(normal_expected);
+          out << "\n  got      "
+              << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal)
+                      : std::string("a miss"))
               << "\n";
           const HitResult model = unscaled_model(ray, sphere);
-          const bool same_as_model = model.has_value() == hit.has_value() &&
-                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          const bool same_as_model =
+              model.has_value() == hit.has_value() &&
+              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
           const real power = hit && expected ? std::log2(hit->t / t_expected) : 0;
-          if (std::isfinite(power) && std::abs(power) >= 1 && std::abs(power - std::round(power)) < 1e-9)
-            out << "hint: your t is 2^" << std::round(power) << " times the right one: the scaled problem's t'? "
+          if (std::isfinite(power) && std::abs(power) >= 1 &&
+              std::abs(power - std::round(power)) < 1e-9)
+            out << "hint: your t is 2^" << std::round(power)
+                << " times the right one: the scaled problem's t'? "
                    "After solving with f' = f 2^-m, r' = r 2^-m and d' = d 2^-k, t = t' 2^(m - k)";
           else if (same_as_model)
-            out << "hint: your answer is what the page's formula gives unscaled: a (r - |l|)(r + |l|) is about "
-                   "|d|^2 r^2 = 2^" << 2 * (m + k) << ", beyond double's range (2^-1074 to 2^1024). Solve with f, r and d "
-                   "scaled by powers of two (std::ilogb, std::ldexp: exact), then t = t' 2^(m - k); see "
+            out << "hint: your answer is what the page's formula gives unscaled: a (r - |l|)(r + "
+                   "|l|) is about "
+                   "|d|^2 r^2 = 2^"
+                << 2 * (m + k)
+                << ", beyond double's range (2^-1074 to 2^1024). Solve with f, r and d "
+                   "scaled by powers of two (std::ilogb, std::ldexp: exact), then t = t' 2^(m - "
+                   "k); see "
                    "docs/02_sphere.md#d-the-whole-range-of-double";
           else
-            out << "hint: at unit size this case passes; something in your computation depends on the scale. "
+            out << "hint: at unit size this case passes; something in your computation depends on "
+                   "the scale. "
                    "See docs/02_sphere.md#d-the-whole-range-of-double";
           return out.str();
         });
@@ -530,22 +635,27 @@ TEST_CASE("a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 l
   CHECK(failures.none());
 }
 
-TEST_CASE("a hit farther than the largest double is a miss, and a short direction still hits", "[exercise][ch02]") {
+TEST_CASE("a hit farther than the largest double is a miss, and a short direction still hits",
+          "[exercise][ch02]") {
   const Sphere sphere{{0.25, -0.5, -4}, 1.5};
   const Ray towards{{0, 0, 0}, glm::normalize(vec3(0.06, -0.12, -1))};
   if (!check_case(towards, sphere, Interval::in_front(),
-                  "hint: at unit size this ray hits the sphere; the regular cases above show what is wrong; " +
+                  "hint: at unit size this ray hits the sphere; the regular cases above show what "
+                  "is wrong; " +
                       std::string(k_see_solving)))
     return;
   const HitResult unit = intersect(towards, sphere, Interval::in_front());
   // |d| = 1e-200: t = 2.5e200 is a double, and the hit is the same point.
   const Ray short_ray{towards.origin, 1e-200 * towards.direction};
   const HitResult short_direction = intersect(short_ray, sphere, Interval::in_front());
-  const bool short_ok = short_direction && std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t;
+  const bool short_ok =
+      short_direction && std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t;
   RT_EXPECT(short_ok, [&] {
-    return "a direction 1e-200 long: " + show(short_ray, sphere, Interval::in_front()) + "\n  expected t = " +
-           num(unit->t / 1e-200) + " (about)\n  got      " + show(short_direction) +
-           "\nhint: d.d = 1e-400 underflows to 0 in the page's formula: scale d by a power of two; see "
+    return "a direction 1e-200 long: " + show(short_ray, sphere, Interval::in_front()) +
+           "\n  expected t = " + num(unit->t / 1e-200) + " (about)\n  got      " +
+           show(short_direction) +
+           "\nhint: d.d = 1e-400 underflows to 0 in the page's formula: scale d by a power of two; "
+           "see "
            "docs/02_sphere.md#d-the-whole-range-of-double";
   });
   // |d| = 1e-320 (a subnormal): t would be 4e320, beyond the largest double (1.8e308).

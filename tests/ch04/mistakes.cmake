@@ -27,7 +27,9 @@ rt_mistake(CHAPTER 04 NAME dominant_axis_last_on_tie FILE triangle_implicit.cpp
   TEST "the dominant axis is the one where the normal's absolute value is largest, the first on a tie"
   HINT "on a tie your axis is the later one")
 rt_mistake(CHAPTER 04 NAME drop_axis_sorted FILE triangle_implicit.cpp
-  REPLACE "vec2 drop_axis(const vec3& point, int axis) { return {point[(axis + 1) % 3], point[(axis + 2) % 3]}; }"
+  REPLACE "vec2 drop_axis(const vec3& point, int axis) {
+  return {point[(axis + 1) % 3], point[(axis + 2) % 3]};
+}"
           "vec2 drop_axis(const vec3& point, int axis) { return axis == 0 ? vec2(point.y, point.z) : axis == 1 ? vec2(point.x, point.z) : vec2(point.x, point.y); }"
   TEST "dropping an axis keeps the other two coordinates in cyclic order"
   HINT "keeps the coordinates in the order x, y, z")
@@ -59,7 +61,8 @@ rt_mistake(CHAPTER 04 NAME no_margin FILE triangle_implicit.cpp
   TEST "watertight: rays from inside a closed icosphere aimed at vertices and edges all hit"
   HINT "k_seam_margin_ulps")
 rt_mistake(CHAPTER 04 NAME absolute_margin FILE triangle_implicit.cpp
-  REPLACE "real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);"
+  REPLACE "real margin =
+      k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);"
           "real margin = 1e-9;"
   TEST "tiny and huge triangles are hit where they should be, near the origin and far from it"
   HINT "your tolerance is absolute")
@@ -74,12 +77,14 @@ rt_mistake(CHAPTER 04 NAME front_face_inverted FILE triangle_implicit.cpp
   TEST "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights"
   HINT "your front_face is inverted")
 rt_mistake(CHAPTER 04 NAME weights_rotated FILE triangle_implicit.cpp
-  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area, edge_function(a, b, p) / area};"
+  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area,
+                      edge_function(a, b, p) / area};"
           "hit->barycentric = {edge_function(a, b, p) / area, edge_function(b, c, p) / area, edge_function(c, a, p) / area};"
   TEST "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights"
   HINT "wrong order, [(]gamma, alpha, beta[)]")
 rt_mistake(CHAPTER 04 NAME weights_not_divided FILE triangle_implicit.cpp
-  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area, edge_function(a, b, p) / area};"
+  REPLACE "hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area,
+                      edge_function(a, b, p) / area};"
           "hit->barycentric = {edge_function(b, c, p), edge_function(c, a, p), edge_function(a, b, p)};"
   TEST "barycentric weights sum to 1 and rebuild the hit point"
   HINT "the edge functions themselves")

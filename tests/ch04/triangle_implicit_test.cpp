@@ -8,6 +8,8 @@
 // which property fails and where to read. The values are general on purpose: triangles that
 // are not axis-aligned, of both windings, rays at oblique angles, from both sides, points
 // exactly on edges, so that no two mistakes give the same answers by coincidence.
+#include "triangle_implicit.h"
+
 #include <cmath>
 #include <functional>
 #include <string>
@@ -17,7 +19,6 @@
 #include "rt/mesh.h"
 #include "rt_test.h"
 #include "triangle_cases.h"
-#include "triangle_implicit.h"
 #include "triangle_models.h"
 #include "triangle_range_cases.h"
 
@@ -40,16 +41,12 @@ constexpr real k_value_tolerance = 1e-12;
 // the order of operations, tight against the other mistakes.
 constexpr real k_model_tolerance = 1e-9;
 
-real distance(const vec3& a, const vec3& b) {
-  const real d = glm::length(a - b) / std::max(real(1), glm::length(b));
-  return std::isnan(d) ? k_infinity : d;
+bool same(const vec3& a, const vec3& b, real tolerance = k_model_tolerance) {
+  return test::relative_distance(a, b) <= tolerance;
 }
-real distance(real a, real b) {
-  const real d = std::abs(a - b) / std::max(real(1), std::abs(b));
-  return std::isnan(d) ? k_infinity : d;
+bool same(real a, real b, real tolerance = k_model_tolerance) {
+  return test::relative_distance(a, b) <= tolerance;
 }
-bool same(const vec3& a, const vec3& b, real tolerance = k_model_tolerance) { return distance(a, b) <= tolerance; }
-bool same(real a, real b, real tolerance = k_model_tolerance) { return distance(a, b) <= tolerance; }
 
 Triangle flipped(const Triangle& t) { return {t.a, t.c, t.b}; }  // the other winding
 vec3 point_of(const Triangle& t, const vec3& w) { return w.x * t.a + w.y * t.b + w.z * t.c; }
@@ -72,7 +69,9 @@ Ray oblique_ray(const Triangle& t, const vec3& target, real side, real slant = 1
 
 // --- Exercise 1 ------------------------------------------------------------------------------
 
-TEST_CASE("the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a", "[exercise][ch04]") {
+TEST_CASE(
+    "the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a",
+    "[exercise][ch04]") {
   const std::vector<Triangle> triangles = {k_tilted, flipped(k_tilted)};
   std::vector<Plane> got;
   for (const Triangle& t : triangles) got.push_back(supporting_plane(t));
@@ -81,51 +80,64 @@ TEST_CASE("the supporting plane of a tilted triangle has the unit normal of its 
       if (!same(test::model_plane(triangles[i], s).normal, got[i].normal)) return false;
     return true;
   };
-  test::Failures normals("n = (b - a) x (c - a) / |(b - a) x (c - a)|, for (a, b, c) and (a, c, b)");
+  test::Failures normals(
+      "n = (b - a) x (c - a) / |(b - a) x (c - a)|, for (a, b, c) and (a, c, b)");
   test::Failures distances("d = n.a: the plane n.x = d passes through the three corners");
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const Triangle& t = triangles[i];
     const Plane& plane = got[i];
     const vec3 n = unit_normal(t);
     const auto asked = [&] { return "  supporting_plane(" + str_triangle(t) + ")\n"; };
-    normals.record(same(plane.normal, n, k_value_tolerance), distance(plane.normal, n), [&] {
-      return asked() + "  expected n = " + str(n) + " (|n| = 1)\n  got      n = " + str(plane.normal) + " (|n| = " +
-             num(glm::length(plane.normal)) + ")\n" +
-             test::explain({Slip::plane_not_normalized, Slip::plane_cross_reversed}, reproduces,
-                           "hint: n = (b - a) x (c - a) / |(b - a) x (c - a)|, the unit normal on the side from which "
-                           "a, b, c run counter-clockwise; see docs/04_triangle_implicit.md#the-supporting-plane");
-    });
+    normals.record(
+        same(plane.normal, n, k_value_tolerance), test::relative_distance(plane.normal, n), [&] {
+          return asked() + "  expected n = " + str(n) +
+                 " (|n| = 1)\n  got      n = " + str(plane.normal) +
+                 " (|n| = " + num(glm::length(plane.normal)) + ")\n" +
+                 test::explain({Slip::plane_not_normalized, Slip::plane_cross_reversed}, reproduces,
+                               "hint: n = (b - a) x (c - a) / |(b - a) x (c - a)|, the unit normal "
+                               "on the side from which "
+                               "a, b, c run counter-clockwise; see "
+                               "docs/04_triangle_implicit.md#the-supporting-plane");
+        });
     // d is checked against your own n: a wrong n is the message above, not this one.
     real worst = 0;
-    for (const vec3& corner : {t.a, t.b, t.c}) worst = std::max(worst, distance(glm::dot(plane.normal, corner), plane.distance));
+    for (const vec3& corner : {t.a, t.b, t.c})
+      worst =
+          std::max(worst, test::relative_distance(glm::dot(plane.normal, corner), plane.distance));
     distances.record(worst <= k_value_tolerance, worst, [&] {
-      return asked() + "  got n = " + str(plane.normal) + ", d = " + num(plane.distance) + "\n  but n.a = " +
-             num(glm::dot(plane.normal, t.a)) + ", n.b = " + num(glm::dot(plane.normal, t.b)) + ", n.c = " +
-             num(glm::dot(plane.normal, t.c)) + "\n" +
-             test::explain({Slip::plane_d_negated},
-                           [&](Slip) { return same(plane.distance, -glm::dot(plane.normal, t.a)); },
-                           "hint: d = n.a, with the n you return: then n.x = d for every corner x; see "
-                           "docs/04_triangle_implicit.md#the-supporting-plane");
+      return asked() + "  got n = " + str(plane.normal) + ", d = " + num(plane.distance) +
+             "\n  but n.a = " + num(glm::dot(plane.normal, t.a)) +
+             ", n.b = " + num(glm::dot(plane.normal, t.b)) +
+             ", n.c = " + num(glm::dot(plane.normal, t.c)) + "\n" +
+             test::explain(
+                 {Slip::plane_d_negated},
+                 [&](Slip) { return same(plane.distance, -glm::dot(plane.normal, t.a)); },
+                 "hint: d = n.a, with the n you return: then n.x = d for every corner x; see "
+                 "docs/04_triangle_implicit.md#the-supporting-plane");
     });
   }
   RT_EXPECT(normals.none(), [&] { return normals.report(); });
   RT_EXPECT(distances.none(), [&] { return distances.report(); });
 }
 
-TEST_CASE("a degenerate triangle has no supporting plane: its normal is zero, never NaN", "[exercise][ch04]") {
+TEST_CASE("a degenerate triangle has no supporting plane: its normal is zero, never NaN",
+          "[exercise][ch04]") {
   const vec3 p{0.5, -1, 2};
   // Exactly degenerate in double: two corners equal; c - a = 2 (b - a) with dyadic edges.
-  const std::vector<Triangle> degenerate = {{p, {2, 2, 1.25}, p}, {p, {2, 2, 1.25}, {3.5, 5, 0.5}}, {p, p, p}};
+  const std::vector<Triangle> degenerate = {
+      {p, {2, 2, 1.25}, p}, {p, {2, 2, 1.25}, {3.5, 5, 0.5}}, {p, p, p}};
   test::Failures failures("a degenerate triangle returns the normal (0, 0, 0) and d = 0");
   for (const Triangle& t : degenerate) {
     const Plane plane = supporting_plane(t);
     failures.record(plane.normal == vec3(0) && plane.distance == 0, 1, [&] {
-      return "  supporting_plane(" + str_triangle(t) + ")\n  expected n = (0, 0, 0), d = 0\n  got      n = " +
-             str(plane.normal) + ", d = " + num(plane.distance) + "\n" +
-             test::explain({Slip::plane_degenerate_nan}, [&](Slip) { return std::isnan(plane.normal.x); },
-                           "hint: (b - a) x (c - a) is (0, 0, 0) for two equal corners or three on one line: "
-                           "return the normal (0, 0, 0) and d = 0; see "
-                           "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane");
+      return "  supporting_plane(" + str_triangle(t) +
+             ")\n  expected n = (0, 0, 0), d = 0\n  got      n = " + str(plane.normal) +
+             ", d = " + num(plane.distance) + "\n" +
+             test::explain(
+                 {Slip::plane_degenerate_nan}, [&](Slip) { return std::isnan(plane.normal.x); },
+                 "hint: (b - a) x (c - a) is (0, 0, 0) for two equal corners or three on one line: "
+                 "return the normal (0, 0, 0) and d = 0; see "
+                 "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane");
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -133,15 +145,19 @@ TEST_CASE("a degenerate triangle has no supporting plane: its normal is zero, ne
 
 // --- Exercise 2 ------------------------------------------------------------------------------
 
-TEST_CASE("the dominant axis is the one where the normal's absolute value is largest, the first on a tie", "[exercise][ch04]") {
+TEST_CASE(
+    "the dominant axis is the one where the normal's absolute value is largest, the first on a tie",
+    "[exercise][ch04]") {
   struct Case {
     vec3 normal;
     int axis;
   };
-  const std::vector<Case> cases = {{{0.48, -0.8, 0.36}, 1}, {{-0.64, 0.6, -0.48}, 0}, {{0.36, 0.48, -0.8}, 2},
-                                   {{0.6, -0.6, 0.53}, 0},  {{0.6, 0.6, 0.53}, 0},    {{-0.28, 0.7, 0.7}, 1}};
+  const std::vector<Case> cases = {{{0.48, -0.8, 0.36}, 1}, {{-0.64, 0.6, -0.48}, 0},
+                                   {{0.36, 0.48, -0.8}, 2}, {{0.6, -0.6, 0.53}, 0},
+                                   {{0.6, 0.6, 0.53}, 0},   {{-0.28, 0.7, 0.7}, 1}};
   std::vector<int> got;
-  test::Failures failures("dominant_axis(n) is the axis of the largest |n_k|, the first one on a tie");
+  test::Failures failures(
+      "dominant_axis(n) is the axis of the largest |n_k|, the first one on a tie");
   for (const Case& c : cases) got.push_back(dominant_axis(c.normal));
   const auto reproduces = [&](Slip s) {
     for (std::size_t i = 0; i < cases.size(); ++i)
@@ -150,10 +166,11 @@ TEST_CASE("the dominant axis is the one where the normal's absolute value is lar
   };
   for (std::size_t i = 0; i < cases.size(); ++i)
     failures.record(got[i] == cases[i].axis, 1, [&] {
-      return "  dominant_axis(" + str(cases[i].normal) + ")\n  expected " + std::to_string(cases[i].axis) +
-             "\n  got      " + std::to_string(got[i]) + "\n" +
+      return "  dominant_axis(" + str(cases[i].normal) + ")\n  expected " +
+             std::to_string(cases[i].axis) + "\n  got      " + std::to_string(got[i]) + "\n" +
              test::explain({Slip::axis_signed, Slip::axis_last_on_tie}, reproduces,
-                           "hint: 0, 1 or 2 for the largest of |n.x|, |n.y|, |n.z|, the first one on a tie; see "
+                           "hint: 0, 1 or 2 for the largest of |n.x|, |n.y|, |n.z|, the first one "
+                           "on a tie; see "
                            "docs/04_triangle_implicit.md#exercise-2-the-projection");
     });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -172,11 +189,13 @@ TEST_CASE("dropping an axis keeps the other two coordinates in cyclic order", "[
   test::Failures failures("drop_axis(p, axis) = (p[(axis + 1) % 3], p[(axis + 2) % 3])");
   for (int axis = 0; axis < 3; ++axis)
     failures.record(got[axis] == expected[axis], 1, [&] {
-      return "  drop_axis(" + str(p) + ", " + std::to_string(axis) + ")\n  expected " + str2(expected[axis]) +
-             "\n  got      " + str2(got[axis]) + "\n" +
-             test::explain({Slip::drop_swapped, Slip::drop_sorted, Slip::drop_keeps_axis}, reproduces,
-                           "hint: leave out p[axis] and keep the other two in cyclic order: dropping z gives "
-                           "(x, y), x gives (y, z), y gives (z, x); see docs/04_triangle_implicit.md#projecting-to-2d");
+      return "  drop_axis(" + str(p) + ", " + std::to_string(axis) + ")\n  expected " +
+             str2(expected[axis]) + "\n  got      " + str2(got[axis]) + "\n" +
+             test::explain(
+                 {Slip::drop_swapped, Slip::drop_sorted, Slip::drop_keeps_axis}, reproduces,
+                 "hint: leave out p[axis] and keep the other two in cyclic order: dropping z gives "
+                 "(x, y), x gives (y, z), y gives (z, x); see "
+                 "docs/04_triangle_implicit.md#projecting-to-2d");
     });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
@@ -208,13 +227,15 @@ std::vector<InsideCase> both_windings(const std::vector<InsideCase>& cases) {
 
 // Runs inside_triangle_2d on every case: one message, with the first wrong case and the hint of
 // the first mistake that gives all of your answers.
-void check_inside_cases(const std::string& property, const std::vector<InsideCase>& cases, const std::vector<Slip>& slips,
-                        const std::string& otherwise) {
+void check_inside_cases(const std::string& property, const std::vector<InsideCase>& cases,
+                        const std::vector<Slip>& slips, const std::string& otherwise) {
   std::vector<bool> got;
   for (const InsideCase& c : cases) got.push_back(inside_triangle_2d(c.p, c.a, c.b, c.c, c.margin));
   const auto reproduces = [&](Slip s) {
     for (std::size_t i = 0; i < cases.size(); ++i)
-      if (test::model_inside_2d(cases[i].p, cases[i].a, cases[i].b, cases[i].c, cases[i].margin, s) != got[i]) return false;
+      if (test::model_inside_2d(cases[i].p, cases[i].a, cases[i].b, cases[i].c, cases[i].margin,
+                                s) != got[i])
+        return false;
     return true;
   };
   test::Failures failures(property);
@@ -222,50 +243,60 @@ void check_inside_cases(const std::string& property, const std::vector<InsideCas
     const InsideCase& c = cases[i];
     failures.record(got[i] == c.inside, 1, [&] {
       const real area = test::edge_function(c.a, c.b, c.c);
-      return "  inside_triangle_2d(p = " + str2(c.p) + ", a = " + str2(c.a) + ", b = " + str2(c.b) + ", c = " +
-             str2(c.c) + ", margin = " + num(c.margin) + "): " + c.what + "; E_ab(c) = " + num(area) +
-             (area > 0 ? " (counter-clockwise)" : area < 0 ? " (clockwise)" : " (degenerate)") + "\n  expected " +
-             (c.inside ? "true" : "false") + ", got " + (got[i] ? "true" : "false") + "\n" +
-             test::explain(slips, reproduces, otherwise);
+      return "  inside_triangle_2d(p = " + str2(c.p) + ", a = " + str2(c.a) + ", b = " + str2(c.b) +
+             ", c = " + str2(c.c) + ", margin = " + num(c.margin) + "): " + c.what +
+             "; E_ab(c) = " + num(area) +
+             (area > 0   ? " (counter-clockwise)"
+              : area < 0 ? " (clockwise)"
+                         : " (degenerate)") +
+             "\n  expected " + (c.inside ? "true" : "false") + ", got " +
+             (got[i] ? "true" : "false") + "\n" + test::explain(slips, reproduces, otherwise);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-const std::vector<Slip> k_inside_slips = {Slip::inside_ccw_only, Slip::inside_strict, Slip::inside_margin_unscaled,
-                                          Slip::inside_margin_ignored, Slip::inside_degenerate_accepted};
+const std::vector<Slip> k_inside_slips = {Slip::inside_ccw_only, Slip::inside_strict,
+                                          Slip::inside_margin_unscaled, Slip::inside_margin_ignored,
+                                          Slip::inside_degenerate_accepted};
 
 vec2 at(const vec3& w) { return w.x * k_a + w.y * k_b + w.z * k_c; }
 
 }  // namespace
 
-TEST_CASE("a 2D point inside a triangle is inside whichever its winding, and one outside is outside", "[exercise][ch04]") {
-  check_inside_cases("inside_triangle_2d, for (a, b, c) and (a, c, b)",
-                     both_windings({{at({0.5, 0.25, 0.25}), k_a, k_b, k_c, 0, true, "inside"},
-                                    {at({0.2, 0.3, 0.5}), k_a, k_b, k_c, 0, true, "inside"},
-                                    {at({0.1, 0.85, 0.05}), k_a, k_b, k_c, 0, true, "inside, near b"},
-                                    {at({-0.3, 0.6, 0.7}), k_a, k_b, k_c, 0, false, "outside bc"},
-                                    {at({0.6, -0.2, 0.6}), k_a, k_b, k_c, 0, false, "outside ca"},
-                                    {at({1.3, 0.1, -0.4}), k_a, k_b, k_c, 0, false, "outside ab, beyond a"}}),
-                     k_inside_slips,
-                     "hint: p is inside when E_ab(p), E_bc(p), E_ca(p) all have the sign of the area E_ab(c) (or "
-                     "are 0); see docs/04_triangle_implicit.md#inside-with-edge-functions");
+TEST_CASE(
+    "a 2D point inside a triangle is inside whichever its winding, and one outside is outside",
+    "[exercise][ch04]") {
+  check_inside_cases(
+      "inside_triangle_2d, for (a, b, c) and (a, c, b)",
+      both_windings({{at({0.5, 0.25, 0.25}), k_a, k_b, k_c, 0, true, "inside"},
+                     {at({0.2, 0.3, 0.5}), k_a, k_b, k_c, 0, true, "inside"},
+                     {at({0.1, 0.85, 0.05}), k_a, k_b, k_c, 0, true, "inside, near b"},
+                     {at({-0.3, 0.6, 0.7}), k_a, k_b, k_c, 0, false, "outside bc"},
+                     {at({0.6, -0.2, 0.6}), k_a, k_b, k_c, 0, false, "outside ca"},
+                     {at({1.3, 0.1, -0.4}), k_a, k_b, k_c, 0, false, "outside ab, beyond a"}}),
+      k_inside_slips,
+      "hint: p is inside when E_ab(p), E_bc(p), E_ca(p) all have the sign of the area E_ab(c) (or "
+      "are 0); see docs/04_triangle_implicit.md#inside-with-edge-functions");
 }
 
-TEST_CASE("a 2D point exactly on an edge or at a corner is inside, whichever the winding", "[exercise][ch04]") {
+TEST_CASE("a 2D point exactly on an edge or at a corner is inside, whichever the winding",
+          "[exercise][ch04]") {
   // Dyadic points on the edges: their edge function is exactly 0 (no rounding).
-  check_inside_cases("points on an edge are inside (an edge function of 0 counts)",
-                     both_windings({{{2.125, -0.375}, k_a, k_b, k_c, 0, true, "the middle of ab"},
-                                    {{2.5, 1.625}, k_a, k_b, k_c, 0, true, "the middle of bc"},
-                                    {{1.0625, 1.75}, k_a, k_b, k_c, 0, true, "on ca, a quarter from c"},
-                                    {k_c, k_a, k_b, k_c, 0, true, "the corner c"},
-                                    {at({0.3, 0.3, 0.4}), k_a, k_b, k_c, 0, true, "inside"}}),
-                     k_inside_slips,
-                     "hint: a point on an edge's line has the edge function 0 and is inside; see "
-                     "docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
+  check_inside_cases(
+      "points on an edge are inside (an edge function of 0 counts)",
+      both_windings({{{2.125, -0.375}, k_a, k_b, k_c, 0, true, "the middle of ab"},
+                     {{2.5, 1.625}, k_a, k_b, k_c, 0, true, "the middle of bc"},
+                     {{1.0625, 1.75}, k_a, k_b, k_c, 0, true, "on ca, a quarter from c"},
+                     {k_c, k_a, k_b, k_c, 0, true, "the corner c"},
+                     {at({0.3, 0.3, 0.4}), k_a, k_b, k_c, 0, true, "inside"}}),
+      k_inside_slips,
+      "hint: a point on an edge's line has the edge function 0 and is inside; see "
+      "docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
 }
 
-TEST_CASE("the margin is a distance from each edge's line, whatever the edge's length", "[exercise][ch04]") {
+TEST_CASE("the margin is a distance from each edge's line, whatever the edge's length",
+          "[exercise][ch04]") {
   // The triangle at its size (edges 3.4 to 4.1 long) and at 1/8 of it (edges 0.42 to 0.51):
   // points off the middle of each edge by 0.6 and 1.4 times the margin, along the outward normal.
   std::vector<InsideCase> cases;
@@ -275,28 +306,33 @@ TEST_CASE("the margin is a distance from each edge's line, whatever the edge's l
     const vec2 corners[3] = {a, b, c};
     for (int i = 0; i < 3; ++i) {
       const vec2 from = corners[i], to = corners[(i + 1) % 3], edge = to - from;
-      const vec2 outward = vec2(edge.y, -edge.x) / glm::length(edge);  // counter-clockwise: right of from -> to
+      const vec2 outward =
+          vec2(edge.y, -edge.x) / glm::length(edge);  // counter-clockwise: right of from -> to
       const vec2 middle = (from + to) / 2.0;
-      cases.push_back({middle + 0.6 * margin * outward, a, b, c, margin, true, "0.6 margins outside an edge"});
-      cases.push_back({middle + 1.4 * margin * outward, a, b, c, margin, false, "1.4 margins outside an edge"});
+      cases.push_back(
+          {middle + 0.6 * margin * outward, a, b, c, margin, true, "0.6 margins outside an edge"});
+      cases.push_back(
+          {middle + 1.4 * margin * outward, a, b, c, margin, false, "1.4 margins outside an edge"});
     }
   }
-  check_inside_cases("a point at most `margin` (a distance) outside the edges' lines is inside", both_windings(cases),
-                     k_inside_slips,
-                     "hint: the margin is a distance: compare orientation * E_ab(p) >= -margin * |b - a| (and so for "
+  check_inside_cases("a point at most `margin` (a distance) outside the edges' lines is inside",
+                     both_windings(cases), k_inside_slips,
+                     "hint: the margin is a distance: compare orientation * E_ab(p) >= -margin * "
+                     "|b - a| (and so for "
                      "bc and ca); see docs/04_triangle_implicit.md#the-seam-margin");
 }
 
 TEST_CASE("a degenerate 2D triangle contains nothing, whatever the margin", "[exercise][ch04]") {
   // Exactly collinear: c - a = (5/3) (b - a) with dyadic coordinates, E_ab(c) = 0.
   const vec2 a{0.5, -1}, b{2, 2}, c{3, 4};
-  check_inside_cases("a triangle of zero area contains nothing",
-                     {{{1.25, 0.5}, a, b, c, 0, false, "collinear corners, p on their line"},
-                      {{1.25, 0.75}, a, b, c, 0.5, false, "collinear corners, p near their line"},
-                      {{1.5, -0.25}, {1.5, -0.25}, {1.5, -0.25}, {1.5, -0.25}, 0.5, false, "three equal corners"}},
-                     k_inside_slips,
-                     "hint: a triangle with E_ab(c) = 0 contains nothing, whatever the margin; see "
-                     "docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
+  check_inside_cases(
+      "a triangle of zero area contains nothing",
+      {{{1.25, 0.5}, a, b, c, 0, false, "collinear corners, p on their line"},
+       {{1.25, 0.75}, a, b, c, 0.5, false, "collinear corners, p near their line"},
+       {{1.5, -0.25}, {1.5, -0.25}, {1.5, -0.25}, {1.5, -0.25}, 0.5, false, "three equal corners"}},
+      k_inside_slips,
+      "hint: a triangle with E_ab(c) = 0 contains nothing, whatever the margin; see "
+      "docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
 }
 
 // --- Exercise 4: regular cases -----------------------------------------------------------------
@@ -310,7 +346,8 @@ struct HitCase {
 };
 
 // The expected hit of a case, from the double-double reference (triangle_cases.h).
-HitResult expected_hit(const Ray& ray, const Triangle& t, const Interval& interval = Interval::in_front()) {
+HitResult expected_hit(const Ray& ray, const Triangle& t,
+                       const Interval& interval = Interval::in_front()) {
   const auto exact = reference_triangle_hit(ray, t);
   if (!exact) return std::nullopt;
   const real t_hit = real(exact->t);
@@ -324,19 +361,25 @@ HitResult expected_hit(const Ray& ray, const Triangle& t, const Interval& interv
 struct Answers {
   std::vector<HitCase> cases;
   std::vector<HitResult> got;
-  bool reproduced_by(Slip s, const std::function<bool(const HitResult&, const HitResult&)>& field) const {
+  bool reproduced_by(Slip s,
+                     const std::function<bool(const HitResult&, const HitResult&)>& field) const {
     for (std::size_t i = 0; i < cases.size(); ++i)
-      if (!field(test::model_intersect(cases[i].ray, cases[i].triangle, Interval::in_front(), s), got[i])) return false;
+      if (!field(test::model_intersect(cases[i].ray, cases[i].triangle, Interval::in_front(), s),
+                 got[i]))
+        return false;
     return true;
   }
 };
 Answers answers_of(const std::vector<HitCase>& cases) {
   Answers answers{cases, {}};
-  for (const HitCase& c : cases) answers.got.push_back(implicit::intersect(c.ray, c.triangle, Interval::in_front()));
+  for (const HitCase& c : cases)
+    answers.got.push_back(implicit::intersect(c.ray, c.triangle, Interval::in_front()));
   return answers;
 }
 
-bool same_hit_or_miss(const HitResult& a, const HitResult& b) { return a.has_value() == b.has_value(); }
+bool same_hit_or_miss(const HitResult& a, const HitResult& b) {
+  return a.has_value() == b.has_value();
+}
 
 // Exercises 1 to 3 on the triangle and ray of one case: when one of them answers wrong there,
 // that is the first thing to fix, and its hint says so (empty when they all answer right).
@@ -344,37 +387,46 @@ std::string earlier_exercise_hint(const Ray& ray, const Triangle& t) {
   try {
     const Plane plane = supporting_plane(t);
     const vec3 n = unit_normal(t);
-    if (!same(plane.normal, n, k_value_tolerance) || !same(plane.distance, glm::dot(n, t.a), k_value_tolerance))
-      return test::explain({Slip::plane_not_normalized, Slip::plane_cross_reversed, Slip::plane_d_negated},
-                           [&](Slip s) {
-                             const Plane m = test::model_plane(t, s);
-                             return same(m.normal, plane.normal) && same(m.distance, plane.distance);
-                           },
-                           "hint: your supporting_plane(triangle) returns n = " + str(plane.normal) + ", d = " +
-                               num(plane.distance) + ", not n = " + str(n) + ", d = " + num(glm::dot(n, t.a)) +
-                               "; see docs/04_triangle_implicit.md#exercise-1-the-supporting-plane");
+    if (!same(plane.normal, n, k_value_tolerance) ||
+        !same(plane.distance, glm::dot(n, t.a), k_value_tolerance))
+      return test::explain(
+          {Slip::plane_not_normalized, Slip::plane_cross_reversed, Slip::plane_d_negated},
+          [&](Slip s) {
+            const Plane m = test::model_plane(t, s);
+            return same(m.normal, plane.normal) && same(m.distance, plane.distance);
+          },
+          "hint: your supporting_plane(triangle) returns n = " + str(plane.normal) + ", d = " +
+              num(plane.distance) + ", not n = " + str(n) + ", d = " + num(glm::dot(n, t.a)) +
+              "; see docs/04_triangle_implicit.md#exercise-1-the-supporting-plane");
     const int axis = dominant_axis(n);
     if (axis != test::model_dominant_axis(n, Slip::none))
-      return test::explain({Slip::axis_signed, Slip::axis_last_on_tie},
-                           [&](Slip s) { return test::model_dominant_axis(n, s) == axis; },
-                           "hint: your dominant_axis(" + str(n) + ") is " + std::to_string(axis) +
-                               "; see docs/04_triangle_implicit.md#exercise-2-the-projection");
+      return test::explain(
+          {Slip::axis_signed, Slip::axis_last_on_tie},
+          [&](Slip s) { return test::model_dominant_axis(n, s) == axis; },
+          "hint: your dominant_axis(" + str(n) + ") is " + std::to_string(axis) +
+              "; see docs/04_triangle_implicit.md#exercise-2-the-projection");
     // The inside test on the point and corners as the reference projects them.
     const real approach = glm::dot(n, ray.direction);
-    const vec3 point = ray.origin + (glm::dot(n, t.a) - glm::dot(n, ray.origin)) / approach * ray.direction;
-    const vec2 p = test::model_drop_axis(point, axis, Slip::none), a = test::model_drop_axis(t.a, axis, Slip::none),
-               b = test::model_drop_axis(t.b, axis, Slip::none), c = test::model_drop_axis(t.c, axis, Slip::none);
-    const real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() *
-                        (std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)}) +
-                         largest_coordinate(point)) *
-                        (1 + glm::length(ray.direction) / std::abs(approach));
+    const vec3 point =
+        ray.origin + (glm::dot(n, t.a) - glm::dot(n, ray.origin)) / approach * ray.direction;
+    const vec2 p = test::model_drop_axis(point, axis, Slip::none),
+               a = test::model_drop_axis(t.a, axis, Slip::none),
+               b = test::model_drop_axis(t.b, axis, Slip::none),
+               c = test::model_drop_axis(t.c, axis, Slip::none);
+    const real margin =
+        k_seam_margin_ulps * std::numeric_limits<real>::epsilon() *
+        (std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)}) +
+         largest_coordinate(point)) *
+        (1 + glm::length(ray.direction) / std::abs(approach));
     const bool inside = inside_triangle_2d(p, a, b, c, margin);
     if (inside != test::model_inside_2d(p, a, b, c, margin, Slip::none))
-      return test::explain({Slip::inside_ccw_only, Slip::inside_strict, Slip::inside_margin_unscaled,
-                            Slip::inside_margin_ignored},
-                           [&](Slip s) { return test::model_inside_2d(p, a, b, c, margin, s) == inside; },
-                           "hint: your inside_triangle_2d(" + str2(p) + ", " + str2(a) + ", " + str2(b) + ", " + str2(c) +
-                               ", " + num(margin) + ") is wrong; see docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
+      return test::explain(
+          {Slip::inside_ccw_only, Slip::inside_strict, Slip::inside_margin_unscaled,
+           Slip::inside_margin_ignored},
+          [&](Slip s) { return test::model_inside_2d(p, a, b, c, margin, s) == inside; },
+          "hint: your inside_triangle_2d(" + str2(p) + ", " + str2(a) + ", " + str2(b) + ", " +
+              str2(c) + ", " + num(margin) +
+              ") is wrong; see docs/04_triangle_implicit.md#exercise-3-inside-in-2d");
   } catch (...) {  // an exercise not written yet (RT_TODO): nothing to say about it here
   }
   return "";
@@ -384,7 +436,8 @@ std::string earlier_exercise_hint(const Ray& ray, const Triangle& t) {
 // model gives the same (both on hits).
 bool check_output(const Answers& answers, const std::string& property,
                   const std::function<bool(const HitResult& got, const HitResult& expected)>& ok,
-                  const std::vector<Slip>& slips, const std::function<bool(const HitResult&, const HitResult&)>& field,
+                  const std::vector<Slip>& slips,
+                  const std::function<bool(const HitResult&, const HitResult&)>& field,
                   const std::string& otherwise) {
   test::Failures failures(property);
   for (std::size_t i = 0; i < answers.cases.size(); ++i) {
@@ -392,13 +445,15 @@ bool check_output(const Answers& answers, const std::string& property,
     const HitResult expected = expected_hit(c.ray, c.triangle);
     const HitResult& got = answers.got[i];
     failures.record(ok(got, expected), 1, [&] {
-      return "  " + c.what + ": ray " + str(c.ray.origin) + " + t " + str(c.ray.direction) + ", triangle " +
-             str_triangle(c.triangle) + "\n  expected " + str_hit(expected) + "\n  got      " + str_hit(got) + "\n" +
-             [&] {
+      return "  " + c.what + ": ray " + str(c.ray.origin) + " + t " + str(c.ray.direction) +
+             ", triangle " + str_triangle(c.triangle) + "\n  expected " + str_hit(expected) +
+             "\n  got      " + str_hit(got) + "\n" + [&] {
                const std::string earlier = earlier_exercise_hint(c.ray, c.triangle);
-               return !earlier.empty() ? earlier
-                                       : test::explain(slips, [&](Slip s) { return answers.reproduced_by(s, field); },
-                                                       otherwise);
+               return !earlier.empty()
+                          ? earlier
+                          : test::explain(
+                                slips, [&](Slip s) { return answers.reproduced_by(s, field); },
+                                otherwise);
              }();
     });
   }
@@ -412,55 +467,76 @@ std::vector<HitCase> oblique_hits() {
   for (const bool clockwise : {false, true})
     for (const real side : {1.0, -1.0}) {
       const Triangle t = clockwise ? flipped(k_tilted) : k_tilted;
-      const std::string what = std::string(clockwise ? "(a, c, b) " : "(a, b, c) ") + (side > 0 ? "from the front" : "from the back");
-      cases.push_back({oblique_ray(t, point_of(t, {0.2, 0.3, 0.5}), side), t, what + ", weights (0.2, 0.3, 0.5)"});
-      cases.push_back({oblique_ray(t, point_of(t, {0.6, 0.15, 0.25}), side, -0.9), t, what + ", weights (0.6, 0.15, 0.25)"});
+      const std::string what = std::string(clockwise ? "(a, c, b) " : "(a, b, c) ") +
+                               (side > 0 ? "from the front" : "from the back");
+      cases.push_back({oblique_ray(t, point_of(t, {0.2, 0.3, 0.5}), side), t,
+                       what + ", weights (0.2, 0.3, 0.5)"});
+      cases.push_back({oblique_ray(t, point_of(t, {0.6, 0.15, 0.25}), side, -0.9), t,
+                       what + ", weights (0.6, 0.15, 0.25)"});
     }
   return cases;
 }
 
-const std::vector<Slip> k_hit_slips = {Slip::inside_ccw_only,   Slip::plane_d_negated,   Slip::wrong_axis_dropped,
-                                       Slip::axis_signed,       Slip::drop_keeps_axis,   Slip::plane_cross_reversed,
-                                       Slip::inside_strict,     Slip::inside_margin_ignored};
+const std::vector<Slip> k_hit_slips = {Slip::inside_ccw_only,    Slip::plane_d_negated,
+                                       Slip::wrong_axis_dropped, Slip::axis_signed,
+                                       Slip::drop_keeps_axis,    Slip::plane_cross_reversed,
+                                       Slip::inside_strict,      Slip::inside_margin_ignored};
 
 }  // namespace
 
-TEST_CASE("a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face and weights",
-          "[exercise][ch04]") {
+TEST_CASE(
+    "a ray at an oblique angle hits a tilted triangle with its t, point, unit normal, front face "
+    "and weights",
+    "[exercise][ch04]") {
   const Answers answers = answers_of(oblique_hits());
   // One output at a time: the first that fails is the message (the later ones would repeat it).
-  if (!check_output(answers, "the ray hits the triangle", [](const HitResult& got, const HitResult&) { return got.has_value(); },
-               k_hit_slips, same_hit_or_miss,
-               "hint: the ray meets the plane inside the triangle (all weights > 0): find its t with chapter 03's "
-               "rt::intersect(ray, plane, interval), then test the dropped point with inside_triangle_2d; see "
-               "docs/04_triangle_implicit.md#exercise-4-the-hit"))
+  if (!check_output(
+          answers, "the ray hits the triangle",
+          [](const HitResult& got, const HitResult&) { return got.has_value(); }, k_hit_slips,
+          same_hit_or_miss,
+          "hint: the ray meets the plane inside the triangle (all weights > 0): find its t with "
+          "chapter 03's "
+          "rt::intersect(ray, plane, interval), then test the dropped point with "
+          "inside_triangle_2d; see "
+          "docs/04_triangle_implicit.md#exercise-4-the-hit"))
     return;
   const auto hits = [](const HitResult& got) { return got.has_value(); };
   if (!check_output(
-      answers, "t and the point o + t dir",
-      [&](const HitResult& got, const HitResult& e) {
-        return !hits(got) || (same(got->t, e->t, k_value_tolerance) && same(got->point, e->point, k_value_tolerance));
-      },
-      {Slip::plane_d_negated, Slip::plane_not_normalized},
-      [](const HitResult& m, const HitResult& g) { return !g || (m && same(m->t, g->t)); },
-      "hint: t is that of the ray's hit on the supporting plane, (d - n.o) / (n.dir), and the point o + t dir; see "
-      "docs/04_triangle_implicit.md#exercise-4-the-hit"))
+          answers, "t and the point o + t dir",
+          [&](const HitResult& got, const HitResult& e) {
+            return !hits(got) || (same(got->t, e->t, k_value_tolerance) &&
+                                  same(got->point, e->point, k_value_tolerance));
+          },
+          {Slip::plane_d_negated, Slip::plane_not_normalized},
+          [](const HitResult& m, const HitResult& g) { return !g || (m && same(m->t, g->t)); },
+          "hint: t is that of the ray's hit on the supporting plane, (d - n.o) / (n.dir), and the "
+          "point o + t dir; see "
+          "docs/04_triangle_implicit.md#exercise-4-the-hit"))
     return;
   if (!check_output(
-      answers, "the hit's normal is the plane's unit normal n, on the side of the winding",
-      [&](const HitResult& got, const HitResult& e) { return !hits(got) || same(got->normal, e->normal, k_value_tolerance); },
-      {Slip::normal_faces_ray, Slip::plane_cross_reversed},
-      [](const HitResult& m, const HitResult& g) { return !g || (m && same(m->normal, g->normal)); },
-      "hint: the hit's normal is n = (b - a) x (c - a) / |(b - a) x (c - a)|, whichever side the ray comes from; see "
-      "docs/04_triangle_implicit.md#exercise-4-the-hit"))
+          answers, "the hit's normal is the plane's unit normal n, on the side of the winding",
+          [&](const HitResult& got, const HitResult& e) {
+            return !hits(got) || same(got->normal, e->normal, k_value_tolerance);
+          },
+          {Slip::normal_faces_ray, Slip::plane_cross_reversed},
+          [](const HitResult& m, const HitResult& g) {
+            return !g || (m && same(m->normal, g->normal));
+          },
+          "hint: the hit's normal is n = (b - a) x (c - a) / |(b - a) x (c - a)|, whichever side "
+          "the ray comes from; see "
+          "docs/04_triangle_implicit.md#exercise-4-the-hit"))
     return;
   if (!check_output(
-      answers, "front_face: the ray comes from the side n points to (n.dir < 0)",
-      [&](const HitResult& got, const HitResult& e) { return !hits(got) || got->front_face == e->front_face; },
-      {Slip::front_face_inverted, Slip::plane_cross_reversed},
-      [](const HitResult& m, const HitResult& g) { return !g || (m && m->front_face == g->front_face); },
-      "hint: front_face is true when the ray comes from the front, n.dir < 0; see "
-      "docs/04_triangle_implicit.md#exercise-4-the-hit"))
+          answers, "front_face: the ray comes from the side n points to (n.dir < 0)",
+          [&](const HitResult& got, const HitResult& e) {
+            return !hits(got) || got->front_face == e->front_face;
+          },
+          {Slip::front_face_inverted, Slip::plane_cross_reversed},
+          [](const HitResult& m, const HitResult& g) {
+            return !g || (m && m->front_face == g->front_face);
+          },
+          "hint: front_face is true when the ray comes from the front, n.dir < 0; see "
+          "docs/04_triangle_implicit.md#exercise-4-the-hit"))
     return;
   check_output(
       answers, "the barycentric weights of a, b, c",
@@ -468,30 +544,40 @@ TEST_CASE("a ray at an oblique angle hits a tilted triangle with its t, point, u
         return !hits(got) || same(got->barycentric, e->barycentric, k_value_tolerance);
       },
       {Slip::weights_rotated, Slip::weights_reversed, Slip::weights_not_divided},
-      [](const HitResult& m, const HitResult& g) { return !g || (m && same(m->barycentric, g->barycentric)); },
-      "hint: alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = E_ab(p) / E_ab(c), in the 2D projection; "
+      [](const HitResult& m, const HitResult& g) {
+        return !g || (m && same(m->barycentric, g->barycentric));
+      },
+      "hint: alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = E_ab(p) / E_ab(c), in "
+      "the 2D projection; "
       "see docs/04_triangle_implicit.md#barycentric-weights");
 }
 
-TEST_CASE("a ray beside the triangle or pointing away from it misses, from either side and winding", "[exercise][ch04]") {
+TEST_CASE("a ray beside the triangle or pointing away from it misses, from either side and winding",
+          "[exercise][ch04]") {
   std::vector<HitCase> cases;
   for (const Triangle& t : {k_tilted, flipped(k_tilted)})
     for (const real side : {1.0, -1.0}) {
       const std::string what = side > 0 ? "from the front" : "from the back";
-      cases.push_back({oblique_ray(t, point_of(t, {-0.15, 0.6, 0.55}), side), t, what + ", aimed outside bc"});
-      cases.push_back({oblique_ray(t, point_of(t, {0.7, 0.4, -0.1}), side), t, what + ", aimed outside ab"});
+      cases.push_back(
+          {oblique_ray(t, point_of(t, {-0.15, 0.6, 0.55}), side), t, what + ", aimed outside bc"});
+      cases.push_back(
+          {oblique_ray(t, point_of(t, {0.7, 0.4, -0.1}), side), t, what + ", aimed outside ab"});
       const Ray towards = oblique_ray(t, point_of(t, {0.3, 0.3, 0.4}), side);
       cases.push_back({{towards.origin, -towards.direction}, t, what + ", pointing away (t < 0)"});
     }
-  check_output(answers_of(cases), "the ray misses the triangle",
-               [](const HitResult& got, const HitResult&) { return !got.has_value(); },
-               {Slip::plane_d_negated, Slip::margin_absolute}, same_hit_or_miss,
-               "hint: a point with a negative weight is outside, and a hit with t <= 0 is behind the ray's origin "
-               "(outside the interval); see docs/04_triangle_implicit.md#exercise-4-the-hit");
+  check_output(
+      answers_of(cases), "the ray misses the triangle",
+      [](const HitResult& got, const HitResult&) { return !got.has_value(); },
+      {Slip::plane_d_negated, Slip::margin_absolute}, same_hit_or_miss,
+      "hint: a point with a negative weight is outside, and a hit with t <= 0 is behind the ray's "
+      "origin "
+      "(outside the interval); see docs/04_triangle_implicit.md#exercise-4-the-hit");
 }
 
-TEST_CASE("oblique rays just inside each edge and vertex hit, just outside they miss, both sides and windings",
-          "[exercise][ch04]") {
+TEST_CASE(
+    "oblique rays just inside each edge and vertex hit, just outside they miss, both sides and "
+    "windings",
+    "[exercise][ch04]") {
   std::vector<HitCase> cases;
   for (const Triangle& t : {k_tilted, flipped(k_tilted)}) {
     const vec3 centroid = (t.a + t.b + t.c) / 3.0;
@@ -503,17 +589,22 @@ TEST_CASE("oblique rays just inside each edge and vertex hit, just outside they 
           const std::string what = std::string(side > 0 ? "from the front, " : "from the back, ") +
                                    (target == corner ? "at a vertex" : "at an edge's middle");
           const vec3 inward = centroid - target;
-          cases.push_back({oblique_ray(t, target + 1e-9 * inward, side, 0.8), t, what + ", 1e-9 inside"});
-          cases.push_back({oblique_ray(t, target - 1e-9 * inward, side, 0.8), t, what + ", 1e-9 outside"});
+          cases.push_back(
+              {oblique_ray(t, target + 1e-9 * inward, side, 0.8), t, what + ", 1e-9 inside"});
+          cases.push_back(
+              {oblique_ray(t, target - 1e-9 * inward, side, 0.8), t, what + ", 1e-9 outside"});
         }
       }
   }
-  check_output(answers_of(cases), "a point 1e-9 inside an edge hits, 1e-9 outside it misses",
-               [](const HitResult& got, const HitResult& e) { return got.has_value() == e.has_value(); },
-               {Slip::inside_ccw_only, Slip::plane_d_negated, Slip::margin_absolute, Slip::inside_margin_unscaled},
-               same_hit_or_miss,
-               "hint: the margin is a few dozen ulps of the coordinates (k_seam_margin_ulps, about 1e-14 here), "
-               "far below 1e-9; see docs/04_triangle_implicit.md#the-seam-margin");
+  check_output(
+      answers_of(cases), "a point 1e-9 inside an edge hits, 1e-9 outside it misses",
+      [](const HitResult& got, const HitResult& e) { return got.has_value() == e.has_value(); },
+      {Slip::inside_ccw_only, Slip::plane_d_negated, Slip::margin_absolute,
+       Slip::inside_margin_unscaled},
+      same_hit_or_miss,
+      "hint: the margin is a few dozen ulps of the coordinates (k_seam_margin_ulps, about 1e-14 "
+      "here), "
+      "far below 1e-9; see docs/04_triangle_implicit.md#the-seam-margin");
 }
 
 TEST_CASE("the interval decides whether a triangle hit counts", "[exercise][ch04]") {
@@ -534,11 +625,14 @@ TEST_CASE("the interval decides whether a triangle hit counts", "[exercise][ch04
   for (const Case& c : cases) {
     const HitResult got = implicit::intersect(ray, k_tilted, c.interval);
     failures.record(got.has_value() == c.hit, 1, [&] {
-      return "  ray " + str(ray.origin) + " + t " + str(ray.direction) + ", hit at t = " + num(t) + ", interval " +
-             c.what + "\n  expected " + (c.hit ? "a hit" : "a miss") + "\n  got      " + str_hit(got) + "\n" +
-             (!earlier_exercise_hint(ray, k_tilted).empty() ? earlier_exercise_hint(ray, k_tilted) :
-             "hint: pass the interval on to chapter 03's rt::intersect(ray, plane, interval) unchanged; see "
-             "docs/04_triangle_implicit.md#exercise-4-the-hit");
+      return "  ray " + str(ray.origin) + " + t " + str(ray.direction) + ", hit at t = " + num(t) +
+             ", interval " + c.what + "\n  expected " + (c.hit ? "a hit" : "a miss") +
+             "\n  got      " + str_hit(got) + "\n" +
+             (!earlier_exercise_hint(ray, k_tilted).empty()
+                  ? earlier_exercise_hint(ray, k_tilted)
+                  : "hint: pass the interval on to chapter 03's rt::intersect(ray, plane, "
+                    "interval) unchanged; see "
+                    "docs/04_triangle_implicit.md#exercise-4-the-hit");
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -559,30 +653,42 @@ TEST_CASE("barycentric weights sum to 1 and rebuild the hit point", "[exercise][
     const vec3 w = hit->barycentric;
     // Relative to the size of the scene: the weights of a thin triangle carry its conditioning.
     const real sum_error = std::abs(w.x + w.y + w.z - 1);
-    const real rebuild_error = glm::length(point_of(t, w) - hit->point) / (1 + glm::length(hit->point));
-    const real badness = std::isnan(sum_error + rebuild_error) ? k_infinity : std::max(sum_error / 1e-12, rebuild_error / 1e-9);
+    const real rebuild_error =
+        glm::length(point_of(t, w) - hit->point) / (1 + glm::length(hit->point));
+    const real badness = std::isnan(sum_error + rebuild_error)
+                             ? k_infinity
+                             : std::max(sum_error / 1e-12, rebuild_error / 1e-9);
     failures.record(badness <= 1, badness, [&] {
-      return "  ray " + str(ray.origin) + " + t " + str(ray.direction) + ", triangle " + str_triangle(t) +
-             "\n  got " + str_hit(hit) + "\n  w.x + w.y + w.z - 1 = " + num(w.x + w.y + w.z - 1) +
-             " (at most 1e-12), |w.x a + w.y b + w.z c - point| = " + num(glm::length(point_of(t, w) - hit->point)) +
-             "\n" + (!earlier_exercise_hint(ray, t).empty() ? earlier_exercise_hint(ray, t) :
-             test::explain({Slip::weights_rotated, Slip::weights_reversed, Slip::weights_not_divided},
-                           [&](Slip s) {
-                             const HitResult m = test::model_intersect(ray, t, all, s);
-                             return m && same(m->barycentric, w, 1e-6);
-                           },
-                           "hint: alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = E_ab(p) / E_ab(c); see "
-                           "docs/04_triangle_implicit.md#barycentric-weights"));
+      return "  ray " + str(ray.origin) + " + t " + str(ray.direction) + ", triangle " +
+             str_triangle(t) + "\n  got " + str_hit(hit) +
+             "\n  w.x + w.y + w.z - 1 = " + num(w.x + w.y + w.z - 1) +
+             " (at most 1e-12), |w.x a + w.y b + w.z c - point| = " +
+             num(glm::length(point_of(t, w) - hit->point)) + "\n" +
+             (!earlier_exercise_hint(ray, t).empty()
+                  ? earlier_exercise_hint(ray, t)
+                  : test::explain(
+                        {Slip::weights_rotated, Slip::weights_reversed, Slip::weights_not_divided},
+                        [&](Slip s) {
+                          const HitResult m = test::model_intersect(ray, t, all, s);
+                          return m && same(m->barycentric, w, 1e-6);
+                        },
+                        "hint: alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = "
+                        "E_ab(p) / E_ab(c); see "
+                        "docs/04_triangle_implicit.md#barycentric-weights"));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("triangles with a zero normal component are hit: the projection must drop the dominant axis", "[exercise][ch04]") {
+TEST_CASE(
+    "triangles with a zero normal component are hit: the projection must drop the dominant axis",
+    "[exercise][ch04]") {
   // Dyadic edges whose cross product has one component exactly 0: normals along (0, -0.6, -0.8)
   // (dominant z), (0.8, 0, 0.6) (dominant x) and (-0.6, 0.8, 0) (dominant y). Dropping the
   // zero component's axis squashes the triangle to a line.
-  const auto from_edges = [](const vec3& a, const vec3& u, const vec3& v) { return Triangle{a, a + u, a + v}; };
+  const auto from_edges = [](const vec3& a, const vec3& u, const vec3& v) {
+    return Triangle{a, a + u, a + v};
+  };
   const std::vector<Triangle> triangles = {
       from_edges({0.3, -0.5, 1.25}, {1.25, 1, -0.75}, {-0.5, -0.5, 0.375}),
       from_edges({-1.5, 0.25, 0.5}, {0.75, 1.5, -1}, {-0.375, 0.5, 0.5}),
@@ -591,22 +697,30 @@ TEST_CASE("triangles with a zero normal component are hit: the projection must d
   for (const Triangle& t : triangles)
     for (const real side : {1.0, -1.0})
       cases.push_back({oblique_ray(t, point_of(t, {0.3, 0.35, 0.35}), side, 0.7), t,
-                       std::string(side > 0 ? "from the front" : "from the back") + ", normal " + str(unit_normal(t))});
-  check_output(answers_of(cases), "the ray hits the triangle",
-               [](const HitResult& got, const HitResult&) { return got.has_value(); },
-               {Slip::wrong_axis_dropped, Slip::axis_signed, Slip::drop_keeps_axis, Slip::inside_ccw_only},
-               same_hit_or_miss,
-               "hint: drop the axis along which |normal| is largest; another one may squash the triangle to a line; "
-               "see docs/04_triangle_implicit.md#projecting-to-2d");
+                       std::string(side > 0 ? "from the front" : "from the back") + ", normal " +
+                           str(unit_normal(t))});
+  check_output(
+      answers_of(cases), "the ray hits the triangle",
+      [](const HitResult& got, const HitResult&) { return got.has_value(); },
+      {Slip::wrong_axis_dropped, Slip::axis_signed, Slip::drop_keeps_axis, Slip::inside_ccw_only},
+      same_hit_or_miss,
+      "hint: drop the axis along which |normal| is largest; another one may squash the triangle to "
+      "a line; "
+      "see docs/04_triangle_implicit.md#projecting-to-2d");
 }
 
 // --- Hard cases ------------------------------------------------------------------------------
 
-TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and edges all hit", "[exercise][ch04]") {
+TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and edges all hit",
+          "[exercise][ch04]") {
   const auto model = [](Slip s) {
-    return [s](const Ray& r, const Triangle& t, const Interval& i) { return test::model_intersect(r, t, i, s); };
+    return [s](const Ray& r, const Triangle& t, const Interval& i) {
+      return test::model_intersect(r, t, i, s);
+    };
   };
-  const auto yours = [](const Ray& r, const Triangle& t, const Interval& i) { return implicit::intersect(r, t, i); };
+  const auto yours = [](const Ray& r, const Triangle& t, const Interval& i) {
+    return implicit::intersect(r, t, i);
+  };
   struct Sphere {
     real offset;
     Mesh mesh;
@@ -620,8 +734,8 @@ TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and
     std::vector<Ray> rays = seam_rays(mesh, centre, 4, 0x04ea);
     const int textbook = count_leaks(mesh, rays, intersect_implicit_textbook);
     RT_EXPECT(is_closed(mesh) && textbook > 0, [&] {
-      return "the test's own premise: the textbook method must leak at offset " + num(offset) + " (it leaks " +
-             std::to_string(textbook) + ")";
+      return "the test's own premise: the textbook method must leak at offset " + num(offset) +
+             " (it leaks " + std::to_string(textbook) + ")";
     });
     const int leaks = count_leaks(mesh, rays, yours);
     spheres.push_back({offset, std::move(mesh), std::move(rays), leaks});
@@ -635,16 +749,20 @@ TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and
   std::vector<int> got;
   for (const Sphere& s : spheres) got.push_back(s.leaks);
   RT_EXPECT(got == std::vector<int>(spheres.size(), 0), [&] {
-    std::string out = "rays from inside an icosphere of radius 1 (320 triangles) aimed at vertices and edges that hit "
-                      "no triangle:";
+    std::string out =
+        "rays from inside an icosphere of radius 1 (320 triangles) aimed at vertices and edges "
+        "that hit "
+        "no triangle:";
     for (const Sphere& s : spheres)
-      out += " " + std::to_string(s.leaks) + " of " + std::to_string(s.rays.size()) + " at offset " + num(s.offset) + ";";
+      out += " " + std::to_string(s.leaks) + " of " + std::to_string(s.rays.size()) +
+             " at offset " + num(s.offset) + ";";
     out += "\n";
     for (const Sphere& s : spheres)
       if (s.leaks > 0) {
         for (const Ray& r : s.rays)
           if (!intersect_mesh(r, s.mesh, Interval::in_front(), yours)) {
-            out += "  e.g. at offset " + num(s.offset) + " the ray " + str(r.origin) + " + t " + str(r.direction) + "\n";
+            out += "  e.g. at offset " + num(s.offset) + " the ray " + str(r.origin) + " + t " +
+                   str(r.direction) + "\n";
             break;
           }
         break;
@@ -653,27 +771,35 @@ TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and
     // double): it reproduces yours when both are 0 or within a factor of 2 at every offset.
     const auto similar = [&](const std::vector<int>& leaks) {
       for (std::size_t i = 0; i < got.size(); ++i)
-        if ((leaks[i] == 0) != (got[i] == 0) || leaks[i] > 2 * got[i] || got[i] > 2 * leaks[i]) return false;
+        if ((leaks[i] == 0) != (got[i] == 0) || leaks[i] > 2 * got[i] || got[i] > 2 * leaks[i])
+          return false;
       return true;
     };
     const auto by = [&](Slip slip) { return [&, slip] { return similar(leaks_of(model(slip))); }; };
-    return out + test::diagnose<bool>(
-                     [](bool reproduces) { return reproduces; },
-                     {{"winding", by(Slip::inside_ccw_only), test::hint_of(Slip::inside_ccw_only)},
-                      {"axis", by(Slip::wrong_axis_dropped), test::hint_of(Slip::wrong_axis_dropped)},
-                      {"margin 0", by(Slip::inside_margin_ignored),
-                       "hint: your leaks are about those of an exact inside test (margin 0): each triangle computes "
-                       "the hit point from its own plane, so neighbours disagree in the last bits at their shared "
-                       "edge; pass inside_triangle_2d the margin of k_seam_margin_ulps (triangle_implicit.h); see "
-                       "docs/04_triangle_implicit.md#the-seam-margin"}},
-                     "hint: each triangle computes the hit point from its own plane, so neighbours disagree in the "
-                     "last bits at their shared edge; accept points up to the margin of k_seam_margin_ulps "
-                     "(triangle_implicit.h), with |p|, M and cos angle as the contract says; see "
-                     "docs/04_triangle_implicit.md#the-seam-margin");
+    return out +
+           test::diagnose<bool>(
+               [](bool reproduces) { return reproduces; },
+               {{"winding", by(Slip::inside_ccw_only), test::hint_of(Slip::inside_ccw_only)},
+                {"axis", by(Slip::wrong_axis_dropped), test::hint_of(Slip::wrong_axis_dropped)},
+                {"margin 0", by(Slip::inside_margin_ignored),
+                 "hint: your leaks are about those of an exact inside test (margin 0): each "
+                 "triangle computes "
+                 "the hit point from its own plane, so neighbours disagree in the last bits at "
+                 "their shared "
+                 "edge; pass inside_triangle_2d the margin of k_seam_margin_ulps "
+                 "(triangle_implicit.h); see "
+                 "docs/04_triangle_implicit.md#the-seam-margin"}},
+               "hint: each triangle computes the hit point from its own plane, so neighbours "
+               "disagree in the "
+               "last bits at their shared edge; accept points up to the margin of "
+               "k_seam_margin_ulps "
+               "(triangle_implicit.h), with |p|, M and cos angle as the contract says; see "
+               "docs/04_triangle_implicit.md#the-seam-margin");
   });
 }
 
-TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never with NaN", "[exercise][ch04]") {
+TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never with NaN",
+          "[exercise][ch04]") {
   const real nan = std::nan("");
   const vec3 p{0.5, -1, 2};
   struct Case {
@@ -686,24 +812,35 @@ TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never
   // for dir along x.
   const Triangle tilted_about_x{{0.3, -0.5, 1.25}, {1.55, 0.5, 0.5}, {-0.2, -1, 1.625}};
   const vec3 along_x{0.75, 0, 0};
-  const vec3 n = unit_normal(tilted_about_x), centroid = (k_tilted.a + k_tilted.b + k_tilted.c) / 3.0;
+  const vec3 n = unit_normal(tilted_about_x),
+             centroid = (k_tilted.a + k_tilted.b + k_tilted.c) / 3.0;
   const std::vector<Case> cases = {
       {{{0.3, 2, 4}, {0.2, -0.9, -0.7}}, {p, {2, 2, 1.25}, p}, "two corners equal"},
-      {{{1.6, 0.3, 5}, {0.1, 0.2, -1}}, {p, {2, 2, 1.25}, {3.5, 5, 0.5}}, "three corners on one line"},
+      {{{1.6, 0.3, 5}, {0.1, 0.2, -1}},
+       {p, {2, 2, 1.25}, {3.5, 5, 0.5}},
+       "three corners on one line"},
       {{tilted_about_x.a - along_x, along_x}, tilted_about_x, "a ray in the triangle's plane"},
-      {{tilted_about_x.a + 0.25 * n - along_x, along_x}, tilted_about_x, "a ray parallel to the plane"},
+      {{tilted_about_x.a + 0.25 * n - along_x, along_x},
+       tilted_about_x,
+       "a ray parallel to the plane"},
       {{{nan, 0, 0}, {0, 0.3, 1}}, k_tilted, "a NaN origin"},
       {{{0, 0, 0}, {0.1, 0.05, k_infinity}}, k_tilted, "an infinite direction"},
       {{{0, 0, 0}, centroid}, {k_tilted.a, {2.9, nan, 1.6}, k_tilted.c}, "a NaN corner"},
   };
-  test::Failures failures("a degenerate triangle, a ray in or parallel to the plane, NaN or infinity: a miss");
+  test::Failures failures(
+      "a degenerate triangle, a ray in or parallel to the plane, NaN or infinity: a miss");
   for (const Case& c : cases) {
-    const HitResult hit = implicit::intersect(c.ray, c.triangle, Interval::closed(-k_infinity, k_infinity));
+    const HitResult hit =
+        implicit::intersect(c.ray, c.triangle, Interval::closed(-k_infinity, k_infinity));
     failures.record(!hit, 1, [&] {
-      const bool has_nan = hit && (std::isnan(hit->t) || std::isnan(glm::dot(hit->normal + hit->point + hit->barycentric, vec3(1))));
-      return "  " + std::string(c.what) + ": ray " + str(c.ray.origin) + " + t " + str(c.ray.direction) + ", triangle " +
-             str_triangle(c.triangle) + "\n  expected a miss\n  got      " + str_hit(hit) + "\n" +
-             (has_nan ? "hint: a NaN hit is a miss: a degenerate triangle's plane has the normal (0, 0, 0) (which chapter "
+      const bool has_nan =
+          hit && (std::isnan(hit->t) ||
+                  std::isnan(glm::dot(hit->normal + hit->point + hit->barycentric, vec3(1))));
+      return "  " + std::string(c.what) + ": ray " + str(c.ray.origin) + " + t " +
+             str(c.ray.direction) + ", triangle " + str_triangle(c.triangle) +
+             "\n  expected a miss\n  got      " + str_hit(hit) + "\n" +
+             (has_nan ? "hint: a NaN hit is a miss: a degenerate triangle's plane has the normal "
+                        "(0, 0, 0) (which chapter "
                         "03's intersect misses), and NaN or infinite input gives no hit; see "
                         "docs/04_triangle_implicit.md#exercise-4-the-hit"
                       : "hint: a zero normal, a zero area, or n.dir = 0 all mean: no hit; see "
@@ -713,44 +850,63 @@ TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("tiny and huge triangles are hit where they should be, near the origin and far from it", "[exercise][ch04]") {
+TEST_CASE("tiny and huge triangles are hit where they should be, near the origin and far from it",
+          "[exercise][ch04]") {
   struct Probe {
     real size, offset;
     TriangleProbe probe;
     bool got;
   };
   std::vector<Probe> probes;
-  for (auto [size, offset] : {std::pair{1e-4, 0.0}, {1e-8, 0.0}, {1e-12, 0.0}, {1e6, 0.0}, {1e-4, 1e3}, {1e-8, 1e3}, {1e6, 1e3}})
+  for (auto [size, offset] : {std::pair{1e-4, 0.0},
+                              {1e-8, 0.0},
+                              {1e-12, 0.0},
+                              {1e6, 0.0},
+                              {1e-4, 1e3},
+                              {1e-8, 1e3},
+                              {1e6, 1e3}})
     for (const TriangleProbe& p : scaled_triangle_probes(size, offset, 300, 0x0471))
-      probes.push_back({size, offset, p, implicit::intersect(p.ray, p.triangle, Interval::in_front()).has_value()});
+      probes.push_back({size, offset, p,
+                        implicit::intersect(p.ray, p.triangle, Interval::in_front()).has_value()});
   // A model reproduces your answers when it disagrees with them on at most this many of the
   // 2000 probes: its plane is plain double, and a probe or two may round the other way.
   constexpr int k_model_disagreements = 2;
   const auto reproduces = [&](Slip s) {
     int disagree = 0;
     for (const Probe& p : probes)
-      disagree += test::model_intersect(p.probe.ray, p.probe.triangle, Interval::in_front(), s).has_value() != p.got;
+      disagree += test::model_intersect(p.probe.ray, p.probe.triangle, Interval::in_front(), s)
+                      .has_value() != p.got;
     return disagree <= k_model_disagreements;
   };
-  test::Failures failures("triangles of edges 1e-12 to 1e6, at 0 and 1e3 from the origin: hit when aimed inside, "
-                          "missed when aimed outside");
+  test::Failures failures(
+      "triangles of edges 1e-12 to 1e6, at 0 and 1e3 from the origin: hit when aimed inside, "
+      "missed when aimed outside");
   for (const Probe& p : probes)
     failures.record(p.got == p.probe.inside, 1, [&] {
       const TriangleProbe& q = p.probe;
       const HitResult hit = implicit::intersect(q.ray, q.triangle, Interval::in_front());
       const real unit = glm::length(supporting_plane(q.triangle).normal);
-      return "  a triangle of size " + num(p.size) + " at " + num(p.offset) + " from the origin: ray " + str(q.ray.origin) +
-             " + t " + str(q.ray.direction) + ", triangle " + str_triangle(q.triangle) + "\n  expected " +
-             (q.inside ? "a hit (aimed inside)" : "a miss (aimed outside, by a weight of 0.05 or more)") + "\n  got      " +
-             str_hit(hit) + "\n" +
-             (!earlier_exercise_hint(q.ray, q.triangle).empty() ? earlier_exercise_hint(q.ray, q.triangle) :
-             test::explain({Slip::margin_absolute, Slip::inside_margin_unscaled, Slip::wrong_axis_dropped}, reproduces,
-                           std::abs(unit - 1) > k_value_tolerance
-                               ? "hint: your supporting_plane(triangle).normal has the length " + num(unit) +
-                                     ", not 1: the margin's cos angle = |n.dir| / |dir| needs the unit n; see "
-                                     "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane"
-                               : "hint: no absolute epsilon: every tolerance must scale with the triangle's "
-                                 "coordinates; see docs/04_triangle_implicit.md#the-seam-margin"));
+      return "  a triangle of size " + num(p.size) + " at " + num(p.offset) +
+             " from the origin: ray " + str(q.ray.origin) + " + t " + str(q.ray.direction) +
+             ", triangle " + str_triangle(q.triangle) + "\n  expected " +
+             (q.inside ? "a hit (aimed inside)"
+                       : "a miss (aimed outside, by a weight of 0.05 or more)") +
+             "\n  got      " + str_hit(hit) + "\n" +
+             (!earlier_exercise_hint(q.ray, q.triangle).empty()
+                  ? earlier_exercise_hint(q.ray, q.triangle)
+                  : test::explain(
+                        {Slip::margin_absolute, Slip::inside_margin_unscaled,
+                         Slip::wrong_axis_dropped},
+                        reproduces,
+                        std::abs(unit - 1) > k_value_tolerance
+                            ? "hint: your supporting_plane(triangle).normal has the length " +
+                                  num(unit) +
+                                  ", not 1: the margin's cos angle = |n.dir| / |dir| needs the "
+                                  "unit n; see "
+                                  "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane"
+                            : "hint: no absolute epsilon: every tolerance must scale with the "
+                              "triangle's "
+                              "coordinates; see docs/04_triangle_implicit.md#the-seam-margin"));
     });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
@@ -774,8 +930,11 @@ HitResult unscaled_model(const Ray& ray, const Triangle& t) {
   if (!(t_hit > 0) || !std::isfinite(t_hit)) return std::nullopt;
   const vec3 point = ray.origin + t_hit * ray.direction;
   const int axis = dominant_axis(n);
-  const vec2 p = drop_axis(point, axis), a = drop_axis(t.a, axis), b = drop_axis(t.b, axis), c = drop_axis(t.c, axis);
-  const auto edge = [](const vec2& u, const vec2& v, const vec2& q) { return (v.x - u.x) * (q.y - u.y) - (v.y - u.y) * (q.x - u.x); };
+  const vec2 p = drop_axis(point, axis), a = drop_axis(t.a, axis), b = drop_axis(t.b, axis),
+             c = drop_axis(t.c, axis);
+  const auto edge = [](const vec2& u, const vec2& v, const vec2& q) {
+    return (v.x - u.x) * (q.y - u.y) - (v.y - u.y) * (q.x - u.x);
+  };
   const real area = edge(a, b, c);
   if (area == 0) return std::nullopt;
   const vec3 w{edge(b, c, p) / area, edge(c, a, p) / area, edge(a, b, p) / area};
@@ -785,8 +944,10 @@ HitResult unscaled_model(const Ray& ray, const Triangle& t) {
 
 }  // namespace
 
-TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size",
-          "[exercise][ch04]") {
+TEST_CASE(
+    "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, "
+    "is hit as at unit size",
+    "[exercise][ch04]") {
   const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x04a11, 120);
   test::Failures failures("the same scene at another scale gives the same hit, scaled");
   for (const int m : test::k_range_scene_exponents)
@@ -794,31 +955,45 @@ TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141
       if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
       for (const test::UnitTriangleCase& unit : unit_cases) {
         const test::ScaledTriangleCase scaled = test::scaled_case(unit, m, k);
-        const HitResult hit = implicit::intersect(scaled.ray, scaled.triangle, Interval::in_front());
+        const HitResult hit =
+            implicit::intersect(scaled.ray, scaled.triangle, Interval::in_front());
         const real badness = test::range_badness(unit, scaled, hit);
         failures.record(badness <= test::k_range_tolerance, badness, [&] {
           std::string out = test::describe_range_case(unit, scaled, m, k, hit);
           const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
-          const bool same_as_model = model.has_value() == hit.has_value() &&
-                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          const bool same_as_model =
+              model.has_value() == hit.has_value() &&
+              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
           if (const int power = test::power_of_two_off(scaled, hit))
-            out += "hint: your t is 2^" + std::to_string(power) + " times the right one: a t' solved with a scaled "
-                   "direction or scene, not scaled back? See docs/04_triangle_implicit.md#the-whole-range-of-double";
+            out += "hint: your t is 2^" + std::to_string(power) +
+                   " times the right one: a t' solved with a scaled "
+                   "direction or scene, not scaled back? See "
+                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
           else if (same_as_model)
-            out += "hint: your answer is what the page's method gives unscaled: the cross product and the edge "
-                   "functions are about |edge|^2 = 2^" + std::to_string(2 * m) + ", outside double's range "
-                   "(2^-1074 to 2^1024) for tiny or huge triangles. Scale the edges (and the 2D points and the "
-                   "margin) by 2^-e, 2^e the size of the edges (std::ilogb, std::ldexp: exact); see "
-                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
-          else if (test::range_badness(unit, test::scaled_case(unit, 0, 0),
-                                       implicit::intersect(unit.ray, unit.triangle, Interval::in_front())) >
+            out +=
+                "hint: your answer is what the page's method gives unscaled: the cross product and "
+                "the edge "
+                "functions are about |edge|^2 = 2^" +
+                std::to_string(2 * m) +
+                ", outside double's range "
+                "(2^-1074 to 2^1024) for tiny or huge triangles. Scale the edges (and the 2D "
+                "points and the "
+                "margin) by 2^-e, 2^e the size of the edges (std::ilogb, std::ldexp: exact); see "
+                "docs/04_triangle_implicit.md#the-whole-range-of-double";
+          else if (test::range_badness(
+                       unit, test::scaled_case(unit, 0, 0),
+                       implicit::intersect(unit.ray, unit.triangle, Interval::in_front())) >
                    test::k_range_tolerance)
-            out += "hint: this case fails at unit size too (scale 2^0): the tests of the regular cases above say "
-                   "what is wrong there; see docs/04_triangle_implicit.md#the-exercises";
+            out +=
+                "hint: this case fails at unit size too (scale 2^0): the tests of the regular "
+                "cases above say "
+                "what is wrong there; see docs/04_triangle_implicit.md#the-exercises";
           else
-            out += "hint: at unit size this case passes; something in your computation depends on the scale "
-                   "(|dir| too: glm::length of a direction 1e-200 long is 0). See "
-                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
+            out +=
+                "hint: at unit size this case passes; something in your computation depends on the "
+                "scale "
+                "(|dir| too: glm::length of a direction 1e-200 long is 0). See "
+                "docs/04_triangle_implicit.md#the-whole-range-of-double";
           return out;
         });
       }

@@ -22,15 +22,30 @@ namespace rt::test {
 enum class Slip {
   none,
   // supporting_plane
-  plane_not_normalized, plane_d_negated, plane_cross_reversed, plane_degenerate_nan,
+  plane_not_normalized,
+  plane_d_negated,
+  plane_cross_reversed,
+  plane_degenerate_nan,
   // dominant_axis
-  axis_signed, axis_last_on_tie,
+  axis_signed,
+  axis_last_on_tie,
   // drop_axis
-  drop_swapped, drop_sorted, drop_keeps_axis,
+  drop_swapped,
+  drop_sorted,
+  drop_keeps_axis,
   // inside_triangle_2d
-  inside_ccw_only, inside_strict, inside_margin_unscaled, inside_margin_ignored, inside_degenerate_accepted,
+  inside_ccw_only,
+  inside_strict,
+  inside_margin_unscaled,
+  inside_margin_ignored,
+  inside_degenerate_accepted,
   // implicit::intersect
-  wrong_axis_dropped, margin_absolute, weights_rotated, weights_reversed, weights_not_divided, normal_faces_ray,
+  wrong_axis_dropped,
+  margin_absolute,
+  weights_rotated,
+  weights_reversed,
+  weights_not_divided,
+  normal_faces_ray,
   front_face_inverted,
 };
 
@@ -38,87 +53,131 @@ enum class Slip {
 inline std::string hint_of(Slip s) {
   const std::string page = "docs/04_triangle_implicit.md";
   switch (s) {
-    case Slip::none: return "";
+    case Slip::none:
+      return "";
     case Slip::plane_not_normalized:
-      return "hint: your n is (b - a) x (c - a) itself, not divided by its length: n must be a unit vector, "
-             "n = (b - a) x (c - a) / |(b - a) x (c - a)| (rt::unit_vector_of), and d = n.a with that n; see " +
+      return "hint: your n is (b - a) x (c - a) itself, not divided by its length: n must be a "
+             "unit vector, "
+             "n = (b - a) x (c - a) / |(b - a) x (c - a)| (rt::unit_vector_of), and d = n.a with "
+             "that n; see " +
              page + "#exercise-1-the-supporting-plane";
     case Slip::plane_d_negated:
-      return "hint: your d is -n.a: the plane is n.x = d and passes through the corners, so d = n.a (plus, not "
-             "minus); see " + page + "#the-supporting-plane";
+      return "hint: your d is -n.a: the plane is n.x = d and passes through the corners, so d = "
+             "n.a (plus, not "
+             "minus); see " +
+             page + "#the-supporting-plane";
     case Slip::plane_cross_reversed:
-      return "hint: your n is -(b - a) x (c - a): the cross product in the wrong order, (c - a) x (b - a). The "
-             "front is the side from which a, b, c run counter-clockwise, n = (b - a) x (c - a) / |...|; see " +
+      return "hint: your n is -(b - a) x (c - a): the cross product in the wrong order, (c - a) x "
+             "(b - a). The "
+             "front is the side from which a, b, c run counter-clockwise, n = (b - a) x (c - a) / "
+             "|...|; see " +
              page + "#the-supporting-plane";
     case Slip::plane_degenerate_nan:
-      return "hint: your normal is NaN: a degenerate triangle has (b - a) x (c - a) = (0, 0, 0), and "
-             "normalizing it gives NaN. Test for the zero cross product first and return the normal (0, 0, 0), "
-             "d = 0; see " + page + "#exercise-1-the-supporting-plane";
+      return "hint: your normal is NaN: a degenerate triangle has (b - a) x (c - a) = (0, 0, 0), "
+             "and "
+             "normalizing it gives NaN. Test for the zero cross product first and return the "
+             "normal (0, 0, 0), "
+             "d = 0; see " +
+             page + "#exercise-1-the-supporting-plane";
     case Slip::axis_signed:
       return "hint: your axis is that of the largest signed component: compare |n.x|, |n.y|, |n.z| "
-             "(glm::abs); a normal pointing down -y has y as its dominant axis; see " + page + "#projecting-to-2d";
+             "(glm::abs); a normal pointing down -y has y as its dominant axis; see " +
+             page + "#projecting-to-2d";
     case Slip::axis_last_on_tie:
-      return "hint: on a tie your axis is the later one (a strict >): the contract takes the first one, so "
-             "compare with >= (|n.x| >= |n.y| and |n.x| >= |n.z| gives x); see " + page +
-             "#exercise-2-the-projection";
+      return "hint: on a tie your axis is the later one (a strict >): the contract takes the first "
+             "one, so "
+             "compare with >= (|n.x| >= |n.y| and |n.x| >= |n.z| gives x); see " +
+             page + "#exercise-2-the-projection";
     case Slip::drop_swapped:
       return "hint: your drop_axis returns the two coordinates the other way round: keep "
-             "(p[(axis + 1) % 3], p[(axis + 2) % 3]) in this order, dropping z gives (x, y), x gives (y, z), "
-             "y gives (z, x); see " + page + "#projecting-to-2d";
+             "(p[(axis + 1) % 3], p[(axis + 2) % 3]) in this order, dropping z gives (x, y), x "
+             "gives (y, z), "
+             "y gives (z, x); see " +
+             page + "#projecting-to-2d";
     case Slip::drop_sorted:
-      return "hint: your drop_axis keeps the coordinates in the order x, y, z: dropping y must give (z, x), "
-             "not (x, z), the cyclic order (p[(axis + 1) % 3], p[(axis + 2) % 3]); see " + page +
-             "#projecting-to-2d";
+      return "hint: your drop_axis keeps the coordinates in the order x, y, z: dropping y must "
+             "give (z, x), "
+             "not (x, z), the cyclic order (p[(axis + 1) % 3], p[(axis + 2) % 3]); see " +
+             page + "#projecting-to-2d";
     case Slip::drop_keeps_axis:
       return "hint: your drop_axis keeps the coordinate `axis` itself, it must leave it out: "
-             "(p[(axis + 1) % 3], p[(axis + 2) % 3]); see " + page + "#projecting-to-2d";
+             "(p[(axis + 1) % 3], p[(axis + 2) % 3]); see " +
+             page + "#projecting-to-2d";
     case Slip::inside_ccw_only:
-      return "hint: your test finds nothing inside a clockwise triangle (a, c, b): the edge functions must "
-             "have the sign of the area E_ab(c), negative for a clockwise triangle (orientation = -1); do not "
-             "assume counter-clockwise; see " + page + "#inside-with-edge-functions";
+      return "hint: your test finds nothing inside a clockwise triangle (a, c, b): the edge "
+             "functions must "
+             "have the sign of the area E_ab(c), negative for a clockwise triangle (orientation = "
+             "-1); do not "
+             "assume counter-clockwise; see " +
+             page + "#inside-with-edge-functions";
     case Slip::inside_strict:
-      return "hint: a point exactly on an edge (its edge function is 0) is outside for you: points on an "
-             "edge are inside, compare orientation * E_ab(p) >= -margin * |b - a| with >=, not >; see " + page +
-             "#exercise-3-inside-in-2d";
+      return "hint: a point exactly on an edge (its edge function is 0) is outside for you: points "
+             "on an "
+             "edge are inside, compare orientation * E_ab(p) >= -margin * |b - a| with >=, not >; "
+             "see " +
+             page + "#exercise-3-inside-in-2d";
     case Slip::inside_margin_unscaled:
-      return "hint: your margin is compared with the edge function as it is: E_ab(p) is |b - a| times p's "
-             "distance from the line ab, so compare orientation * E_ab(p) >= -margin * |edge| (|b - a| for ab, "
-             "and so for bc, ca); see " + page + "#the-seam-margin";
+      return "hint: your margin is compared with the edge function as it is: E_ab(p) is |b - a| "
+             "times p's "
+             "distance from the line ab, so compare orientation * E_ab(p) >= -margin * |edge| (|b "
+             "- a| for ab, "
+             "and so for bc, ca); see " +
+             page + "#the-seam-margin";
     case Slip::inside_margin_ignored:
-      return "hint: your test ignores the margin: a point outside an edge by less than `margin` (a distance "
-             "from the edge's line) is inside, orientation * E_ab(p) >= -margin * |b - a|; see " + page +
-             "#exercise-3-inside-in-2d";
+      return "hint: your test ignores the margin: a point outside an edge by less than `margin` (a "
+             "distance "
+             "from the edge's line) is inside, orientation * E_ab(p) >= -margin * |b - a|; see " +
+             page + "#exercise-3-inside-in-2d";
     case Slip::inside_degenerate_accepted:
-      return "hint: your test finds points inside a triangle of zero area (E_ab(c) = 0): it has no inside. "
-             "Return false when the area is 0, before the edges are compared, whatever the margin; see " + page +
-             "#exercise-3-inside-in-2d";
+      return "hint: your test finds points inside a triangle of zero area (E_ab(c) = 0): it has no "
+             "inside. "
+             "Return false when the area is 0, before the edges are compared, whatever the margin; "
+             "see " +
+             page + "#exercise-3-inside-in-2d";
     case Slip::wrong_axis_dropped:
-      return "hint: your intersect drops an axis other than the dominant one: a triangle with a zero normal "
-             "component projects to a line there and is missed; drop the axis along which |normal| is largest "
-             "(dominant_axis of the plane's normal); see " + page + "#projecting-to-2d";
+      return "hint: your intersect drops an axis other than the dominant one: a triangle with a "
+             "zero normal "
+             "component projects to a line there and is missed; drop the axis along which |normal| "
+             "is largest "
+             "(dominant_axis of the plane's normal); see " +
+             page + "#projecting-to-2d";
     case Slip::margin_absolute:
-      return "hint: your tolerance is absolute (a fixed epsilon): for a triangle of 1e-12 it is far larger "
-             "than the triangle. No absolute epsilon: the margin k_seam_margin_ulps * epsilon * (M + |p|) * "
-             "(1 + 1 / |cos angle|) scales with the coordinates; see " + page + "#the-seam-margin";
+      return "hint: your tolerance is absolute (a fixed epsilon): for a triangle of 1e-12 it is "
+             "far larger "
+             "than the triangle. No absolute epsilon: the margin k_seam_margin_ulps * epsilon * (M "
+             "+ |p|) * "
+             "(1 + 1 / |cos angle|) scales with the coordinates; see " +
+             page + "#the-seam-margin";
     case Slip::weights_rotated:
-      return "hint: your weights are in the wrong order, (gamma, alpha, beta): each corner's weight is the "
-             "area opposite to it, alpha = E_bc(p) / E_ab(c) for a, beta = E_ca(p) / E_ab(c) for b, "
-             "gamma = E_ab(p) / E_ab(c) for c; see " + page + "#barycentric-weights";
+      return "hint: your weights are in the wrong order, (gamma, alpha, beta): each corner's "
+             "weight is the "
+             "area opposite to it, alpha = E_bc(p) / E_ab(c) for a, beta = E_ca(p) / E_ab(c) for "
+             "b, "
+             "gamma = E_ab(p) / E_ab(c) for c; see " +
+             page + "#barycentric-weights";
     case Slip::weights_reversed:
-      return "hint: your weights are in the wrong order, (gamma, beta, alpha): alpha = E_bc(p) / E_ab(c) "
-             "belongs to a (the edge opposite a), gamma = E_ab(p) / E_ab(c) to c; see " + page +
-             "#barycentric-weights";
+      return "hint: your weights are in the wrong order, (gamma, beta, alpha): alpha = E_bc(p) / "
+             "E_ab(c) "
+             "belongs to a (the edge opposite a), gamma = E_ab(p) / E_ab(c) to c; see " +
+             page + "#barycentric-weights";
     case Slip::weights_not_divided:
       return "hint: your weights are the edge functions themselves: divide each by the whole area, "
-             "alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = E_ab(p) / E_ab(c), so that they "
-             "sum to 1; see " + page + "#barycentric-weights";
+             "alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = E_ab(p) / E_ab(c), so "
+             "that they "
+             "sum to 1; see " +
+             page + "#barycentric-weights";
     case Slip::normal_faces_ray:
-      return "hint: your normal is turned towards the ray on a back-face hit: the hit keeps the plane's unit "
-             "normal n (the side of the winding) whichever side the ray comes from, and says the side in "
-             "front_face; see " + page + "#exercise-4-the-hit";
+      return "hint: your normal is turned towards the ray on a back-face hit: the hit keeps the "
+             "plane's unit "
+             "normal n (the side of the winding) whichever side the ray comes from, and says the "
+             "side in "
+             "front_face; see " +
+             page + "#exercise-4-the-hit";
     case Slip::front_face_inverted:
-      return "hint: your front_face is inverted: it is true when the ray comes from the side n points to, "
-             "n.dir < 0, as chapter 03's intersect returns it; see " + page + "#exercise-4-the-hit";
+      return "hint: your front_face is inverted: it is true when the ray comes from the side n "
+             "points to, "
+             "n.dir < 0, as chapter 03's intersect returns it; see " +
+             page + "#exercise-4-the-hit";
   }
   return "";
 }
@@ -151,14 +210,19 @@ inline int model_dominant_axis(const vec3& normal, Slip s) {
 
 inline vec2 model_drop_axis(const vec3& p, int axis, Slip s) {
   switch (s) {
-    case Slip::drop_swapped: return {p[(axis + 2) % 3], p[(axis + 1) % 3]};
-    case Slip::drop_sorted: return axis == 0 ? vec2(p.y, p.z) : axis == 1 ? vec2(p.x, p.z) : vec2(p.x, p.y);
-    case Slip::drop_keeps_axis: return {p[axis], p[(axis + 1) % 3]};
-    default: return {p[(axis + 1) % 3], p[(axis + 2) % 3]};
+    case Slip::drop_swapped:
+      return {p[(axis + 2) % 3], p[(axis + 1) % 3]};
+    case Slip::drop_sorted:
+      return axis == 0 ? vec2(p.y, p.z) : axis == 1 ? vec2(p.x, p.z) : vec2(p.x, p.y);
+    case Slip::drop_keeps_axis:
+      return {p[axis], p[(axis + 1) % 3]};
+    default:
+      return {p[(axis + 1) % 3], p[(axis + 2) % 3]};
   }
 }
 
-inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin, Slip s) {
+inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin,
+                            Slip s) {
   const real area = edge_function(a, b, c);
   if (!(area != 0) && s != Slip::inside_degenerate_accepted) return false;
   const real orientation = s == Slip::inside_ccw_only || area > 0 ? 1 : -1;
@@ -173,9 +237,11 @@ inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const v
 
 // implicit::intersect with one slip, the plane's hit computed here (plain double, as chapter
 // 03 computes it for unit-sized scenes).
-inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interval& interval, Slip s) {
+inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interval& interval,
+                                 Slip s) {
   const Plane plane = model_plane(t, s);
-  if (!(largest_coordinate(plane.normal) > 0) || !std::isfinite(largest_coordinate(plane.normal))) return std::nullopt;
+  if (!(largest_coordinate(plane.normal) > 0) || !std::isfinite(largest_coordinate(plane.normal)))
+    return std::nullopt;
   const real approach = glm::dot(plane.normal, ray.direction);
   if (!(approach != 0) || !std::isfinite(approach)) return std::nullopt;
   const real t_hit = (plane.distance - glm::dot(plane.normal, ray.origin)) / approach;
@@ -184,14 +250,16 @@ inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interv
   const vec3 n = unit_vector_of(plane.normal);
   int axis = model_dominant_axis(n, s);
   if (s == Slip::wrong_axis_dropped) axis = (axis + 1) % 3;
-  const vec2 p = model_drop_axis(point, axis, s), a = model_drop_axis(t.a, axis, s), b = model_drop_axis(t.b, axis, s),
-             c = model_drop_axis(t.c, axis, s);
+  const vec2 p = model_drop_axis(point, axis, s), a = model_drop_axis(t.a, axis, s),
+             b = model_drop_axis(t.b, axis, s), c = model_drop_axis(t.c, axis, s);
   const real cosine = std::abs(glm::dot(n, ray.direction)) / glm::length(ray.direction);
   const real magnitude =
-      std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)}) + largest_coordinate(point);
+      std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)}) +
+      largest_coordinate(point);
   const real margin = s == Slip::margin_absolute
                           ? 1e-9
-                          : k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);
+                          : k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude *
+                                (1 + 1 / cosine);
   if (!model_inside_2d(p, a, b, c, margin, s)) return std::nullopt;
   const real area = edge_function(a, b, c);
   const vec3 e{edge_function(b, c, p), edge_function(c, a, p), edge_function(a, b, p)};
@@ -206,15 +274,19 @@ inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interv
 
 // The hint of the first slip for which `reproduces(slip)` holds (it gives your answers on all
 // of a test's cases), else `otherwise`: rt::test::diagnose over the models.
-inline std::string explain(const std::vector<Slip>& slips, const std::function<bool(Slip)>& reproduces,
+inline std::string explain(const std::vector<Slip>& slips,
+                           const std::function<bool(Slip)>& reproduces,
                            const std::string& otherwise) {
   std::vector<Mistake<bool>> mistakes;
-  for (const Slip s : slips) mistakes.push_back({"", [&reproduces, s] { return reproduces(s); }, hint_of(s)});
+  for (const Slip s : slips)
+    mistakes.push_back({"", [&reproduces, s] { return reproduces(s); }, hint_of(s)});
   return diagnose<bool>([](bool yes) { return yes; }, mistakes, otherwise);
 }
 
 inline std::string str2(const vec2& v) { return "(" + num(v.x) + ", " + num(v.y) + ")"; }
-inline std::string str_triangle(const Triangle& t) { return str(t.a) + ", " + str(t.b) + ", " + str(t.c); }
+inline std::string str_triangle(const Triangle& t) {
+  return str(t.a) + ", " + str(t.b) + ", " + str(t.c);
+}
 inline std::string str_hit(const HitResult& h) {
   if (!h) return "a miss";
   return "a hit at t = " + num(h->t) + ", point " + str(h->point) + ", n = " + str(h->normal) +

@@ -33,7 +33,8 @@ inline std::vector<UnitTriangleCase> unit_triangle_cases(std::uint64_t seed, int
   while (static_cast<int>(cases.size()) < count) {
     const Triangle t{rng.in_cube(1), rng.in_cube(1), rng.in_cube(1)};
     const vec3 area_normal = glm::cross(t.b - t.a, t.c - t.a);
-    const real edge = std::max({glm::length(t.b - t.a), glm::length(t.c - t.a), glm::length(t.c - t.b)});
+    const real edge =
+        std::max({glm::length(t.b - t.a), glm::length(t.c - t.a), glm::length(t.c - t.b)});
     if (glm::length(area_normal) < 0.3 * edge * edge) continue;  // thin
     const vec3 n = glm::normalize(area_normal);
     const int kind = static_cast<int>(cases.size()) % 4;
@@ -82,9 +83,10 @@ struct ScaledTriangleCase {
 };
 inline ScaledTriangleCase scaled_case(const UnitTriangleCase& unit, int m, int k) {
   const Triangle& t = unit.triangle;
-  return {{scale_by_power_of_two(unit.ray.origin, m), scale_by_power_of_two(unit.ray.direction, k)},
-          {scale_by_power_of_two(t.a, m), scale_by_power_of_two(t.b, m), scale_by_power_of_two(t.c, m)},
-          std::ldexp(unit.t, m - k)};
+  return {
+      {scale_by_power_of_two(unit.ray.origin, m), scale_by_power_of_two(unit.ray.direction, k)},
+      {scale_by_power_of_two(t.a, m), scale_by_power_of_two(t.b, m), scale_by_power_of_two(t.c, m)},
+      std::ldexp(unit.t, m - k)};
 }
 
 // t relative to the reference, the weights and the normal: what double gives at unit size
@@ -93,33 +95,37 @@ inline constexpr real k_range_tolerance = 1e-12;
 
 // How wrong a hit is: infinite for a wrong hit or miss or front face, else the largest of
 // the relative error of t and the errors of the weights and the normal.
-inline real range_badness(const UnitTriangleCase& unit, const ScaledTriangleCase& scaled, const HitResult& hit) {
+inline real range_badness(const UnitTriangleCase& unit, const ScaledTriangleCase& scaled,
+                          const HitResult& hit) {
   if (hit.has_value() != unit.hit) return k_infinity;
   if (!hit) return 0;
   if (hit->front_face != unit.front_face) return k_infinity;
-  const real errors[] = {std::abs(hit->t - scaled.t) / scaled.t, glm::length(hit->barycentric - unit.weights),
+  const real errors[] = {std::abs(hit->t - scaled.t) / scaled.t,
+                         glm::length(hit->barycentric - unit.weights),
                          glm::length(hit->normal - unit.normal)};
   const real worst = std::max({errors[0], errors[1], errors[2]});
   return std::isnan(worst) ? k_infinity : worst;
 }
 
 // What was asked and what came back, for the report.
-inline std::string describe_range_case(const UnitTriangleCase& unit, const ScaledTriangleCase& scaled, int m, int k,
+inline std::string describe_range_case(const UnitTriangleCase& unit,
+                                       const ScaledTriangleCase& scaled, int m, int k,
                                        const HitResult& hit) {
   std::ostringstream out;
   const Triangle& t = scaled.triangle;
-  out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray " << str(scaled.ray.origin) << " + t "
-      << str(scaled.ray.direction) << ", triangle " << str(t.a) << ", " << str(t.b) << ", " << str(t.c) << "\n";
+  out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray "
+      << str(scaled.ray.origin) << " + t " << str(scaled.ray.direction) << ", triangle " << str(t.a)
+      << ", " << str(t.b) << ", " << str(t.c) << "\n";
   out << "  expected ";
   if (unit.hit)
-    out << "a hit at t = " << num(scaled.t) << ", weights " << str(unit.weights) << ", n = " << str(unit.normal)
-        << (unit.front_face ? " (front)" : " (back)");
+    out << "a hit at t = " << num(scaled.t) << ", weights " << str(unit.weights)
+        << ", n = " << str(unit.normal) << (unit.front_face ? " (front)" : " (back)");
   else
     out << "a miss";
   out << "\n  got      ";
   if (hit)
-    out << "a hit at t = " << num(hit->t) << ", weights " << str(hit->barycentric) << ", n = " << str(hit->normal)
-        << (hit->front_face ? " (front)" : " (back)");
+    out << "a hit at t = " << num(hit->t) << ", weights " << str(hit->barycentric)
+        << ", n = " << str(hit->normal) << (hit->front_face ? " (front)" : " (back)");
   else
     out << "a miss";
   out << "\n";
@@ -130,7 +136,8 @@ inline std::string describe_range_case(const UnitTriangleCase& unit, const Scale
 inline int power_of_two_off(const ScaledTriangleCase& scaled, const HitResult& hit) {
   if (!hit || !(scaled.t > 0)) return 0;
   const real power = std::log2(hit->t / scaled.t);
-  if (!std::isfinite(power) || std::abs(power) < 1 || std::abs(power - std::round(power)) > 1e-9) return 0;
+  if (!std::isfinite(power) || std::abs(power) < 1 || std::abs(power - std::round(power)) > 1e-9)
+    return 0;
   return static_cast<int>(std::round(power));
 }
 

@@ -24,13 +24,16 @@ rt_mistake(CHAPTER 05 NAME plain_triple_products FILE triangle_barycentric.cpp
   TEST "watertight: rays from inside a closed icosphere aimed at vertices and edges all hit (Cramer)"
   HINT "triple_product_adaptive")
 rt_mistake(CHAPTER 05 NAME absolute_epsilon FILE triangle_barycentric.cpp
-  REPLACE "if (!(determinant != 0) || !std::isfinite(determinant)) return std::nullopt;"
+  REPLACE "if (!(determinant != 0) || !std::isfinite(determinant))
+    return std::nullopt;"
           "if (!(std::abs(determinant) > 1e-6) || !std::isfinite(determinant)) return std::nullopt;"
   TEST "tiny and huge triangles are hit where they should be: no absolute epsilon"
   HINT "absolute epsilon")
 rt_mistake(CHAPTER 05 NAME no_scaling FILE triangle_barycentric.cpp
-  REPLACE "if (mode == Mode::fast && !sure(w_a, w_b, w_c, determinant)) return solve_checked(ray, triangle, interval);" ""
-          "if (mode == Mode::fast && !in_range(d, a, b, c, edge_size(triangle))) return solve_checked(ray, triangle, interval);" ""
+  REPLACE "if (mode == Mode::fast && !sure(w_a, w_b, w_c, determinant))
+    return solve_checked(ray, triangle, interval);" ""
+          "if (mode == Mode::fast && !in_range(d, a, b, c, edge_size(triangle)))
+    return solve_checked(ray, triangle, interval);" ""
   TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
   HINT "what the page's formulas give unscaled")
 rt_mistake(CHAPTER 05 NAME scaled_t_returned FILE triangle_barycentric.cpp

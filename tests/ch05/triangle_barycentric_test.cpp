@@ -9,6 +9,8 @@
 // triangles are tilted on purpose (no axis-aligned plane, no corner at the origin), the rays
 // oblique and of other lengths than 1, the weights all different, and back faces are hit too,
 // so that no two mistakes give the same answer by coincidence.
+#include "triangle_barycentric.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -17,14 +19,13 @@
 #include <string>
 #include <vector>
 
+#include "../ch04/triangle_range_cases.h"
 #include "moller_trumbore.h"
 #include "rt/basis.h"
 #include "rt/exact.h"
 #include "rt/mesh.h"
 #include "rt_test.h"
-#include "triangle_barycentric.h"
 #include "triangle_cases.h"
-#include "../ch04/triangle_range_cases.h"
 
 using namespace rt;
 using rt::test::num;
@@ -32,7 +33,9 @@ using rt::test::str;
 
 namespace {
 
-const auto k_solution = [](const Ray& r, const Triangle& t, const Interval& i) { return intersect(r, t, i); };
+const auto k_solution = [](const Ray& r, const Triangle& t, const Interval& i) {
+  return intersect(r, t, i);
+};
 
 // --- Tolerances ----------------------------------------------------------------------------
 // A correct answer may order its arithmetic differently from the test's model: then t, the
@@ -43,16 +46,6 @@ constexpr real k_same_tolerance = 1e-12;
 // differences in operation order, tight against every other mistake, which on these general
 // values differs by 1e-2 or more.
 constexpr real k_model_tolerance = 1e-9;
-
-// How far a is from b, relative to b's size; infinite for NaN, so that it is the worst.
-real distance(const vec3& a, const vec3& b) {
-  const real d = glm::length(a - b) / std::max(real(1), glm::length(b));
-  return std::isnan(d) ? k_infinity : d;
-}
-real distance(real a, real b) {
-  const real d = std::abs(a - b) / std::max(real(1), std::abs(b));
-  return std::isnan(d) ? k_infinity : d;
-}
 
 std::string text(const Triangle& t) { return str(t.a) + ", " + str(t.b) + ", " + str(t.c); }
 std::string text(const Ray& r) { return str(r.origin) + " + t " + str(r.direction); }
@@ -67,10 +60,14 @@ std::string text(const HitResult& h) {
 }
 std::string text(const std::optional<vec3>& w) { return w ? str(*w) : std::string("std::nullopt"); }
 
-const std::string k_ex1 = "; see docs/05_triangle_barycentric.md#exercise-1-barycentric-coordinates";
-const std::string k_areas = "; see docs/05_triangle_barycentric.md#barycentric-coordinates-as-ratios-of-signed-areas";
-const std::string k_ex2 = "; see docs/05_triangle_barycentric.md#exercise-2-the-hit-by-cramers-rule";
-const std::string k_expanded = "; see docs/05_triangle_barycentric.md#the-determinants-expanded-around-the-rays-origin";
+const std::string k_ex1 =
+    "; see docs/05_triangle_barycentric.md#exercise-1-barycentric-coordinates";
+const std::string k_areas =
+    "; see docs/05_triangle_barycentric.md#barycentric-coordinates-as-ratios-of-signed-areas";
+const std::string k_ex2 =
+    "; see docs/05_triangle_barycentric.md#exercise-2-the-hit-by-cramers-rule";
+const std::string k_expanded =
+    "; see docs/05_triangle_barycentric.md#the-determinants-expanded-around-the-rays-origin";
 const std::string k_watertight = "; see docs/05_triangle_barycentric.md#watertight-by-construction";
 
 // --- Exercise 2's typical mistakes, as models ------------------------------------------------
@@ -79,9 +76,9 @@ const std::string k_watertight = "; see docs/05_triangle_barycentric.md#watertig
 // slip in it.
 enum class Slip {
   none,
-  determinant_sign,       // w_b = d.(a x c): one determinant with its columns swapped
-  weights_negated,        // (w_a, w_b, w_c) / -(w_a + w_b + w_c): Cramer's D = -n.d kept on one side only
-  weights_swapped,        // (w_b, w_a, w_c) / ...: the weights of a and b in the wrong order
+  determinant_sign,  // w_b = d.(a x c): one determinant with its columns swapped
+  weights_negated,  // (w_a, w_b, w_c) / -(w_a + w_b + w_c): Cramer's D = -n.d kept on one side only
+  weights_swapped,  // (w_b, w_a, w_c) / ...: the weights of a and b in the wrong order
   weights_not_divided,    // (w_a, w_b, w_c) as the weights, not divided by their sum
   no_alpha_check,         // only w_b and w_c compared: beta + gamma <= 1 forgotten
   strict_edges,           // a w of exactly 0 refused: the edges and corners left out
@@ -95,48 +92,79 @@ enum class Slip {
 
 std::string hint_of(Slip s) {
   switch (s) {
-    case Slip::none: return "";
+    case Slip::none:
+      return "";
     case Slip::determinant_sign:
-      return "hint: your answer is what a sign error in one of Cramer's determinants gives: w_b = d.(a x c) "
-             "instead of d.(c x a) turns an inside point outside; the cyclic order is w_a = d.(b x c), "
-             "w_b = d.(c x a), w_c = d.(a x b)" + k_expanded;
+      return "hint: your answer is what a sign error in one of Cramer's determinants gives: w_b = "
+             "d.(a x c) "
+             "instead of d.(c x a) turns an inside point outside; the cyclic order is w_a = d.(b x "
+             "c), "
+             "w_b = d.(c x a), w_c = d.(a x b)" +
+             k_expanded;
     case Slip::weights_negated:
-      return "hint: your weights are the right ones negated: Cramer's D = -n.d and the numerators share the "
-             "factor -1, which cancels: alpha = w_a / (w_a + w_b + w_c), not w_a / -(w_a + w_b + w_c)" + k_expanded;
+      return "hint: your weights are the right ones negated: Cramer's D = -n.d and the numerators "
+             "share the "
+             "factor -1, which cancels: alpha = w_a / (w_a + w_b + w_c), not w_a / -(w_a + w_b + "
+             "w_c)" +
+             k_expanded;
     case Slip::weights_swapped:
-      return "hint: your weights of a and b are swapped: w_a = d.(b x c) belongs to the corner A (it is the edge BC "
-             "opposite A), w_b = d.(c x a) to B; Hit::barycentric is (alpha, beta, gamma) in the order a, b, c" +
+      return "hint: your weights of a and b are swapped: w_a = d.(b x c) belongs to the corner A "
+             "(it is the edge BC "
+             "opposite A), w_b = d.(c x a) to B; Hit::barycentric is (alpha, beta, gamma) in the "
+             "order a, b, c" +
              k_expanded;
     case Slip::weights_not_divided:
-      return "hint: your weights are w_a, w_b, w_c themselves: they are only in the ratio alpha : beta : gamma; "
-             "divide each by their sum, the determinant w_a + w_b + w_c, so that they sum to 1" + k_expanded;
+      return "hint: your weights are w_a, w_b, w_c themselves: they are only in the ratio alpha : "
+             "beta : gamma; "
+             "divide each by their sum, the determinant w_a + w_b + w_c, so that they sum to 1" +
+             k_expanded;
     case Slip::no_alpha_check:
-      return "hint: your hits go past the edge bc: inside means alpha, beta, gamma >= 0, that is beta >= 0, "
-             "gamma >= 0 AND beta + gamma <= 1; compare all three w's (miss when two have opposite signs)" + k_ex2;
+      return "hint: your hits go past the edge bc: inside means alpha, beta, gamma >= 0, that is "
+             "beta >= 0, "
+             "gamma >= 0 AND beta + gamma <= 1; compare all three w's (miss when two have opposite "
+             "signs)" +
+             k_ex2;
     case Slip::strict_edges:
-      return "hint: your test refuses a w of exactly 0 (w > 0 instead of w >= 0): a ray through an edge or a corner "
-             "then misses every triangle there and slips through the mesh; miss only when two w's have opposite "
-             "signs, zeros allowed" + k_watertight;
+      return "hint: your test refuses a w of exactly 0 (w > 0 instead of w >= 0): a ray through an "
+             "edge or a corner "
+             "then misses every triangle there and slips through the mesh; miss only when two w's "
+             "have opposite "
+             "signs, zeros allowed" +
+             k_watertight;
     case Slip::plain_triple_products:
-      return "hint: your leaks are those of plain triple products glm::dot(d, glm::cross(b, c)): at a vertex every "
-             "w is rounding noise of either sign; use rt::triple_product_adaptive(d, b, c), whose sign is always "
-             "right" + k_watertight;
+      return "hint: your leaks are those of plain triple products glm::dot(d, glm::cross(b, c)): "
+             "at a vertex every "
+             "w is rounding noise of either sign; use rt::triple_product_adaptive(d, b, c), whose "
+             "sign is always "
+             "right" +
+             k_watertight;
     case Slip::absolute_epsilon:
-      return "hint: your misses are those of an absolute epsilon on the determinant (|w_a + w_b + w_c| > 1e-6): its "
-             "size is |d| times the triangle's size squared; refuse only a determinant of exactly 0 (or not finite)" +
+      return "hint: your misses are those of an absolute epsilon on the determinant (|w_a + w_b + "
+             "w_c| > 1e-6): its "
+             "size is |d| times the triangle's size squared; refuse only a determinant of exactly "
+             "0 (or not finite)" +
              k_ex2;
     case Slip::negative_t_accepted:
-      return "hint: your hit has a t that is not in the interval (a negative t is behind the origin): accept t only if "
-             "interval.contains(t)" + k_ex2;
+      return "hint: your hit has a t that is not in the interval (a negative t is behind the "
+             "origin): accept t only if "
+             "interval.contains(t)" +
+             k_ex2;
     case Slip::t_plain_dot:
-      return "hint: your t is what glm::dot gives for t = n.(A - o) / n.d: far from the corners n.(A - o) is the "
-             "small difference of large products and loses its digits; compute both with rt::dot_adaptive" + k_ex2;
+      return "hint: your t is what glm::dot gives for t = n.(A - o) / n.d: far from the corners "
+             "n.(A - o) is the "
+             "small difference of large products and loses its digits; compute both with "
+             "rt::dot_adaptive" +
+             k_ex2;
     case Slip::back_normal_flipped:
-      return "hint: your normal of a back face points towards the ray: the contract's normal is the unit normal of "
-             "n = (B - A) x (C - A) on both sides; front_face (n.d < 0) says which side was hit" + k_ex2;
+      return "hint: your normal of a back face points towards the ray: the contract's normal is "
+             "the unit normal of "
+             "n = (B - A) x (C - A) on both sides; front_face (n.d < 0) says which side was hit" +
+             k_ex2;
     case Slip::front_face_inverted:
-      return "hint: your front_face is inverted: the ray hits the front when it travels against the normal, "
-             "front_face = (n.d < 0)" + k_ex2;
+      return "hint: your front_face is inverted: the ray hits the front when it travels against "
+             "the normal, "
+             "front_face = (n.d < 0)" +
+             k_ex2;
   }
   return "";
 }
@@ -146,13 +174,14 @@ HitResult model(const Ray& ray, const Triangle& tri, const Interval& interval, S
   const vec3& d = ray.direction;
   const vec3 a = tri.a - ray.origin, b = tri.b - ray.origin, c = tri.c - ray.origin;
   const auto triple = [&](const vec3& x, const vec3& y, const vec3& z) {
-    return s == Slip::plain_triple_products ? glm::dot(x, glm::cross(y, z)) : triple_product_adaptive(x, y, z);
+    return s == Slip::plain_triple_products ? glm::dot(x, glm::cross(y, z))
+                                            : triple_product_adaptive(x, y, z);
   };
   const real w_a = triple(d, b, c);
   const real w_b = s == Slip::determinant_sign ? triple(d, a, c) : triple(d, c, a);
   const real w_c = triple(d, a, b);
   const real determinant = w_a + w_b + w_c;
-  bool some_negative = w_a < 0 || w_b < 0 || w_c < 0, some_positive = w_a > 0 || w_b > 0 || w_c > 0;
+  bool some_negative = w_a < 0 || w_b < 0 || w_c<0, some_positive = w_a> 0 || w_b > 0 || w_c > 0;
   if (s == Slip::strict_edges) {
     some_negative = w_a <= 0 || w_b <= 0 || w_c <= 0;
     some_positive = w_a >= 0 || w_b >= 0 || w_c >= 0;
@@ -178,47 +207,62 @@ HitResult model(const Ray& ray, const Triangle& tri, const Interval& interval, S
   if (s == Slip::weights_negated) w = -w;
   if (s != Slip::weights_not_divided) w /= determinant;
   Hit hit{t, ray.origin + t * d, normal, front_face, w};
-  if (!is_finite(hit.point) || !is_finite(hit.normal) || !is_finite(hit.barycentric)) return std::nullopt;
+  if (!is_finite(hit.point) || !is_finite(hit.normal) || !is_finite(hit.barycentric))
+    return std::nullopt;
   return hit;
 }
 
 // The slips in the order they are tried: the ones that change the answer most plainly first.
 const std::initializer_list<Slip> k_slips = {
-    Slip::determinant_sign, Slip::weights_negated,   Slip::weights_swapped,       Slip::weights_not_divided,
-    Slip::no_alpha_check,   Slip::strict_edges,      Slip::negative_t_accepted,   Slip::absolute_epsilon,
-    Slip::front_face_inverted, Slip::back_normal_flipped, Slip::t_plain_dot,      Slip::plain_triple_products};
+    Slip::determinant_sign,    Slip::weights_negated,  Slip::weights_swapped,
+    Slip::weights_not_divided, Slip::no_alpha_check,   Slip::strict_edges,
+    Slip::negative_t_accepted, Slip::absolute_epsilon, Slip::front_face_inverted,
+    Slip::back_normal_flipped, Slip::t_plain_dot,      Slip::plain_triple_products};
 
 bool same_hit(const HitResult& x, const HitResult& y, real tolerance) {
   if (x.has_value() != y.has_value()) return false;
   if (!x) return true;
-  return distance(x->t, y->t) <= tolerance && distance(x->point, y->point) <= tolerance &&
-         distance(x->normal, y->normal) <= tolerance && x->front_face == y->front_face &&
-         distance(x->barycentric, y->barycentric) <= tolerance;
+  return test::relative_distance(x->t, y->t) <= tolerance &&
+         test::relative_distance(x->point, y->point) <= tolerance &&
+         test::relative_distance(x->normal, y->normal) <= tolerance &&
+         x->front_face == y->front_face &&
+         test::relative_distance(x->barycentric, y->barycentric) <= tolerance;
 }
 
 // The first output of `got` that differs from `expected`, and the hint for it.
 std::string output_hint(const HitResult& expected, const HitResult& got) {
   if (expected.has_value() != got.has_value())
-    return expected ? "hint: this ray hits the triangle: all three w's have the sign of their sum (or are 0) and t is in "
-                      "the interval" + k_ex2
-                    : "hint: this ray misses: two w's have opposite signs, or t is not in the interval" + k_ex2;
+    return expected
+               ? "hint: this ray hits the triangle: all three w's have the sign of their sum (or "
+                 "are 0) and t is in "
+                 "the interval" +
+                     k_ex2
+               : "hint: this ray misses: two w's have opposite signs, or t is not in the interval" +
+                     k_ex2;
   if (!got) return "";
-  if (distance(got->t, expected->t) > k_same_tolerance)
-    return "hint: your t is wrong: t = n.(A - o) / n.d with n = (B - A) x (C - A), both dot products with "
-           "rt::dot_adaptive" + k_ex2;
-  if (distance(got->point, expected->point) > k_same_tolerance)
+  if (test::relative_distance(got->t, expected->t) > k_same_tolerance)
+    return "hint: your t is wrong: t = n.(A - o) / n.d with n = (B - A) x (C - A), both dot "
+           "products with "
+           "rt::dot_adaptive" +
+           k_ex2;
+  if (test::relative_distance(got->point, expected->point) > k_same_tolerance)
     return "hint: your point is wrong though t is right: the point is o + t d" + k_ex2;
-  if (distance(got->normal, expected->normal) > k_same_tolerance)
-    return "hint: your normal is wrong: it is the unit vector of n = (B - A) x (C - A), the same on both sides "
-           "(rt::unit_vector_of)" + k_ex2;
-  if (got->front_face != expected->front_face) return "hint: your front_face is wrong: front_face = (n.d < 0)" + k_ex2;
-  return "hint: your weights are wrong: (alpha, beta, gamma) = (w_a, w_b, w_c) / (w_a + w_b + w_c), in the order "
-         "a, b, c" + k_expanded;
+  if (test::relative_distance(got->normal, expected->normal) > k_same_tolerance)
+    return "hint: your normal is wrong: it is the unit vector of n = (B - A) x (C - A), the same "
+           "on both sides "
+           "(rt::unit_vector_of)" +
+           k_ex2;
+  if (got->front_face != expected->front_face)
+    return "hint: your front_face is wrong: front_face = (n.d < 0)" + k_ex2;
+  return "hint: your weights are wrong: (alpha, beta, gamma) = (w_a, w_b, w_c) / (w_a + w_b + "
+         "w_c), in the order "
+         "a, b, c" +
+         k_expanded;
 }
 
 // What a wrong hit shows: the mistake whose model reproduces it, else the first wrong output.
-std::string hit_hint(const Ray& ray, const Triangle& tri, const Interval& interval, const HitResult& expected,
-                     const HitResult& got) {
+std::string hit_hint(const Ray& ray, const Triangle& tri, const Interval& interval,
+                     const HitResult& expected, const HitResult& got) {
   for (Slip s : k_slips)
     if (same_hit(model(ray, tri, interval, s), got, k_model_tolerance) &&
         !same_hit(model(ray, tri, interval, s), expected, k_same_tolerance))
@@ -239,11 +283,13 @@ void expect_hits(const std::string& property, const std::vector<HitCase>& cases)
   for (const HitCase& c : cases) {
     const HitResult expected = model(c.ray, c.triangle, c.interval, Slip::none);
     const HitResult got = intersect(c.ray, c.triangle, c.interval);
-    failures.record(same_hit(got, expected, k_same_tolerance), expected.has_value() != got.has_value() ? 2 : 1, [&] {
-      return "  " + c.scenario + ": ray " + text(c.ray) + ", triangle " + text(c.triangle) + ", interval " +
-             text(c.interval) + "\n  expected " + text(expected) + "\n  got      " + text(got) + "\n" +
-             hit_hint(c.ray, c.triangle, c.interval, expected, got);
-    });
+    failures.record(same_hit(got, expected, k_same_tolerance),
+                    expected.has_value() != got.has_value() ? 2 : 1, [&] {
+                      return "  " + c.scenario + ": ray " + text(c.ray) + ", triangle " +
+                             text(c.triangle) + ", interval " + text(c.interval) + "\n  expected " +
+                             text(expected) + "\n  got      " + text(got) + "\n" +
+                             hit_hint(c.ray, c.triangle, c.interval, expected, got);
+                    });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
@@ -251,33 +297,47 @@ void expect_hits(const std::string& property, const std::vector<HitCase>& cases)
 // --- Exercise 1's typical mistakes, as models ------------------------------------------------
 enum class WeightSlip {
   none,
-  unsigned_areas,   // |n| |(v - u) x (w - u)|: the lengths of the cross products, no sign
-  lengths_signed,   // the same lengths with the sign of n.((v - u) x (w - u)): the height not dropped
-  xy_dropped,       // the weights of the point and the corners with z dropped (projected along z, not n)
-  not_divided,      // n.((v - u) x (w - u)) not divided by n.n
-  order_swapped,    // (beta, alpha, gamma)
+  unsigned_areas,  // |n| |(v - u) x (w - u)|: the lengths of the cross products, no sign
+  lengths_signed,  // the same lengths with the sign of n.((v - u) x (w - u)): the height not
+                   // dropped
+  xy_dropped,  // the weights of the point and the corners with z dropped (projected along z, not n)
+  not_divided,    // n.((v - u) x (w - u)) not divided by n.n
+  order_swapped,  // (beta, alpha, gamma)
 };
 
 std::string hint_of(WeightSlip s) {
   switch (s) {
-    case WeightSlip::none: return "";
+    case WeightSlip::none:
+      return "";
     case WeightSlip::unsigned_areas:
-      return "hint: your weights are those of UNSIGNED areas (the lengths of cross products), never negative: the "
-             "areas must be SIGNED along n = (b - a) x (c - a), each weight n.((v - u) x (w - u)) / (n.n)" + k_areas;
+      return "hint: your weights are those of UNSIGNED areas (the lengths of cross products), "
+             "never negative: the "
+             "areas must be SIGNED along n = (b - a) x (c - a), each weight n.((v - u) x (w - u)) "
+             "/ (n.n)" +
+             k_areas;
     case WeightSlip::lengths_signed:
-      return "hint: your weights for a point off the plane are those of the lengths |(v - u) x (w - u)|, which grow "
-             "with the point's height: n.((v - u) x (w - u)) / (n.n) drops the height, and gives the weights of the "
-             "point's projection onto the plane" + k_areas;
+      return "hint: your weights for a point off the plane are those of the lengths |(v - u) x (w "
+             "- u)|, which grow "
+             "with the point's height: n.((v - u) x (w - u)) / (n.n) drops the height, and gives "
+             "the weights of the "
+             "point's projection onto the plane" +
+             k_areas;
     case WeightSlip::xy_dropped:
-      return "hint: your weights are those of the point and the triangle with z dropped, a projection along z: a "
-             "tilted triangle needs the projection along its normal, which n.((v - u) x (w - u)) / (n.n) does" +
+      return "hint: your weights are those of the point and the triangle with z dropped, a "
+             "projection along z: a "
+             "tilted triangle needs the projection along its normal, which n.((v - u) x (w - u)) / "
+             "(n.n) does" +
              k_areas;
     case WeightSlip::not_divided:
-      return "hint: your weights are the signed areas n.((v - u) x (w - u)) themselves: divide each by n.n, so "
-             "that they are ratios of areas and sum to 1" + k_areas;
+      return "hint: your weights are the signed areas n.((v - u) x (w - u)) themselves: divide "
+             "each by n.n, so "
+             "that they are ratios of areas and sum to 1" +
+             k_areas;
     case WeightSlip::order_swapped:
-      return "hint: your alpha and beta are swapped: alpha = area(p, b, c) / area(a, b, c) is the weight of a, "
-             "beta = area(a, p, c) / area(a, b, c) that of b" + k_areas;
+      return "hint: your alpha and beta are swapped: alpha = area(p, b, c) / area(a, b, c) is the "
+             "weight of a, "
+             "beta = area(a, p, c) / area(a, b, c) that of b" +
+             k_areas;
   }
   return "";
 }
@@ -287,7 +347,8 @@ std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s)
     const auto cross2 = [](const vec3& u, const vec3& v) { return u.x * v.y - u.y * v.x; };
     const real area = cross2(t.b - t.a, t.c - t.a);
     if (!(area != 0)) return std::nullopt;
-    return vec3(cross2(t.b - p, t.c - p), cross2(p - t.a, t.c - t.a), cross2(t.b - t.a, p - t.a)) / area;
+    return vec3(cross2(t.b - p, t.c - p), cross2(p - t.a, t.c - t.a), cross2(t.b - t.a, p - t.a)) /
+           area;
   }
   const vec3 n = glm::cross(t.b - t.a, t.c - t.a);
   const real area = glm::dot(n, n);
@@ -295,7 +356,8 @@ std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s)
   const auto signed_area = [&](const vec3& u, const vec3& v, const vec3& w) {
     const vec3 x = glm::cross(v - u, w - u);
     if (s == WeightSlip::unsigned_areas) return glm::length(n) * glm::length(x);
-    if (s == WeightSlip::lengths_signed) return std::copysign(glm::length(n) * glm::length(x), glm::dot(n, x));
+    if (s == WeightSlip::lengths_signed)
+      return std::copysign(glm::length(n) * glm::length(x), glm::dot(n, x));
     return glm::dot(n, x);
   };
   const real divisor = s == WeightSlip::not_divided ? 1 : area;
@@ -304,28 +366,30 @@ std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s)
   return s == WeightSlip::order_swapped ? vec3(beta, alpha, gamma) : vec3(alpha, beta, gamma);
 }
 
-const std::initializer_list<WeightSlip> k_weight_slips = {WeightSlip::not_divided, WeightSlip::order_swapped,
-                                                          WeightSlip::lengths_signed, WeightSlip::unsigned_areas,
-                                                          WeightSlip::xy_dropped};
+const std::initializer_list<WeightSlip> k_weight_slips = {
+    WeightSlip::not_divided, WeightSlip::order_swapped, WeightSlip::lengths_signed,
+    WeightSlip::unsigned_areas, WeightSlip::xy_dropped};
 
 bool same_weights(const std::optional<vec3>& x, const std::optional<vec3>& y, real tolerance) {
   if (x.has_value() != y.has_value()) return false;
-  return !x || distance(*x, *y) <= tolerance;
+  return !x || test::relative_distance(*x, *y) <= tolerance;
 }
 real weight_badness(const std::optional<vec3>& got, const vec3& expected) {
-  return got ? distance(*got, expected) : k_infinity;
+  return got ? test::relative_distance(*got, expected) : k_infinity;
 }
 
 // What wrong weights show: the mistake whose model reproduces them, else `otherwise`.
-std::string weight_hint(const vec3& p, const Triangle& t, const std::optional<vec3>& got, const std::string& otherwise) {
+std::string weight_hint(const vec3& p, const Triangle& t, const std::optional<vec3>& got,
+                        const std::string& otherwise) {
   for (WeightSlip s : k_weight_slips)
     if (same_weights(weight_model(p, t, s), got, k_model_tolerance)) return hint_of(s);
   return otherwise;
 }
 
-std::string describe_weights(const vec3& p, const Triangle& t, const vec3& expected, const std::optional<vec3>& got) {
-  return "  point " + str(p) + ", triangle " + text(t) + "\n  expected " + str(expected) + "\n  got      " + text(got) +
-         "\n";
+std::string describe_weights(const vec3& p, const Triangle& t, const vec3& expected,
+                             const std::optional<vec3>& got) {
+  return "  point " + str(p) + ", triangle " + text(t) + "\n  expected " + str(expected) +
+         "\n  got      " + text(got) + "\n";
 }
 
 // A tilted triangle: no side along an axis, no corner at the origin, all sides different.
@@ -338,10 +402,13 @@ vec3 at_weights(const Triangle& t, const vec3& w) { return w.x * t.a + w.y * t.b
 
 // --- Exercise 1 ------------------------------------------------------------------------------
 
-TEST_CASE("the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each", "[exercise][ch05]") {
+TEST_CASE("the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each",
+          "[exercise][ch05]") {
   const Triangle t{{1, 2, 3}, {4, 0, 1}, {-2, 5, 2}};
-  const std::pair<vec3, vec3> cases[] = {
-      {t.a, {1, 0, 0}}, {t.b, {0, 1, 0}}, {t.c, {0, 0, 1}}, {(t.a + t.b + t.c) / 3.0, vec3(1.0 / 3)}};
+  const std::pair<vec3, vec3> cases[] = {{t.a, {1, 0, 0}},
+                                         {t.b, {0, 1, 0}},
+                                         {t.c, {0, 0, 1}},
+                                         {(t.a + t.b + t.c) / 3.0, vec3(1.0 / 3)}};
   test::Failures failures("a corner has the weight 1 for itself, the centroid a third each");
   for (const auto& each : cases) {
     const vec3& p = each.first;
@@ -350,17 +417,22 @@ TEST_CASE("the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a
     const real badness = weight_badness(got, expected);
     failures.record(badness <= k_same_tolerance, badness, [&] {
       return describe_weights(p, t, expected, got) +
-             weight_hint(p, t, got,
-                         "hint: alpha = area(p, b, c) / area(a, b, c), beta = area(a, p, c) / area(a, b, c), "
-                         "gamma = area(a, b, p) / area(a, b, c), each area n.((v - u) x (w - u)) / (n.n)" + k_ex1);
+             weight_hint(
+                 p, t, got,
+                 "hint: alpha = area(p, b, c) / area(a, b, c), beta = area(a, p, c) / area(a, b, "
+                 "c), "
+                 "gamma = area(a, b, p) / area(a, b, c), each area n.((v - u) x (w - u)) / (n.n)" +
+                     k_ex1);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("weights sum to 1 and rebuild the point, which is their affine combination", "[exercise][ch05]") {
+TEST_CASE("weights sum to 1 and rebuild the point, which is their affine combination",
+          "[exercise][ch05]") {
   Random rng(0x05ba);
-  test::Failures failures("the weights of an affine combination alpha a + beta b + gamma c are (alpha, beta, gamma)");
+  test::Failures failures(
+      "the weights of an affine combination alpha a + beta b + gamma c are (alpha, beta, gamma)");
   // Random corners in [-10, 10]^3 may make a thin triangle: the weights then lose digits
   // relative to 1 in proportion; 1e-9 leaves room for that, far below any mistake.
   constexpr real k_random_tolerance = 1e-9;
@@ -375,14 +447,17 @@ TEST_CASE("weights sum to 1 and rebuild the point, which is their affine combina
       const std::string sum = got ? "  their sum " + num(got->x + got->y + got->z) + "\n" : "";
       return describe_weights(p, t, w, got) + sum +
              weight_hint(p, t, got,
-                         "hint: the weights must sum to 1 and rebuild p = alpha a + beta b + gamma c: each is "
-                         "n.((v - u) x (w - u)) / (n.n) with n = (b - a) x (c - a)" + k_ex1);
+                         "hint: the weights must sum to 1 and rebuild p = alpha a + beta b + gamma "
+                         "c: each is "
+                         "n.((v - u) x (w - u)) / (n.n) with n = (b - a) x (c - a)" +
+                             k_ex1);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("a point outside the triangle gets a negative weight for the corner it is away from", "[exercise][ch05]") {
+TEST_CASE("a point outside the triangle gets a negative weight for the corner it is away from",
+          "[exercise][ch05]") {
   const Triangle& t = k_tilted;
   // Beyond each edge in turn, and beyond a corner (two negative weights).
   const vec3 cases[] = {{-0.4, 0.7, 0.7}, {0.6, -0.25, 0.65}, {0.2, 0.9, -0.1}, {1.5, -0.2, -0.3}};
@@ -394,8 +469,10 @@ TEST_CASE("a point outside the triangle gets a negative weight for the corner it
     failures.record(badness <= k_same_tolerance, badness, [&] {
       return describe_weights(p, t, w, got) +
              weight_hint(p, t, got,
-                         "hint: beyond the edge opposite a corner its weight is negative: the areas are signed "
-                         "along n = (b - a) x (c - a)" + k_areas);
+                         "hint: beyond the edge opposite a corner its weight is negative: the "
+                         "areas are signed "
+                         "along n = (b - a) x (c - a)" +
+                             k_areas);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -405,9 +482,12 @@ TEST_CASE("a point off the plane gets the weights of its projection onto it", "[
   const Triangle& t = k_tilted;
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   // Projections inside and outside, the points above and below the plane.
-  const std::pair<vec3, real> cases[] = {
-      {{0.2, 0.3, 0.5}, 0.7}, {{0.5, 0.35, 0.15}, -1.3}, {{-0.3, 0.6, 0.7}, 0.9}, {{0.45, 0.8, -0.25}, -0.4}};
-  test::Failures failures("a point at a height h above the plane has the weights of the point below it");
+  const std::pair<vec3, real> cases[] = {{{0.2, 0.3, 0.5}, 0.7},
+                                         {{0.5, 0.35, 0.15}, -1.3},
+                                         {{-0.3, 0.6, 0.7}, 0.9},
+                                         {{0.45, 0.8, -0.25}, -0.4}};
+  test::Failures failures(
+      "a point at a height h above the plane has the weights of the point below it");
   for (const auto& each : cases) {
     const vec3& w = each.first;
     const real height = each.second;
@@ -415,10 +495,12 @@ TEST_CASE("a point off the plane gets the weights of its projection onto it", "[
     const auto got = barycentric(p, t);
     const real badness = weight_badness(got, w);
     failures.record(badness <= k_same_tolerance, badness, [&] {
-      return describe_weights(p, t, w, got) + "  (the point is " + num(height) + " from the plane)\n" +
+      return describe_weights(p, t, w, got) + "  (the point is " + num(height) +
+             " from the plane)\n" +
              weight_hint(p, t, got,
                          "hint: a point off the plane has the weights of its projection along n: "
-                         "n.((v - u) x (w - u)) / (n.n) drops the height" + k_areas);
+                         "n.((v - u) x (w - u)) / (n.n) drops the height" +
+                             k_areas);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -426,9 +508,11 @@ TEST_CASE("a point off the plane gets the weights of its projection onto it", "[
 
 TEST_CASE("a degenerate triangle has no barycentric coordinates", "[exercise][ch05]") {
   const std::pair<vec3, Triangle> cases[] = {
-      {{0.5, 0.25, -0.75}, {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},  // corners on one tilted line
-      {{0, 0, 0}, {{1, 0.5, -2}, {1, 0.5, -2}, {1, 0.5, -2}}},                    // one point three times
-      {{0.3, 0.1, 0.2}, {{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {2.1, 0.4, 0.2}}},    // two corners the same
+      {{0.5, 0.25, -0.75},
+       {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},      // corners on one tilted line
+      {{0, 0, 0}, {{1, 0.5, -2}, {1, 0.5, -2}, {1, 0.5, -2}}},  // one point three times
+      {{0.3, 0.1, 0.2},
+       {{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {2.1, 0.4, 0.2}}},  // two corners the same
   };
   test::Failures failures("a triangle of zero area has no weights");
   for (const auto& each : cases) {
@@ -436,9 +520,12 @@ TEST_CASE("a degenerate triangle has no barycentric coordinates", "[exercise][ch
     const Triangle& t = each.second;
     const auto got = barycentric(p, t);
     failures.record(!got.has_value(), 1, [&] {
-      return "  point " + str(p) + ", triangle " + text(t) + " (zero area)\n  expected std::nullopt\n  got      " +
-             text(got) + "\nhint: a degenerate triangle has n = (b - a) x (c - a) = 0, so n.n = 0 and no weight can "
-             "be divided by it: return std::nullopt when n.n is 0 (or not finite)" + k_ex1;
+      return "  point " + str(p) + ", triangle " + text(t) +
+             " (zero area)\n  expected std::nullopt\n  got      " + text(got) +
+             "\nhint: a degenerate triangle has n = (b - a) x (c - a) = 0, so n.n = 0 and no "
+             "weight can "
+             "be divided by it: return std::nullopt when n.n is 0 (or not finite)" +
+             k_ex1;
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -446,24 +533,30 @@ TEST_CASE("a degenerate triangle has no barycentric coordinates", "[exercise][ch
 
 // --- Exercise 2: regular cases -----------------------------------------------------------------
 
-TEST_CASE("Cramer's rule finds t, the point, the normal and the weights of a hit", "[exercise][ch05]") {
+TEST_CASE("Cramer's rule finds t, the point, the normal and the weights of a hit",
+          "[exercise][ch05]") {
   // An oblique ray of length 1.7 at a tilted triangle's front, through a point with weights
   // (0.2, 0.3, 0.5); and one through the weights (0.55, 0.15, 0.3) from farther away.
   const Triangle& t = k_tilted;
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
-  const std::pair<vec3, vec3> cases[] = {{{0.2, 0.3, 0.5}, {0.3, -0.2, 0.1}}, {{0.55, 0.15, 0.3}, {-0.4, 0.1, 0.5}}};
+  const std::pair<vec3, vec3> cases[] = {{{0.2, 0.3, 0.5}, {0.3, -0.2, 0.1}},
+                                         {{0.55, 0.15, 0.3}, {-0.4, 0.1, 0.5}}};
   std::vector<HitCase> hits;
   for (const auto& each : cases) {
     const vec3& w = each.first;
     const vec3& tilt = each.second;
     const vec3 target = at_weights(t, w);
     const vec3 origin = target + 2.5 * n + tilt;
-    hits.push_back({"a hit on the front", {origin, 1.7 * glm::normalize(target - origin)}, t, Interval::in_front()});
+    hits.push_back({"a hit on the front",
+                    {origin, 1.7 * glm::normalize(target - origin)},
+                    t,
+                    Interval::in_front()});
   }
   expect_hits("t, the point, the normal, front_face and the weights of a hit", hits);
 }
 
-TEST_CASE("a triangle behind the ray is missed, one seen from behind shows its back face", "[exercise][ch05]") {
+TEST_CASE("a triangle behind the ray is missed, one seen from behind shows its back face",
+          "[exercise][ch05]") {
   const Triangle& t = k_tilted;
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   const vec3 target = at_weights(t, {0.35, 0.45, 0.2});
@@ -473,13 +566,15 @@ TEST_CASE("a triangle behind the ray is missed, one seen from behind shows its b
   // The same ray turned round: the triangle is behind it (t < 0); and one from the front,
   // pointing away.
   const vec3 front = target + 1.2 * n + vec3(-0.1, 0.2, 0.3);
-  expect_hits("a back face is hit with the same normal, a triangle behind the ray is missed",
-              {{"a hit on the back face", {behind, 0.6 * (target - behind)}, t, Interval::in_front()},
-               {"the triangle behind the ray", {behind, -0.6 * (target - behind)}, t, Interval::in_front()},
-               {"the triangle behind the ray", {front, front - target}, t, Interval::in_front()}});
+  expect_hits(
+      "a back face is hit with the same normal, a triangle behind the ray is missed",
+      {{"a hit on the back face", {behind, 0.6 * (target - behind)}, t, Interval::in_front()},
+       {"the triangle behind the ray", {behind, -0.6 * (target - behind)}, t, Interval::in_front()},
+       {"the triangle behind the ray", {front, front - target}, t, Interval::in_front()}});
 }
 
-TEST_CASE("just inside each edge and vertex is a hit, just outside is not, from both sides", "[exercise][ch05]") {
+TEST_CASE("just inside each edge and vertex is a hit, just outside is not, from both sides",
+          "[exercise][ch05]") {
   const Triangle& t = k_tilted;
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   const vec3 centroid = (t.a + t.b + t.c) / 3.0;
@@ -492,24 +587,28 @@ TEST_CASE("just inside each edge and vertex is a hit, just outside is not, from 
       for (const vec3& target : {corners[i], edge_middle})
         for (real inward : {1.0, -1.0}) {
           const vec3 at = target + inward * 1e-9 * (centroid - target);
-          const Ray ray{at + side * 3.0 * n + vec3(0.1, -0.2, 0.05), -side * 3.0 * n - vec3(0.1, -0.2, 0.05)};
+          const Ray ray{at + side * 3.0 * n + vec3(0.1, -0.2, 0.05),
+                        -side * 3.0 * n - vec3(0.1, -0.2, 0.05)};
           const HitResult got = intersect(ray, t, Interval::in_front());
           const bool ok = got.has_value() == (inward > 0);
           failures.record(ok, 1, [&] {
-            const std::string where = target == corners[i] ? std::string("the corner ") + names[i]
-                                                            : std::string("the edge ") + names[i] + names[(i + 1) % 3];
+            const std::string where =
+                target == corners[i] ? std::string("the corner ") + names[i]
+                                     : std::string("the edge ") + names[i] + names[(i + 1) % 3];
             const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
-            return "  ray " + text(ray) + " (from the " + (side > 0 ? "front" : "back") + "), 1e-9 " +
-                   (inward > 0 ? "inside " : "outside ") + where + ", triangle " + text(t) + "\n  expected " +
-                   (inward > 0 ? "a hit" : "a miss") + "\n  got      " + text(got) + "\n" +
-                   hit_hint(ray, t, Interval::in_front(), expected, got);
+            return "  ray " + text(ray) + " (from the " + (side > 0 ? "front" : "back") +
+                   "), 1e-9 " + (inward > 0 ? "inside " : "outside ") + where + ", triangle " +
+                   text(t) + "\n  expected " + (inward > 0 ? "a hit" : "a miss") + "\n  got      " +
+                   text(got) + "\n" + hit_hint(ray, t, Interval::in_front(), expected, got);
           });
         }
     }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("a ray aimed exactly at a corner or at the middle of an edge hits, with that point's weights", "[exercise][ch05]") {
+TEST_CASE(
+    "a ray aimed exactly at a corner or at the middle of an edge hits, with that point's weights",
+    "[exercise][ch05]") {
   // Corners and origins with few bits, so that A - o, B - o, C - o and the edges' middles are
   // exact: a ray aimed at a corner has w = 0 exactly for the two edges through it (weights
   // (1, 0, 0) and so on), one aimed at an edge's middle w = 0 for that edge. The edge belongs
@@ -526,8 +625,11 @@ TEST_CASE("a ray aimed exactly at a corner or at the middle of an edge hits, wit
       got_all.push_back(intersect(rays.back(), t, Interval::in_front()));
     }
   // The mistake is the one whose model gives your answers on every one of these rays.
-  std::string hint = "hint: a ray exactly through an edge has that edge's w = 0, which is on the triangle: miss only "
-                     "when two w's have opposite signs" + k_expanded;
+  std::string hint =
+      "hint: a ray exactly through an edge has that edge's w = 0, which is on the triangle: miss "
+      "only "
+      "when two w's have opposite signs" +
+      k_expanded;
   for (Slip s : k_slips) {
     bool all = true;
     for (std::size_t i = 0; i < rays.size() && all; ++i)
@@ -541,8 +643,8 @@ TEST_CASE("a ray aimed exactly at a corner or at the middle of an edge hits, wit
     const HitResult expected = model(rays[i], t, Interval::in_front(), Slip::none);
     const bool ok = same_hit(got_all[i], expected, k_same_tolerance);
     failures.record(ok, got_all[i] ? 1 : 2, [&] {
-      return "  ray " + text(rays[i]) + ", triangle " + text(t) + "\n  expected " + text(expected) + "\n  got      " +
-             text(got_all[i]) + "\n" + hint;
+      return "  ray " + text(rays[i]) + ", triangle " + text(t) + "\n  expected " + text(expected) +
+             "\n  got      " + text(got_all[i]) + "\n" + hint;
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -557,25 +659,33 @@ TEST_CASE("the interval decides whether the hit counts", "[exercise][ch05]") {
     const HitResult got = intersect(ray, t, i);
     const bool expected = i.contains(2);
     RT_EXPECT(got.has_value() == expected, [&] {
-      return "ray " + text(ray) + ", triangle " + text(t) + ": the hit is at t = 2, interval " + text(i) +
-             "\n  expected " + (expected ? "a hit" : "a miss") + "\n  got      " + text(got) +
-             "\nhint: the hit counts only when interval.contains(t): an open end excludes t = 2, a closed one "
-             "includes it" + k_ex2;
+      return "ray " + text(ray) + ", triangle " + text(t) + ": the hit is at t = 2, interval " +
+             text(i) + "\n  expected " + (expected ? "a hit" : "a miss") + "\n  got      " +
+             text(got) +
+             "\nhint: the hit counts only when interval.contains(t): an open end excludes t = 2, a "
+             "closed one "
+             "includes it" +
+             k_ex2;
     });
   }
 }
 
-TEST_CASE("a ray that starts just above a large triangle, far from its corners, finds t to 12 digits", "[exercise][ch05]") {
+TEST_CASE(
+    "a ray that starts just above a large triangle, far from its corners, finds t to 12 digits",
+    "[exercise][ch05]") {
   // Corners 1e6 from the ray's origin, with whole-number coordinates (n exact), a plane 1e-3
-  // to 5e-2 from the origin, which has few bits (A - o exact): n.(A - o) is the difference of products of 1e18, and plain
-  // doubles keep of it only about 1e-7 relative. rt::dot_adaptive keeps it to the last digit.
-  const Triangle t{{-1187213, 823417, 311939}, {1453309, -341201, 1102213}, {-207713, -1311677, -901237}};
+  // to 5e-2 from the origin, which has few bits (A - o exact): n.(A - o) is the difference of
+  // products of 1e18, and plain doubles keep of it only about 1e-7 relative. rt::dot_adaptive keeps
+  // it to the last digit.
+  const Triangle t{
+      {-1187213, 823417, 311939}, {1453309, -341201, 1102213}, {-207713, -1311677, -901237}};
   const vec3 n = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
   test::Failures failures("t relative to the double-double reference");
   for (const real height : {1e-3, 7.3e-3, 5.2e-2})
     for (const real side : {1.0, -1.0}) {
       const vec3 on_plane = at_weights(t, {0.31, 0.27, 0.42});
-      // On a grid of 2^-24, so that A - o is exact (as the reference's): only n.(A - o) loses digits.
+      // On a grid of 2^-24, so that A - o is exact (as the reference's): only n.(A - o) loses
+      // digits.
       const vec3 origin = glm::round((on_plane + side * height * n) * 0x1p24) * 0x1p-24;
       const Ray ray{origin, -side * n + vec3(0.21, -0.13, 0.17)};
       const auto exact = reference_triangle_hit(ray, t);
@@ -584,8 +694,9 @@ TEST_CASE("a ray that starts just above a large triangle, far from its corners, 
       const real badness = got ? std::abs(got->t - expected_t) / expected_t : k_infinity;
       failures.record(badness <= k_same_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
         const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
-        return "  ray " + text(ray) + ", triangle " + text(t) + "\n  expected t = " + num(expected_t) +
-               "\n  got      " + text(got) + "\n  relative error of t: " + num(badness) + "\n" +
+        return "  ray " + text(ray) + ", triangle " + text(t) +
+               "\n  expected t = " + num(expected_t) + "\n  got      " + text(got) +
+               "\n  relative error of t: " + num(badness) + "\n" +
                hit_hint(ray, t, Interval::in_front(), expected, got);
       });
     }
@@ -617,21 +728,26 @@ TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[e
       badness = k_infinity;
     else if (cramer) {
       if (cramer->front_face != implicit->front_face) badness = k_infinity;
-      const real errors[] = {std::abs(cramer->t - implicit->t) / std::abs(implicit->t) / k_same_tolerance,
-                             glm::length(cramer->barycentric - implicit->barycentric) / k_weights_tolerance};
+      const real errors[] = {
+          std::abs(cramer->t - implicit->t) / std::abs(implicit->t) / k_same_tolerance,
+          glm::length(cramer->barycentric - implicit->barycentric) / k_weights_tolerance};
       badness = std::max({badness, errors[0], errors[1]});
       if (std::isnan(badness)) badness = k_infinity;
     }
     failures.record(badness <= 1, badness, [&] {
       const HitResult expected = model(ray, t, Interval::in_front(), Slip::none);
-      return "  ray " + text(ray) + ", triangle " + text(t) + "\n  implicit " + text(implicit) + "\n  yours    " +
-             text(cramer) + "\n" + hit_hint(ray, t, Interval::in_front(), expected, cramer);
+      return "  ray " + text(ray) + ", triangle " + text(t) + "\n  implicit " + text(implicit) +
+             "\n  yours    " + text(cramer) + "\n" +
+             hit_hint(ray, t, Interval::in_front(), expected, cramer);
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
   RT_EXPECT(hits > 2000, [&] {
-    return "only " + std::to_string(hits) + " of the 20000 random rays hit (at least 2000 should)\n"
-           "hint: most of these rays are aimed near the centroid: all three w's have the sign of their sum" + k_ex2;
+    return "only " + std::to_string(hits) +
+           " of the 20000 random rays hit (at least 2000 should)\n"
+           "hint: most of these rays are aimed near the centroid: all three w's have the sign of "
+           "their sum" +
+           k_ex2;
   });
 }
 
@@ -641,9 +757,11 @@ namespace {
 
 // Which of the rays leak through the mesh with this intersect.
 template <class Intersect>
-std::vector<bool> leaks_of(const Mesh& mesh, const std::vector<Ray>& rays, Intersect&& intersect_triangle) {
+std::vector<bool> leaks_of(const Mesh& mesh, const std::vector<Ray>& rays,
+                           Intersect&& intersect_triangle) {
   std::vector<bool> leaks;
-  for (const Ray& ray : rays) leaks.push_back(!intersect_mesh(ray, mesh, Interval::in_front(), intersect_triangle));
+  for (const Ray& ray : rays)
+    leaks.push_back(!intersect_mesh(ray, mesh, Interval::in_front(), intersect_triangle));
   return leaks;
 }
 
@@ -653,7 +771,9 @@ const std::initializer_list<Slip> k_seam_slips = {Slip::strict_edges, Slip::plai
 
 }  // namespace
 
-TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and edges all hit (Cramer)", "[exercise][ch05]") {
+TEST_CASE(
+    "watertight: rays from inside a closed icosphere aimed at vertices and edges all hit (Cramer)",
+    "[exercise][ch05]") {
   test::Failures failures("no ray through an edge or vertex of the closed icosphere slips through");
   std::vector<std::vector<bool>> yours;
   std::vector<std::vector<Ray>> ray_sets;
@@ -663,22 +783,27 @@ TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and
     const vec3 centre = offset * vec3(1, -1, 1);
     meshes.push_back(icosphere(2, centre, 1));
     ray_sets.push_back(seam_rays(meshes.back(), centre, 4, 0x04ea));
-    const int moller_trumbore = count_leaks(meshes.back(), ray_sets.back(), intersect_moller_trumbore);
+    const int moller_trumbore =
+        count_leaks(meshes.back(), ray_sets.back(), intersect_moller_trumbore);
     RT_EXPECT(moller_trumbore > 0, [&] {
       return "the test's own check: Moller-Trumbore should leak at offset " + num(offset) +
              ", or the case is not hard";
     });
     yours.push_back(leaks_of(meshes.back(), ray_sets.back(), k_solution));
   }
-  std::string hint = "hint: rays through shared edges and vertices slip between the triangles: expand Cramer's "
-                     "determinants around the ray's origin (a = A - o, ...) so that neighbours share each edge's w "
-                     "exactly, accept a w of 0, and use rt::triple_product_adaptive for its sign" + k_watertight;
+  std::string hint =
+      "hint: rays through shared edges and vertices slip between the triangles: expand Cramer's "
+      "determinants around the ray's origin (a = A - o, ...) so that neighbours share each edge's "
+      "w "
+      "exactly, accept a w of 0, and use rt::triple_product_adaptive for its sign" +
+      k_watertight;
   for (Slip s : k_seam_slips) {
     bool same = true;
     for (std::size_t i = 0; i < meshes.size() && same; ++i)
-      same = leaks_of(meshes[i], ray_sets[i], [s](const Ray& r, const Triangle& t, const Interval& in) {
-               return model(r, t, in, s);
-             }) == yours[i];
+      same = leaks_of(meshes[i], ray_sets[i],
+                      [s](const Ray& r, const Triangle& t, const Interval& in) {
+                        return model(r, t, in, s);
+                      }) == yours[i];
     if (same) {
       hint = hint_of(s);
       break;
@@ -687,64 +812,83 @@ TEST_CASE("watertight: rays from inside a closed icosphere aimed at vertices and
   for (std::size_t i = 0; i < meshes.size(); ++i)
     for (std::size_t j = 0; j < ray_sets[i].size(); ++j)
       failures.record(!yours[i][j], 1, [&] {
-        return "  icosphere of radius 1 at offset " + num(offsets[i]) + " (320 triangles): the ray " +
-               text(ray_sets[i][j]) + " hits none of them\n" + hint;
+        return "  icosphere of radius 1 at offset " + num(offsets[i]) +
+               " (320 triangles): the ray " + text(ray_sets[i][j]) + " hits none of them\n" + hint;
       });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never with NaN (Cramer)", "[exercise][ch05]") {
+TEST_CASE("degenerate triangles and rays in or parallel to the plane miss, never with NaN (Cramer)",
+          "[exercise][ch05]") {
   const real nan = std::nan("");
-  const Triangle front_facing{{-1, -1, -2}, {1, -1, -2}, {0, 1, -2}};  // in z = -2, front towards +z
+  const Triangle front_facing{
+      {-1, -1, -2}, {1, -1, -2}, {0, 1, -2}};  // in z = -2, front towards +z
   const Triangle& tilted = k_tilted;
   const vec3 along = tilted.b - tilted.a;  // a direction in the tilted plane
   const std::vector<std::pair<Ray, Triangle>> cases = {
       {{{0, 0, 5}, {0, 0, -1}}, {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}}},
       {{{0.5, 0, 5}, {0, 0, -1}}, {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}},
-      {{{0.4, 0.3, 2}, {0.1, -0.2, -1}}, {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},  // corners on one line
-      {{{-5, 0, -2}, {1, 0.1, 0}}, front_facing},                                            // in the plane
-      {{{-5, 0, -1}, {1, 0.1, 0}}, front_facing},                                            // parallel to it
-      {{tilted.a + 0.3 * along - vec3(0.5, 0.5, 0.5), along}, tilted},                      // parallel, tilted
+      {{{0.4, 0.3, 2}, {0.1, -0.2, -1}},
+       {{0.25, 0.5, 1}, {1.25, 1.25, 0.5}, {2.25, 2, 0}}},              // corners on one line
+      {{{-5, 0, -2}, {1, 0.1, 0}}, front_facing},                       // in the plane
+      {{{-5, 0, -1}, {1, 0.1, 0}}, front_facing},                       // parallel to it
+      {{tilted.a + 0.3 * along - vec3(0.5, 0.5, 0.5), along}, tilted},  // parallel, tilted
       {{{nan, 0, 0}, {0, 0, -1}}, front_facing},
       {{{0, 0, 0}, {0, 0, -k_infinity}}, front_facing},
       {{{0, 0, 0}, {0, 0, -1}}, {{-1, -1, -2}, {1, -1, nan}, {0, 1, -2}}},
   };
   const Interval everything = Interval::closed(-k_infinity, k_infinity);
-  test::Failures failures("a degenerate triangle, a ray in or parallel to the plane, NaN or infinity is a miss");
+  test::Failures failures(
+      "a degenerate triangle, a ray in or parallel to the plane, NaN or infinity is a miss");
   for (const auto& each : cases) {
     const Ray& ray = each.first;
     const Triangle& triangle = each.second;
     const HitResult got = intersect(ray, triangle, everything);
     failures.record(!got.has_value(), 1, [&] {
-      return "  ray " + text(ray) + ", triangle " + text(triangle) + ", interval " + text(everything) +
-             "\n  expected a miss\n  got      " + text(got) +
-             "\nhint: a determinant w_a + w_b + w_c of 0 means parallel or degenerate: no hit; NaN and infinity "
-             "too: accept only a finite, non-zero determinant and a finite t" + k_ex2;
+      return "  ray " + text(ray) + ", triangle " + text(triangle) + ", interval " +
+             text(everything) + "\n  expected a miss\n  got      " + text(got) +
+             "\nhint: a determinant w_a + w_b + w_c of 0 means parallel or degenerate: no hit; NaN "
+             "and infinity "
+             "too: accept only a finite, non-zero determinant and a finite t" +
+             k_ex2;
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("tiny and huge triangles are hit where they should be: no absolute epsilon", "[exercise][ch05]") {
+TEST_CASE("tiny and huge triangles are hit where they should be: no absolute epsilon",
+          "[exercise][ch05]") {
   int moller_trumbore_wrong = 0;
   std::vector<TriangleProbe> probes;
   std::vector<real> sizes, offsets;
-  for (auto [size, offset] : {std::pair{1e-4, 0.0}, {1e-8, 0.0}, {1e-12, 0.0}, {1e6, 0.0}, {1e-4, 1e3}, {1e-8, 1e3}, {1e6, 1e3}})
+  for (auto [size, offset] : {std::pair{1e-4, 0.0},
+                              {1e-8, 0.0},
+                              {1e-12, 0.0},
+                              {1e6, 0.0},
+                              {1e-4, 1e3},
+                              {1e-8, 1e3},
+                              {1e6, 1e3}})
     for (const TriangleProbe& p : scaled_triangle_probes(size, offset, 300, 0x0571)) {
       probes.push_back(p);
       sizes.push_back(size);
       offsets.push_back(offset);
-      moller_trumbore_wrong += intersect_moller_trumbore(p.ray, p.triangle, Interval::in_front()).has_value() != p.inside;
+      moller_trumbore_wrong +=
+          intersect_moller_trumbore(p.ray, p.triangle, Interval::in_front()).has_value() !=
+          p.inside;
     }
   std::vector<bool> yours;
-  for (const TriangleProbe& p : probes) yours.push_back(intersect(p.ray, p.triangle, Interval::in_front()).has_value());
+  for (const TriangleProbe& p : probes)
+    yours.push_back(intersect(p.ray, p.triangle, Interval::in_front()).has_value());
   // The mistake is the one whose model hits and misses exactly where you do, on every probe.
-  std::string hint = "hint: a triangle's size must not decide whether it is hit: refuse only a determinant "
-                     "w_a + w_b + w_c of exactly 0, and compare the w's signs, never their sizes" + k_ex2;
+  std::string hint =
+      "hint: a triangle's size must not decide whether it is hit: refuse only a determinant "
+      "w_a + w_b + w_c of exactly 0, and compare the w's signs, never their sizes" +
+      k_ex2;
   for (Slip s : k_slips) {
     bool all = true;
     for (std::size_t i = 0; i < probes.size() && all; ++i)
-      all = model(probes[i].ray, probes[i].triangle, Interval::in_front(), s).has_value() == yours[i];
+      all =
+          model(probes[i].ray, probes[i].triangle, Interval::in_front(), s).has_value() == yours[i];
     if (all) {
       hint = hint_of(s);
       break;
@@ -755,26 +899,33 @@ TEST_CASE("tiny and huge triangles are hit where they should be: no absolute eps
     const TriangleProbe& p = probes[i];
     // The smallest triangles first: they show an epsilon most plainly.
     failures.record(yours[i] == p.inside, 1 / sizes[i], [&] {
-      return "  a triangle of size " + num(sizes[i]) + " at distance " + num(offsets[i]) + ": ray " + text(p.ray) +
-             ", triangle " + text(p.triangle) + "\n  expected " + (p.inside ? "a hit" : "a miss") + "\n  got      " +
+      return "  a triangle of size " + num(sizes[i]) + " at distance " + num(offsets[i]) +
+             ": ray " + text(p.ray) + ", triangle " + text(p.triangle) + "\n  expected " +
+             (p.inside ? "a hit" : "a miss") + "\n  got      " +
              text(intersect(p.ray, p.triangle, Interval::in_front())) + "\n" + hint;
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
-  RT_EXPECT(moller_trumbore_wrong > 100, [&] {  // the paper's EPSILON = 1e-6 misses every small triangle
-    return "the test's own check: Moller-Trumbore should get more than 100 wrong, got " +
-           std::to_string(moller_trumbore_wrong);
-  });
+  RT_EXPECT(moller_trumbore_wrong > 100,
+            [&] {  // the paper's EPSILON = 1e-6 misses every small triangle
+              return "the test's own check: Moller-Trumbore should get more than 100 wrong, got " +
+                     std::to_string(moller_trumbore_wrong);
+            });
 }
 
-TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal let no ray through", "[exercise][ch05]") {
+TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal let no ray through",
+          "[exercise][ch05]") {
   // Coplanar neighbours (no angle at the seam), rays from inside the box and from outside at
   // grazing angles, the box near the origin and far from it.
   Random rng(0x05b0);
-  const std::string hint = "hint: rays through the diagonal of a flat quad slip between its two triangles: expand the "
-                           "w's around the ray's origin (a = A - o, ...), accept a w of 0, and use "
-                           "rt::triple_product_adaptive" + k_watertight;
-  const auto implicit_intersect = [](const Ray& r, const Triangle& t, const Interval& i) { return implicit::intersect(r, t, i); };
+  const std::string hint =
+      "hint: rays through the diagonal of a flat quad slip between its two triangles: expand the "
+      "w's around the ray's origin (a = A - o, ...), accept a w of 0, and use "
+      "rt::triple_product_adaptive" +
+      k_watertight;
+  const auto implicit_intersect = [](const Ray& r, const Triangle& t, const Interval& i) {
+    return implicit::intersect(r, t, i);
+  };
   for (real offset : {0.0, 1e5}) {
     const vec3 lo = offset * vec3(1, 1, -1), hi = lo + vec3(2, 3, 1.5);
     const Mesh mesh = box(lo, hi);
@@ -783,10 +934,12 @@ TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal le
     const int leaks = count_leaks(mesh, rays, k_solution);
     RT_EXPECT(leaks == 0, [&] {
       return "a box from " + str(lo) + " to " + str(hi) + ": " + std::to_string(leaks) + " of " +
-             std::to_string(rays.size()) + " rays from inside, aimed at its edges and corners, hit nothing\n" + hint;
+             std::to_string(rays.size()) +
+             " rays from inside, aimed at its edges and corners, hit nothing\n" + hint;
     });
     RT_EXPECT(count_leaks(mesh, rays, implicit_intersect) == 0, [&] {
-      return "a box from " + str(lo) + " to " + str(hi) + ": chapter 04's implicit::intersect leaks";
+      return "a box from " + str(lo) + " to " + str(hi) +
+             ": chapter 04's implicit::intersect leaks";
     });
   }
   const Mesh q = quad({-1, -1, 0}, {2, 0, 0}, {0, 2, 0});
@@ -795,13 +948,16 @@ TEST_CASE("seams made elsewhere: a box's flat diagonals and a quad's diagonal le
   for (int i = 0; i < 2000; ++i) {
     const real s = rng.uniform(0, 1);
     const vec3 on_diagonal = (1 - s) * q.vertices[0] + s * q.vertices[2];
-    const vec3 from = on_diagonal + vec3(rng.uniform(-5, 5), rng.uniform(-5, 5), std::pow(10.0, rng.uniform(-6, 1)));
+    const vec3 from = on_diagonal + vec3(rng.uniform(-5, 5), rng.uniform(-5, 5),
+                                         std::pow(10.0, rng.uniform(-6, 1)));
     const Ray ray{from, on_diagonal - from};
     if (!intersect_mesh(ray, q, Interval::in_front(), k_solution) && leaks++ == 0) first_leak = ray;
   }
   RT_EXPECT(leaks == 0, [&] {
-    return std::to_string(leaks) + " of 2000 rays aimed at the diagonal of a flat quad (two triangles) hit neither, "
-           "the first: " + text(first_leak) + "\n" + hint;
+    return std::to_string(leaks) +
+           " of 2000 rays aimed at the diagonal of a flat quad (two triangles) hit neither, "
+           "the first: " +
+           text(first_leak) + "\n" + hint;
   });
 }
 
@@ -828,13 +984,16 @@ HitResult unscaled_model(const Ray& ray, const Triangle& t) {
   const real approach = dot_adaptive(n, d);
   const real t_hit = dot_adaptive(n, a) / approach;
   if (!(t_hit > 0) || !std::isfinite(t_hit)) return std::nullopt;
-  return Hit{t_hit, ray.origin + t_hit * d, unit_vector_of(n), approach < 0, vec3(w_a, w_b, w_c) / determinant};
+  return Hit{t_hit, ray.origin + t_hit * d, unit_vector_of(n), approach < 0,
+             vec3(w_a, w_b, w_c) / determinant};
 }
 
 }  // namespace
 
-TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)",
-          "[exercise][ch05]") {
+TEST_CASE(
+    "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, "
+    "is hit as at unit size (Cramer)",
+    "[exercise][ch05]") {
   const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x05a11, 120);
   test::Failures failures("the same scene at another scale gives the same hit, scaled");
   for (const int m : test::k_range_scene_exponents)
@@ -847,21 +1006,30 @@ TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141
         failures.record(badness <= test::k_range_tolerance, badness, [&] {
           std::string out = test::describe_range_case(unit, scaled, m, k, hit);
           const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
-          const bool same_as_model = model.has_value() == hit.has_value() &&
-                                     (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+          const bool same_as_model =
+              model.has_value() == hit.has_value() &&
+              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
           if (const int power = test::power_of_two_off(scaled, hit))
-            out += "hint: your t is 2^" + std::to_string(power) + " times the right one: the scaled problem's t'? "
+            out += "hint: your t is 2^" + std::to_string(power) +
+                   " times the right one: the scaled problem's t'? "
                    "With d' = d 2^-k and A - o, B - o, C - o scaled by 2^-m, t = t' 2^(m - k); see "
                    "docs/05_triangle_barycentric.md#the-whole-range-of-double";
           else if (same_as_model)
-            out += "hint: your answer is what the page's formulas give unscaled: w = d.(b x c) is about |d| |b| |c| = "
-                   "2^" + std::to_string(k + 2 * m) + " and n.(A - o) about 2^" + std::to_string(3 * m) +
-                   ", beyond double's range (2^-1074 to 2^1024). Scale d, the corners minus o and the edges by "
-                   "powers of two (std::ilogb, std::ldexp: exact, and the signs stay antisymmetric), then "
-                   "t = t' 2^(m - k); see docs/05_triangle_barycentric.md#the-whole-range-of-double";
+            out +=
+                "hint: your answer is what the page's formulas give unscaled: w = d.(b x c) is "
+                "about |d| |b| |c| = "
+                "2^" +
+                std::to_string(k + 2 * m) + " and n.(A - o) about 2^" + std::to_string(3 * m) +
+                ", beyond double's range (2^-1074 to 2^1024). Scale d, the corners minus o and the "
+                "edges by "
+                "powers of two (std::ilogb, std::ldexp: exact, and the signs stay antisymmetric), "
+                "then "
+                "t = t' 2^(m - k); see docs/05_triangle_barycentric.md#the-whole-range-of-double";
           else
-            out += "hint: at unit size this case passes; something in your computation depends on the scale. See "
-                   "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+            out +=
+                "hint: at unit size this case passes; something in your computation depends on the "
+                "scale. See "
+                "docs/05_triangle_barycentric.md#the-whole-range-of-double";
           return out;
         });
       }
@@ -869,7 +1037,9 @@ TEST_CASE("a triangle 1e144 large or 1e-271 small, along a direction up to 1e141
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size", "[exercise][ch05]") {
+TEST_CASE(
+    "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size",
+    "[exercise][ch05]") {
   const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x05b11, 60);
   test::Failures failures("the same point and triangle at another scale have the same weights");
   for (const int m : test::k_range_scene_exponents)
@@ -880,27 +1050,35 @@ TEST_CASE("barycentric coordinates in a triangle 1e144 large or 1e-271 small are
         const vec3 expected = unit.weights;
         const vec3 p = scale_by_power_of_two(point, m);
         const Triangle& u = unit.triangle;
-        const Triangle t{scale_by_power_of_two(u.a, m), scale_by_power_of_two(u.b, m), scale_by_power_of_two(u.c, m)};
+        const Triangle t{scale_by_power_of_two(u.a, m), scale_by_power_of_two(u.b, m),
+                         scale_by_power_of_two(u.c, m)};
         const auto got = barycentric(p, t);
         const real badness = got ? glm::length(*got - expected) : k_infinity;
-        failures.record(badness <= test::k_range_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
-          std::ostringstream out;
-          out << "  scene scaled by 2^" << m << ": point " << str(p) << ", triangle " << str(t.a) << ", " << str(t.b)
-              << ", " << str(t.c) << "\n  expected " << str(expected) << "\n  got      "
-              << (got ? str(*got) : std::string("std::nullopt")) << "\n";
-          out << "hint: n.n is about |edge|^4 = 2^" << 4 * m << ", beyond double's range (2^-1074 to 2^1024) for "
-              << "edges beyond about 1e77 or below 1e-81: scale the edges and each pair of vectors of a signed area "
-              << "by powers of two (exact), and the weights back by the difference of the exponents; see "
-              << "docs/05_triangle_barycentric.md#the-whole-range-of-double";
-          return out.str();
-        });
+        failures.record(badness <= test::k_range_tolerance,
+                        std::isnan(badness) ? k_infinity : badness, [&] {
+                          std::ostringstream out;
+                          out << "  scene scaled by 2^" << m << ": point " << str(p)
+                              << ", triangle " << str(t.a) << ", " << str(t.b) << ", " << str(t.c)
+                              << "\n  expected " << str(expected) << "\n  got      "
+                              << (got ? str(*got) : std::string("std::nullopt")) << "\n";
+                          out << "hint: n.n is about |edge|^4 = 2^" << 4 * m
+                              << ", beyond double's range (2^-1074 to 2^1024) for "
+                              << "edges beyond about 1e77 or below 1e-81: scale the edges and each "
+                                 "pair of vectors of a signed area "
+                              << "by powers of two (exact), and the weights back by the difference "
+                                 "of the exponents; see "
+                              << "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+                          return out.str();
+                        });
       }
     }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("watertight at every scale: an icosphere 1e-271 small or 1e135 large, along short and long directions",
-          "[exercise][ch05]") {
+TEST_CASE(
+    "watertight at every scale: an icosphere 1e-271 small or 1e135 large, along short and long "
+    "directions",
+    "[exercise][ch05]") {
   for (const int e : {-900, 450}) {
     const real radius = std::ldexp(1.0, e);
     const Mesh mesh = icosphere(2, {0, 0, 0}, radius);
@@ -909,10 +1087,14 @@ TEST_CASE("watertight at every scale: an icosphere 1e-271 small or 1e135 large, 
       for (Ray& ray : rays) ray.direction = scale_by_power_of_two(ray.direction, k);
       const int leaks = count_leaks(mesh, rays, k_solution);
       RT_EXPECT(leaks == 0, [&] {
-        return "icosphere of radius 2^" + std::to_string(e) + ", directions scaled by 2^" + std::to_string(k) + ": " +
-               std::to_string(leaks) + " of " + std::to_string(rays.size()) + " rays leak\n"
-               "hint: scale each triangle's corners minus o and d by powers of two only (exact): then every w is the "
-               "unscaled one times 2^-(k + 2m), with the same sign, and neighbours still agree; see "
+        return "icosphere of radius 2^" + std::to_string(e) + ", directions scaled by 2^" +
+               std::to_string(k) + ": " + std::to_string(leaks) + " of " +
+               std::to_string(rays.size()) +
+               " rays leak\n"
+               "hint: scale each triangle's corners minus o and d by powers of two only (exact): "
+               "then every w is the "
+               "unscaled one times 2^-(k + 2m), with the same sign, and neighbours still agree; "
+               "see "
                "docs/05_triangle_barycentric.md#the-whole-range-of-double";
       });
     }

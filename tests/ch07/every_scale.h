@@ -53,16 +53,24 @@ inline vec3 scaled_by(const vec3& v, int exponent) { return scale_by_power_of_tw
 // recorded in `failures`. scale(shape, m) is the shape scaled by 2^m; describe(shape) its
 // numbers; hint(run) the hint line for a failing run.
 template <class Shape, class Intersect, class Scale, class Describe, class Hint>
-void check_every_scale(Failures& failures, const std::vector<UnitCase<Shape>>& unit_cases, const std::vector<int>& scene_exponents,
-                       const std::vector<int>& direction_exponents, Intersect intersect_shape, Scale scale, Describe describe,
-                       Hint hint) {
+void check_every_scale(Failures& failures, const std::vector<UnitCase<Shape>>& unit_cases,
+                       const std::vector<int>& scene_exponents,
+                       const std::vector<int>& direction_exponents, Intersect intersect_shape,
+                       Scale scale, Describe describe, Hint hint) {
   for (const UnitCase<Shape>& unit : unit_cases) {
     const HitResult at_unit = intersect_shape(unit.ray, unit.shape);
     for (const int m : scene_exponents)
       for (const int k : direction_exponents) {
         if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
-        ScaledRun<Shape> run{m, k, scale(unit.shape, m), {scaled_by(unit.ray.origin, m), scaled_by(unit.ray.direction, k)}, {}, {}};
-        if (at_unit) run.expected = Hit{std::ldexp(at_unit->t, m - k), scaled_by(at_unit->point, m), at_unit->normal, at_unit->front_face};
+        ScaledRun<Shape> run{m,
+                             k,
+                             scale(unit.shape, m),
+                             {scaled_by(unit.ray.origin, m), scaled_by(unit.ray.direction, k)},
+                             {},
+                             {}};
+        if (at_unit)
+          run.expected = Hit{std::ldexp(at_unit->t, m - k), scaled_by(at_unit->point, m),
+                             at_unit->normal, at_unit->front_face};
         run.got = intersect_shape(run.ray, run.shape);
         real badness = 0;
         if (run.got.has_value() != run.expected.has_value()) {
@@ -70,22 +78,29 @@ void check_every_scale(Failures& failures, const std::vector<UnitCase<Shape>>& u
         } else if (run.got) {
           const real t_error = std::abs(run.got->t - run.expected->t) / run.expected->t;
           const real normal_error = glm::length(run.got->normal - run.expected->normal);
-          badness = std::isnan(t_error + normal_error) ? k_infinity : std::max(t_error, normal_error);
+          badness =
+              std::isnan(t_error + normal_error) ? k_infinity : std::max(t_error, normal_error);
           if (run.got->front_face != run.expected->front_face) badness = k_infinity;
         }
-        const bool ok = badness <= k_every_scale_t_tolerance && badness <= k_every_scale_normal_tolerance;
+        const bool ok =
+            badness <= k_every_scale_t_tolerance && badness <= k_every_scale_normal_tolerance;
         failures.record(ok, badness, [&] {
           std::ostringstream out;
-          out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray " << str(run.ray.origin) << " + t "
-              << str(run.ray.direction) << ", " << describe(run.shape) << "\n";
+          out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray "
+              << str(run.ray.origin) << " + t " << str(run.ray.direction) << ", "
+              << describe(run.shape) << "\n";
           const auto text = [](const HitResult& h) {
-            return h ? "a hit at t = " + num(h->t) + ", n = " + str(h->normal) + (h->front_face ? " (from outside)" : " (from inside)")
+            return h ? "a hit at t = " + num(h->t) + ", n = " + str(h->normal) +
+                           (h->front_face ? " (from outside)" : " (from inside)")
                      : std::string("a miss");
           };
-          out << "  expected " << text(run.expected) << " (the unit-sized answer, scaled)\n  got      " << text(run.got) << "\n";
+          out << "  expected " << text(run.expected)
+              << " (the unit-sized answer, scaled)\n  got      " << text(run.got) << "\n";
           const real power = run.got && run.expected ? std::log2(run.got->t / run.expected->t) : 0;
-          if (std::isfinite(power) && std::abs(power) >= 1 && std::abs(power - std::round(power)) < 1e-9)
-            out << "hint: your t is 2^" << std::round(power) << " times the right one: after solving scaled, t = t' 2^(m - k)";
+          if (std::isfinite(power) && std::abs(power) >= 1 &&
+              std::abs(power - std::round(power)) < 1e-9)
+            out << "hint: your t is 2^" << std::round(power)
+                << " times the right one: after solving scaled, t = t' 2^(m - k)";
           else
             out << hint(run);
           return out.str();

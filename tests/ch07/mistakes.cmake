@@ -4,7 +4,8 @@ rt_mistake(CHAPTER 07 NAME caps_forgotten FILE cylinder.cpp
   TEST "a ray along the axis hits the cap, not the side"
   HINT "intersect their planes too")
 rt_mistake(CHAPTER 07 NAME far_root_never_tried FILE cylinder.cpp
-  REPLACE "} else if (const HitResult far = intersect(across, circle, {near->t, window.max, End::open, window.max_end})) {"
+  REPLACE "} else if (const HitResult far =
+                   intersect(across, circle, {near->t, window.max, End::open, window.max_end})) {"
           "} else if (const HitResult far = HitResult{}) {"
   TEST "looking into an open tube from above, the ray hits the far wall inside"
   HINT "try the far root")
@@ -36,7 +37,8 @@ rt_mistake(CHAPTER 07 NAME no_scaling FILE cylinder.cpp
   REPLACE "const vec3 u = unit_vector_of(axis);" "const vec3 u = axis / glm::length(axis);"
           "const real height = glm::dot(axis, u);" "const real height = glm::length(axis);"
           "const int m = largest < k_ordinary_max ? 0 : std::ilogb(largest);" "const int m = 0 * std::ilogb(largest);"
-          "const bool ordinary = m == 0 &&" "const bool ordinary = true ||"
+          "const bool ordinary =
+      m == 0 &&" "const bool ordinary = true ||"
   TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
   HINT "what the page's cylinder gives unscaled")
 rt_mistake(CHAPTER 07 NAME caps_only_when_side_misses FILE cylinder.cpp

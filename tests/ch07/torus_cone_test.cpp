@@ -19,15 +19,15 @@
 using namespace rt;
 using rt::test::check_every_scale;
 using rt::test::Failures;
-using rt::test::num;
-using rt::test::ScaledRun;
-using rt::test::str;
-using rt::test::UnitCase;
 using rt::test::k_direction_exponents;
 using rt::test::k_every_scale_t_tolerance;
 using rt::test::k_longest_direction_exponent;
 using rt::test::k_scene_exponents;
 using rt::test::k_tiny_scene_exponents;
+using rt::test::num;
+using rt::test::ScaledRun;
+using rt::test::str;
+using rt::test::UnitCase;
 
 namespace {
 
@@ -38,8 +38,8 @@ bool near(const vec3& a, const vec3& b, real tolerance) { return glm::length(a -
 
 // (x - a)(x - b)(x - c)(x - d) expanded.
 Quartic with_roots(real a, real b, real c, real d) {
-  return {a * b * c * d, -(a * b * c + a * b * d + a * c * d + b * c * d), a * b + a * c + a * d + b * c + b * d + c * d,
-          -(a + b + c + d), 1};
+  return {a * b * c * d, -(a * b * c + a * b * d + a * c * d + b * c * d),
+          a * b + a * c + a * d + b * c + b * d + c * d, -(a + b + c + d), 1};
 }
 
 const Torus k_ring{{0, 0, 0}, {0, 0, 1}, 1, 0.25};
@@ -63,7 +63,8 @@ TEST_CASE("a double root (a grazing ray) is reported once", "[ch07]") {
   CHECK(std::abs(r.roots[1] - 2) < 1e-7);  // a double root is known to about half the digits
 }
 
-TEST_CASE("only the roots inside [lo, hi] are reported, lower degrees and bad input work", "[ch07]") {
+TEST_CASE("only the roots inside [lo, hi] are reported, lower degrees and bad input work",
+          "[ch07]") {
   CHECK(polynomial_roots_in(with_roots(-2, 0.5, 1, 3), 0, 2).count == 2);
   CHECK(polynomial_roots_in(with_roots(-2, 0.5, 1, 3), 4, 5).count == 0);
   const PolynomialRoots quadratic = polynomial_roots_in({-2, 0, 1, 0, 0}, -5, 5);  // x^2 - 2
@@ -98,7 +99,8 @@ TEST_CASE("a ray through the torus's hole along its axis misses it", "[ch07]") {
   CHECK_FALSE(intersect({{0, 0, -1e6}, {0, 0, 1}}, k_ring, Interval::in_front()));
 }
 
-TEST_CASE("a ray in the torus's plane hits the outside first, and from the hole the inside wall", "[ch07]") {
+TEST_CASE("a ray in the torus's plane hits the outside first, and from the hole the inside wall",
+          "[ch07]") {
   const HitResult outside = intersect({{5, 0, 0}, {-1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(outside.has_value());
   CHECK(std::abs(outside->t - 3.75) < 1e-14);
@@ -118,27 +120,32 @@ TEST_CASE("a ray that starts inside the tube hits its wall from within", "[ch07]
   CHECK_FALSE(hit->front_face);
 }
 
-TEST_CASE("grazing the top of the tube touches it; a hair above misses, a hair below hits", "[ch07]") {
+TEST_CASE("grazing the top of the tube touches it; a hair above misses, a hair below hits",
+          "[ch07]") {
   const HitResult graze = intersect({{-5, 0, 0.25}, {1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(graze.has_value());
   CHECK(std::abs(graze->t - 4) < 1e-6);
   CHECK(std::abs(distance_to_surface(graze->point, k_ring)) < 1e-12);
   CHECK_FALSE(intersect({{-5, 0, 0.25 + 1e-6}, {1, 0, 0}}, k_ring, Interval::in_front()));
-  const HitResult below = intersect({{-5, 0, 0.25 - 1e-6}, {1, 0, 0}}, k_ring, Interval::in_front());
+  const HitResult below =
+      intersect({{-5, 0, 0.25 - 1e-6}, {1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(below.has_value());
   CHECK(std::abs(distance_to_surface(below->point, k_ring)) < 1e-14);
 }
 
-TEST_CASE("the careful torus hits every aimed ray, thin or edge-on from far, on the surface", "[ch07]") {
+TEST_CASE("the careful torus hits every aimed ray, thin or edge-on from far, on the surface",
+          "[ch07]") {
   for (const TorusCase& c : torus_cases()) {
     const TorusScore s = score(c, intersect, 300, 0x07d1);
-    INFO(c.name << ": " << s.wrong << " of " << s.rays << " wrong, largest distance " << s.max_distance << " r");
+    INFO(c.name << ": " << s.wrong << " of " << s.rays << " wrong, largest distance "
+                << s.max_distance << " r");
     CHECK(s.wrong == 0);
     CHECK(s.max_distance < 1e-11);
   }
 }
 
-TEST_CASE("the closed form loses the torus edge-on from far away: the case is really hard", "[ch07]") {
+TEST_CASE("the closed form loses the torus edge-on from far away: the case is really hard",
+          "[ch07]") {
   const TorusCase far = torus_cases()[4];  // edge-on from distance 1e4
   REQUIRE(far.name.find("1e4") != std::string::npos);
   const TorusScore closed = score(far, intersect_closed_form, 300, 0x07d1);
@@ -146,22 +153,28 @@ TEST_CASE("the closed form loses the torus edge-on from far away: the case is re
   CHECK(closed.wrong > 30);
 }
 
-TEST_CASE("seeded: every torus hit lies on the surface within a bound that scales with the magnitudes", "[ch07]") {
+TEST_CASE(
+    "seeded: every torus hit lies on the surface within a bound that scales with the magnitudes",
+    "[ch07]") {
   Random random(0x07e0);
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
     const real R = std::pow(10.0, random.uniform(-2, 2));
     const real r = R * std::pow(10.0, random.uniform(-3, std::log10(0.9)));
-    const Torus torus{std::pow(10.0, random.uniform(0, 3)) * random.unit_vector(), random.unit_vector(), R, r};
-    const vec3 origin = torus.center + R * std::pow(10.0, random.uniform(0.5, 3)) * random.unit_vector();
+    const Torus torus{std::pow(10.0, random.uniform(0, 3)) * random.unit_vector(),
+                      random.unit_vector(), R, r};
+    const vec3 origin =
+        torus.center + R * std::pow(10.0, random.uniform(0.5, 3)) * random.unit_vector();
     const vec3 aim = torus.center + R * random.in_cube(1.2);
     const HitResult h = intersect({origin, aim - origin}, torus, Interval::in_front());
     if (!h) continue;
     ++hits;
     REQUIRE(std::isfinite(h->t));
     REQUIRE(h->t > 0);
-    const real bound = 64 * k_eps * (glm::length(torus.center) + R) + 64 * k_eps * glm::length(origin - torus.center);
-    INFO("case " << i << ": R " << R << ", r " << r << ", distance " << distance_to_surface(h->point, torus) << ", bound " << bound);
+    const real bound = 64 * k_eps * (glm::length(torus.center) + R) +
+                       64 * k_eps * glm::length(origin - torus.center);
+    INFO("case " << i << ": R " << R << ", r " << r << ", distance "
+                 << distance_to_surface(h->point, torus) << ", bound " << bound);
     CHECK(std::abs(distance_to_surface(h->point, torus)) <= bound);
     CHECK(std::abs(glm::length(h->normal) - 1) < 1e-14);
   }
@@ -170,9 +183,11 @@ TEST_CASE("seeded: every torus hit lies on the surface within a bound that scale
 
 TEST_CASE("degenerate tori and rays are a miss, never a NaN", "[ch07]") {
   const Ray ray{{5, 0, 0}, {-1, 0, 0}};
-  for (const Torus& t : {Torus{{0, 0, 0}, {0, 0, 1}, 1, 1}, Torus{{0, 0, 0}, {0, 0, 1}, 1, 2}, Torus{{0, 0, 0}, {0, 0, 1}, 0, 0.1},
-                         Torus{{0, 0, 0}, {0, 0, 1}, 1, -0.1}, Torus{{0, 0, 0}, {0, 0, 0}, 1, 0.25},
-                         Torus{{k_nan, 0, 0}, {0, 0, 1}, 1, 0.25}, Torus{{0, 0, 0}, {0, 0, 1}, k_infinity, 0.25}})
+  for (const Torus& t :
+       {Torus{{0, 0, 0}, {0, 0, 1}, 1, 1}, Torus{{0, 0, 0}, {0, 0, 1}, 1, 2},
+        Torus{{0, 0, 0}, {0, 0, 1}, 0, 0.1}, Torus{{0, 0, 0}, {0, 0, 1}, 1, -0.1},
+        Torus{{0, 0, 0}, {0, 0, 0}, 1, 0.25}, Torus{{k_nan, 0, 0}, {0, 0, 1}, 1, 0.25},
+        Torus{{0, 0, 0}, {0, 0, 1}, k_infinity, 0.25}})
     CHECK_FALSE(intersect(ray, t, Interval::in_front()));
   CHECK_FALSE(intersect({{5, 0, 0}, {0, 0, 0}}, k_ring, Interval::in_front()));
   CHECK_FALSE(intersect({{k_nan, 0, 0}, {-1, 0, 0}}, k_ring, Interval::in_front()));
@@ -185,7 +200,8 @@ TEST_CASE("degenerate tori and rays are a miss, never a NaN", "[ch07]") {
 // reach it are exercise tests: in the student build they wait for chapter 03.
 const Cone k_cone{{0, 0, 2}, {0, 0, 0}, 1, true};  // apex at z = 2, base disc of radius 1 at z = 0
 
-TEST_CASE("a ray at the cone's side hits it where the radius has shrunk linearly", "[exercise][ch07]") {
+TEST_CASE("a ray at the cone's side hits it where the radius has shrunk linearly",
+          "[exercise][ch07]") {
   const HitResult hit = intersect({{5, 0, 1}, {-1, 0, 0}}, k_cone, Interval::in_front());
   REQUIRE(hit.has_value());
   CHECK(std::abs(hit->t - 4.5) < 1e-14);
@@ -193,7 +209,9 @@ TEST_CASE("a ray at the cone's side hits it where the radius has shrunk linearly
   CHECK(hit->front_face);
 }
 
-TEST_CASE("a ray up the cone's axis hits the base disc; the mirrored nappe above the apex is no part", "[exercise][ch07]") {
+TEST_CASE(
+    "a ray up the cone's axis hits the base disc; the mirrored nappe above the apex is no part",
+    "[exercise][ch07]") {
   const HitResult up = intersect({{0.2, 0, -5}, {0, 0, 1}}, k_cone, Interval::in_front());
   REQUIRE(up.has_value());
   CHECK(std::abs(up->t - 5) < 1e-14);
@@ -217,8 +235,9 @@ TEST_CASE("a ray parallel to a line of the cone meets it once", "[exercise][ch07
 
 TEST_CASE("degenerate cones and rays are a miss, never a NaN", "[ch07]") {
   const Ray ray{{5, 0, 1}, {-1, 0, 0}};
-  for (const Cone& c : {Cone{{0, 0, 2}, {0, 0, 0}, 0, true}, Cone{{0, 0, 0}, {0, 0, 0}, 1, true},
-                        Cone{{0, 0, k_nan}, {0, 0, 0}, 1, true}, Cone{{0, 0, 2}, {0, 0, 0}, k_infinity, true}})
+  for (const Cone& c :
+       {Cone{{0, 0, 2}, {0, 0, 0}, 0, true}, Cone{{0, 0, 0}, {0, 0, 0}, 1, true},
+        Cone{{0, 0, k_nan}, {0, 0, 0}, 1, true}, Cone{{0, 0, 2}, {0, 0, 0}, k_infinity, true}})
     CHECK_FALSE(intersect(ray, c, Interval::in_front()));
   CHECK_FALSE(intersect({{5, 0, 1}, {0, 0, 0}}, k_cone, Interval::in_front()));
 }
@@ -229,7 +248,8 @@ namespace {
 
 std::string scene_with(const std::string& object) {
   return R"({ "camera": { "eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40, "width": 8, "height": 8 },
-  "materials": { "m": { "colour": [1, 1, 1], "kd": 1 } }, "objects": [ )" + object + " ] }";
+  "materials": { "m": { "colour": [1, 1, 1], "kd": 1 } }, "objects": [ )" +
+         object + " ] }";
 }
 
 std::string error_of(const std::string& object) {
@@ -245,23 +265,32 @@ std::string error_of(const std::string& object) {
 
 TEST_CASE("scene files hold cylinders, cones and tori", "[ch07]") {
   const Scene scene = parse_json_scene(
-      scene_with(R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 1, 0], "radius": 0.5, "capped": false }, "material": "m" },
+      scene_with(
+          R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 1, 0], "radius": 0.5, "capped": false }, "material": "m" },
                     { "cone": { "apex": [0, 1, 0], "base": [0, 0, 0], "radius": 0.5 }, "material": "m" },
                     { "torus": { "centre": [0, 0, 0], "axis": [0, 1, 0], "major_radius": 1, "minor_radius": 0.2 }, "material": "m" })"),
       "more.json", more_primitive_kinds());
   REQUIRE(scene.shapes.size() == 3);
   // The torus in the scene is the torus of the file: hit down the middle of its tube.
-  CHECK(scene.shapes[2].shape->intersect({{1, 5, 0}, {0, -1, 0}}, Interval::in_front()).has_value());
-  CHECK_FALSE(scene.shapes[2].shape->intersect({{0, 5, 0}, {0, -1, 0}}, Interval::in_front()).has_value());
+  CHECK(
+      scene.shapes[2].shape->intersect({{1, 5, 0}, {0, -1, 0}}, Interval::in_front()).has_value());
+  CHECK_FALSE(
+      scene.shapes[2].shape->intersect({{0, 5, 0}, {0, -1, 0}}, Interval::in_front()).has_value());
   // Without chapter 07's kinds the same file is refused by name.
-  CHECK_THROWS_WITH(parse_json_scene(scene_with(R"({ "torus": { "centre": [0, 0, 0] }, "material": "m" })"), "more.json"),
-                    rt::test::contains("expected exactly one of sphere, plane, triangle or mesh"));
+  CHECK_THROWS_WITH(
+      parse_json_scene(scene_with(R"({ "torus": { "centre": [0, 0, 0] }, "material": "m" })"),
+                       "more.json"),
+      rt::test::contains("expected exactly one of sphere, plane, triangle or mesh"));
 }
 
-TEST_CASE("a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line naming where and what was expected", "[ch07]") {
+TEST_CASE(
+    "a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line naming where and what "
+    "was expected",
+    "[ch07]") {
   const std::pair<const char*, const char*> cases[] = {
       {R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 0, 0], "radius": 1 }, "material": "m" })",
-       "more.json: objects[0].cylinder: base and top are the same point; expected a cylinder with a height"},
+       "more.json: objects[0].cylinder: base and top are the same point; expected a cylinder with "
+       "a height"},
       {R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 1, 0], "radius": -1 }, "material": "m" })",
        "more.json: objects[0].cylinder.radius: -1 is out of range; expected a length > 0"},
       {R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 1, 0], "radius": 1, "capped": "yes" }, "material": "m" })",
@@ -269,13 +298,17 @@ TEST_CASE("a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line 
       {R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 1, 0], "radius": 1, "cap": true }, "material": "m" })",
        "more.json: objects[0].cylinder: unknown key 'cap'; expected base, top, radius or capped"},
       {R"({ "cylinder": { "base": [0, 0, 0], "top": [0, 0, 1e-200], "radius": 1 }, "material": "m" })",
-       "more.json: objects[0].cylinder: base and top are too close (1e-200 apart); expected a cylinder with a height of at least 1e-150"},
+       "more.json: objects[0].cylinder: base and top are too close (1e-200 apart); expected a "
+       "cylinder with a height of at least 1e-150"},
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1e-200], "major_radius": 1, "minor_radius": 0.5 }, "material": "m" })",
-       "more.json: objects[0].torus.axis: is too short (largest component 1e-200); expected an axis direction at least 1e-150 long"},
+       "more.json: objects[0].torus.axis: is too short (largest component 1e-200); expected an "
+       "axis direction at least 1e-150 long"},
       {R"({ "cone": { "apex": [0, 1, 0], "base": [0, 1, 0], "radius": 1 }, "material": "m" })",
-       "more.json: objects[0].cone: apex and base are the same point; expected a cone with a height"},
+       "more.json: objects[0].cone: apex and base are the same point; expected a cone with a "
+       "height"},
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1, "minor_radius": 1 }, "material": "m" })",
-       "more.json: objects[0].torus.minor_radius: is not below major_radius; expected a ring with a hole (minor_radius < major_radius)"},
+       "more.json: objects[0].torus.minor_radius: is not below major_radius; expected a ring with "
+       "a hole (minor_radius < major_radius)"},
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 0], "major_radius": 1, "minor_radius": 0.5 }, "material": "m" })",
        "more.json: objects[0].torus.axis: has length 0; expected an axis direction"},
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 0, "minor_radius": 0.5 }, "material": "m" })",
@@ -283,11 +316,14 @@ TEST_CASE("a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line 
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1 }, "material": "m" })",
        "more.json: objects[0].torus: 'minor_radius' is missing"},
       {R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1, "minor_radius": 0.5 }, "cone": {}, "material": "m" })",
-       "more.json: objects[0]: expected exactly one of sphere, plane, triangle, mesh, cone, cylinder, hyperboloid, paraboloid or torus"},
+       "more.json: objects[0]: expected exactly one of sphere, plane, triangle, mesh, cone, "
+       "cylinder, hyperboloid, paraboloid or torus"},
       {R"({ "paraboloid": { "vertex": [0, 0, 0], "top": [0, 0, 0], "radius": 1 }, "material": "m" })",
-       "more.json: objects[0].paraboloid: vertex and top are the same point; expected a paraboloid with a height"},
+       "more.json: objects[0].paraboloid: vertex and top are the same point; expected a paraboloid "
+       "with a height"},
       {R"({ "hyperboloid": { "centre": [0, 0, 0], "end": [0, 0, 1], "waist_radius": 1, "end_radius": 0.5 }, "material": "m" })",
-       "more.json: objects[0].hyperboloid.end_radius: is not above waist_radius; expected the ends wider than the waist"},
+       "more.json: objects[0].hyperboloid.end_radius: is not above waist_radius; expected the ends "
+       "wider than the waist"},
   };
   for (const auto& [object, expected] : cases) {
     INFO(object);
@@ -295,15 +331,18 @@ TEST_CASE("a bad cylinder, cone, torus, paraboloid or hyperboloid gets one line 
   }
 }
 
-TEST_CASE("seeded: every cone hit lies on the cone within a bound that scales with the magnitudes", "[exercise][ch07]") {
+TEST_CASE("seeded: every cone hit lies on the cone within a bound that scales with the magnitudes",
+          "[exercise][ch07]") {
   Random random(0x07f0);
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
     const real scale = std::pow(10.0, random.uniform(-3, 3));
     const vec3 base = std::pow(10.0, random.uniform(0, 4)) * random.unit_vector();
-    const Cone cone{base + scale * random.uniform(0.5, 2) * random.unit_vector(), base, scale * random.uniform(0.2, 1), i % 2 == 0};
+    const Cone cone{base + scale * random.uniform(0.5, 2) * random.unit_vector(), base,
+                    scale * random.uniform(0.2, 1), i % 2 == 0};
     const vec3 origin = base + 5 * scale * random.unit_vector();
-    const HitResult h = intersect({origin, base + scale * random.in_cube(1) - origin}, cone, Interval::in_front());
+    const HitResult h =
+        intersect({origin, base + scale * random.in_cube(1) - origin}, cone, Interval::in_front());
     if (!h) continue;
     ++hits;
     REQUIRE(std::isfinite(h->t));
@@ -311,9 +350,11 @@ TEST_CASE("seeded: every cone hit lies on the cone within a bound that scales wi
     const vec3 axis = cone.base - cone.apex;
     const real height = glm::length(axis);
     const vec3 u = axis / height;
-    const real s = glm::dot(h->point - cone.apex, u), rho = glm::length(h->point - cone.apex - s * u);
+    const real s = glm::dot(h->point - cone.apex, u),
+               rho = glm::length(h->point - cone.apex - s * u);
     const real k = cone.radius / height;
-    const real to_side = std::abs(rho - k * s) / std::sqrt(1 + k * k), to_cap = std::abs(s - height);
+    const real to_side = std::abs(rho - k * s) / std::sqrt(1 + k * k),
+               to_cap = std::abs(s - height);
     const real bound = 64 * k_eps * (glm::length(base) + glm::length(origin - base) + scale);
     INFO("case " << i << ": side " << to_side << ", cap " << to_cap << ", bound " << bound);
     CHECK(std::min(to_side, cone.capped ? to_cap : k_infinity) <= bound);
@@ -323,7 +364,8 @@ TEST_CASE("seeded: every cone hit lies on the cone within a bound that scales wi
 
 // --- Paraboloid and hyperboloid (with caps they reach chapter 03's planes: exercise tests) ----
 
-TEST_CASE("a ray across a paraboloid hits it where rho^2 grows with the height", "[exercise][ch07]") {
+TEST_CASE("a ray across a paraboloid hits it where rho^2 grows with the height",
+          "[exercise][ch07]") {
   const Quadric bowl = paraboloid({0, 0, 0}, {0, 0, 1}, 1, true);  // rho^2 = z
   const HitResult side = intersect({{5, 0, 0.25}, {-1, 0, 0}}, bowl, Interval::in_front());
   REQUIRE(side.has_value());
@@ -335,21 +377,26 @@ TEST_CASE("a ray across a paraboloid hits it where rho^2 grows with the height",
   CHECK(std::abs(lid->t - 2) < 1e-14);
   CHECK(near(lid->normal, {0, 0, 1}, 1e-14));
   // Open, the same ray goes in and meets the bowl from inside, at rho^2 = 0.04 = z.
-  const HitResult inside = intersect({{0.2, 0, 3}, {0, 0, -1}}, paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
+  const HitResult inside = intersect(
+      {{0.2, 0, 3}, {0, 0, -1}}, paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
   REQUIRE(inside.has_value());
   CHECK(std::abs(inside->t - 2.96) < 1e-13);
   CHECK_FALSE(inside->front_face);
 }
 
-TEST_CASE("a ray down a paraboloid's axis meets its vertex, parallel to the axis (A = 0)", "[ch07]") {
-  const HitResult hit = intersect({{0, 0, 3}, {0, 0, -1}}, paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
+TEST_CASE("a ray down a paraboloid's axis meets its vertex, parallel to the axis (A = 0)",
+          "[ch07]") {
+  const HitResult hit = intersect({{0, 0, 3}, {0, 0, -1}},
+                                  paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
   REQUIRE(hit.has_value());
   CHECK(std::abs(hit->t - 3) < 1e-14);
   CHECK(near(hit->normal, {0, 0, -1}, 1e-14));
 }
 
-TEST_CASE("a hyperboloid is narrowest at its waist and hit from inside through an open end", "[ch07]") {
-  const Quadric waist = hyperboloid({0, 0, 0}, {0, 0, 1}, 0.5, 1, false);  // rho^2 = 0.75 z^2 + 0.25
+TEST_CASE("a hyperboloid is narrowest at its waist and hit from inside through an open end",
+          "[ch07]") {
+  const Quadric waist =
+      hyperboloid({0, 0, 0}, {0, 0, 1}, 0.5, 1, false);  // rho^2 = 0.75 z^2 + 0.25
   const HitResult middle = intersect({{5, 0, 0}, {-1, 0, 0}}, waist, Interval::in_front());
   REQUIRE(middle.has_value());
   CHECK(std::abs(middle->t - 4.5) < 1e-14);
@@ -360,10 +407,12 @@ TEST_CASE("a hyperboloid is narrowest at its waist and hit from inside through a
   const HitResult through = intersect({{0, 0, 3}, {0.4, 0, -1}}, waist, Interval::in_front());
   REQUIRE(through.has_value());
   CHECK_FALSE(through->front_face);
-  CHECK_FALSE(intersect({{0, 0, 3}, {0, 0, -1}}, waist, Interval::in_front()));  // straight through the hole
+  CHECK_FALSE(intersect({{0, 0, 3}, {0, 0, -1}}, waist,
+                        Interval::in_front()));  // straight through the hole
 }
 
-TEST_CASE("seeded: every paraboloid and hyperboloid hit lies on its surface within a scaled bound", "[exercise][ch07]") {
+TEST_CASE("seeded: every paraboloid and hyperboloid hit lies on its surface within a scaled bound",
+          "[exercise][ch07]") {
   Random random(0x07f1);
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
@@ -371,9 +420,11 @@ TEST_CASE("seeded: every paraboloid and hyperboloid hit lies on its surface with
     const vec3 centre = std::pow(10.0, random.uniform(0, 4)) * random.unit_vector();
     const vec3 end = centre + scale * random.uniform(0.5, 2) * random.unit_vector();
     const Quadric q = i % 2 ? paraboloid(centre, end, scale * random.uniform(0.2, 1), i % 4 == 1)
-                            : hyperboloid(centre, end, scale * random.uniform(0.1, 0.4), scale * random.uniform(0.5, 1), i % 4 == 0);
+                            : hyperboloid(centre, end, scale * random.uniform(0.1, 0.4),
+                                          scale * random.uniform(0.5, 1), i % 4 == 0);
     const vec3 origin = centre + 5 * scale * random.unit_vector();
-    const HitResult h = intersect({origin, centre + scale * random.in_cube(1) - origin}, q, Interval::in_front());
+    const HitResult h =
+        intersect({origin, centre + scale * random.in_cube(1) - origin}, q, Interval::in_front());
     if (!h) continue;
     ++hits;
     REQUIRE(std::isfinite(h->t));
@@ -382,7 +433,8 @@ TEST_CASE("seeded: every paraboloid and hyperboloid hit lies on its surface with
     const real r = std::sqrt(std::max(real(0), q.a * z * z + q.b * z + q.c));
     const real to_cap = std::min(std::abs(z - q.z_min), std::abs(z - q.z_max));
     const real bound = 256 * k_eps * (glm::length(centre) + glm::length(origin - centre) + scale);
-    INFO("case " << i << ": |rho - r| " << std::abs(rho - r) << ", cap " << to_cap << ", bound " << bound);
+    INFO("case " << i << ": |rho - r| " << std::abs(rho - r) << ", cap " << to_cap << ", bound "
+                 << bound);
     CHECK(std::min(std::abs(rho - r), q.capped ? to_cap : k_infinity) <= bound);
   }
   CHECK(hits > 500);
@@ -404,16 +456,19 @@ real gap_to_quadric(const vec3& p, const Quadric& q) {
 
 }  // namespace
 
-TEST_CASE("cones, paraboloids and hyperboloids seen from 1e4 to 1e8 away are hit on their surface", "[exercise][ch07]") {
+TEST_CASE("cones, paraboloids and hyperboloids seen from 1e4 to 1e8 away are hit on their surface",
+          "[exercise][ch07]") {
   Random random(0x07f2);
   for (const real distance : {1e4, 1e6, 1e8}) {
     int wrong = 0;
     real worst = 0;
     for (int i = 0; i < 600; ++i) {
       const vec3 centre = random.in_cube(1), axis = random.unit_vector();
-      const Quadric q = i % 3 == 0   ? quadric_of(Cone{centre, centre + axis, random.uniform(0.2, 1), true})
-                        : i % 3 == 1 ? paraboloid(centre, centre + axis, random.uniform(0.2, 1), true)
-                                     : hyperboloid(centre, centre + axis, random.uniform(0.1, 0.4), random.uniform(0.5, 1), true);
+      const Quadric q =
+          i % 3 == 0   ? quadric_of(Cone{centre, centre + axis, random.uniform(0.2, 1), true})
+          : i % 3 == 1 ? paraboloid(centre, centre + axis, random.uniform(0.2, 1), true)
+                       : hyperboloid(centre, centre + axis, random.uniform(0.1, 0.4),
+                                     random.uniform(0.5, 1), true);
       // Aimed at a point of the axis inside the solid: every such line hits it.
       const vec3 aim = q.origin + random.uniform(0.3, 0.9) * q.z_max * axis;
       const vec3 origin = aim + distance * random.unit_vector();
@@ -426,21 +481,28 @@ TEST_CASE("cones, paraboloids and hyperboloids seen from 1e4 to 1e8 away are hit
     }
     // The origin itself is only known to a few ulps of the distance: that much, no more.
     const real bound = 64 * k_eps * distance;
-    INFO("eye at " << distance << ": " << wrong << " of 600 missed, farthest hit " << worst << " off, bound " << bound);
-    INFO("hint: solve from the point of the line nearest the quadric (closest_approach in ray.h), not from the eye");
+    INFO("eye at " << distance << ": " << wrong << " of 600 missed, farthest hit " << worst
+                   << " off, bound " << bound);
+    INFO(
+        "hint: solve from the point of the line nearest the quadric (closest_approach in ray.h), "
+        "not from the eye");
     CHECK(wrong == 0);
     CHECK(worst <= bound);
   }
 }
 
-TEST_CASE("a torus of any size, from 1e-150 to 1e150, is hit as the unit ring is, by rays of any length", "[ch07]") {
+TEST_CASE(
+    "a torus of any size, from 1e-150 to 1e150, is hit as the unit ring is, by rays of any length",
+    "[ch07]") {
   const Ray unit_ray{{-5, 0.1, 0.05}, {1, 0, 0}};
   const HitResult unit = intersect(unit_ray, k_ring, Interval::in_front());
   REQUIRE(unit.has_value());
   for (const real size : {1e-150, 1e-100, 1e-30, 1e30, 1e77, 1e100, 1e150}) {
     for (const real length : {1e-170, 1.0, 1e160}) {
-      if (!(size / length > 1e-290 && size / length < 1e290)) continue;  // t itself would not be a normal double
-      const Torus torus{{0, 0, 0}, {0, 0, 1}, size * k_ring.major_radius, size * k_ring.minor_radius};
+      if (!(size / length > 1e-290 && size / length < 1e290))
+        continue;  // t itself would not be a normal double
+      const Torus torus{
+          {0, 0, 0}, {0, 0, 1}, size * k_ring.major_radius, size * k_ring.minor_radius};
       const Ray ray{size * unit_ray.origin, length * unit_ray.direction};
       const HitResult h = intersect(ray, torus, Interval::in_front());
       INFO("size " << size << ", direction length " << length);
@@ -452,7 +514,10 @@ TEST_CASE("a torus of any size, from 1e-150 to 1e150, is hit as the unit ring is
   }
 }
 
-TEST_CASE("the thinnest torus the solver takes, r = 1e-6 R: lines through the tube hit, lines beside it miss", "[ch07]") {
+TEST_CASE(
+    "the thinnest torus the solver takes, r = 1e-6 R: lines through the tube hit, lines beside it "
+    "miss",
+    "[ch07]") {
   Random random(0x07e1);
   int checked = 0;
   for (int i = 0; i < 1000; ++i) {
@@ -462,7 +527,8 @@ TEST_CASE("the thinnest torus the solver takes, r = 1e-6 R: lines through the tu
     // of radius r about (R, 0) and (-R, 0). A line of that plane through a point at rho r from
     // (R, 0), perpendicular to that offset, comes closest to it there.
     const real rho = random.uniform(0, 3), phi = random.uniform(0, 2 * k_pi);
-    const real a = rho * torus.minor_radius * std::cos(phi), b = rho * torus.minor_radius * std::sin(phi);
+    const real a = rho * torus.minor_radius * std::cos(phi),
+               b = rho * torus.minor_radius * std::sin(phi);
     const vec3 closest = torus.center + (torus.major_radius + a) * frame.tangent + b * frame.normal;
     const vec3 direction = -std::sin(phi) * frame.tangent + std::cos(phi) * frame.normal;
     // Its distance from the other circle's centre, at -R.
@@ -479,12 +545,17 @@ TEST_CASE("the thinnest torus the solver takes, r = 1e-6 R: lines through the tu
   CHECK(checked > 900);
 }
 
-TEST_CASE("a torus thinner than k_min_tube_ratio is degenerate: a miss, and the scene reader refuses it", "[ch07]") {
+TEST_CASE(
+    "a torus thinner than k_min_tube_ratio is degenerate: a miss, and the scene reader refuses it",
+    "[ch07]") {
   const Torus too_thin{{0, 0, 0}, {0, 0, 1}, 1, 0.5 * k_min_tube_ratio};
   CHECK_FALSE(intersect({{1, 0, 5}, {0, 0, -1}}, too_thin, Interval::in_front()));
-  CHECK(error_of(R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1, "minor_radius": 1e-7 }, "material": "m" })") ==
-        "more.json: objects[0].torus.minor_radius: is thinner than 1e-06 major_radius; expected a tube the torus solver "
-        "resolves (see torus.h)");
+  CHECK(
+      error_of(
+          R"({ "torus": { "centre": [0, 0, 0], "axis": [0, 0, 1], "major_radius": 1, "minor_radius": 1e-7 }, "material": "m" })") ==
+      "more.json: objects[0].torus.minor_radius: is thinner than 1e-06 major_radius; expected a "
+      "tube the torus solver "
+      "resolves (see torus.h)");
 }
 
 // --- The whole range of double -----------------------------------------------------------------
@@ -504,19 +575,30 @@ struct QuadricSpec {
 };
 
 QuadricSpec scaled_spec(const QuadricSpec& s, int m) {
-  return {s.kind, scale_by_power_of_two(s.p0, m), scale_by_power_of_two(s.p1, m), std::ldexp(s.r0, m), std::ldexp(s.r1, m), s.capped};
+  return {s.kind,
+          scale_by_power_of_two(s.p0, m),
+          scale_by_power_of_two(s.p1, m),
+          std::ldexp(s.r0, m),
+          std::ldexp(s.r1, m),
+          s.capped};
 }
 
 HitResult intersect_spec(const Ray& ray, const QuadricSpec& s) {
   if (s.kind == 0) return intersect(ray, Cone{s.p0, s.p1, s.r0, s.capped}, Interval::in_front());
-  if (s.kind == 1) return intersect(ray, paraboloid(s.p0, s.p1, s.r0, s.capped), Interval::in_front());
+  if (s.kind == 1)
+    return intersect(ray, paraboloid(s.p0, s.p1, s.r0, s.capped), Interval::in_front());
   return intersect(ray, hyperboloid(s.p0, s.p1, s.r0, s.r1, s.capped), Interval::in_front());
 }
 
 std::string describe_spec(const QuadricSpec& s) {
   const char* names[] = {"cone apex ", "paraboloid vertex ", "hyperboloid centre "};
-  std::string text = names[s.kind] + str(s.p0) + (s.kind == 0 ? " base " : s.kind == 1 ? " top " : " end ") + str(s.p1) +
-                     (s.kind == 2 ? " waist " + num(s.r0) + " end radius " + num(s.r1) : " radius " + num(s.r0));
+  std::string text =
+      names[s.kind] + str(s.p0) +
+      (s.kind == 0   ? " base "
+       : s.kind == 1 ? " top "
+                     : " end ") +
+      str(s.p1) +
+      (s.kind == 2 ? " waist " + num(s.r0) + " end radius " + num(s.r1) : " radius " + num(s.r0));
   return text + (s.capped ? ", capped" : ", open");
 }
 
@@ -543,7 +625,8 @@ std::vector<UnitCase<QuadricSpec>> quadric_cases(int kind, bool capped, Random& 
 
 std::string framework_hint(const char* where) {
   return std::string("hint: at unit size this case passes; something in ") + where +
-         " depends on the scale (a product of lengths that overflows or underflows): solve it scaled by powers of two, "
+         " depends on the scale (a product of lengths that overflows or underflows): solve it "
+         "scaled by powers of two, "
          "as torus.cpp does; see docs/07_more_primitives.md#the-whole-range-of-double";
 }
 
@@ -558,10 +641,12 @@ void check_quadrics_at_every_scale(bool capped) {
     // The hyperboloid keeps c = w^2: its waist must be at least k_min_length (quadric.h), so no
     // tinier scenes for it.
     std::vector<int> scenes = k_scene_exponents;
-    if (kind != 2) scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
+    if (kind != 2)
+      scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
     std::vector<int> directions = k_direction_exponents;
     directions.push_back(k_longest_direction_exponent);
-    check_every_scale(failures, unit, scenes, directions, intersect_spec, scaled_spec, describe_spec,
+    check_every_scale(failures, unit, scenes, directions, intersect_spec, scaled_spec,
+                      describe_spec,
                       [](const ScaledRun<QuadricSpec>&) { return framework_hint("quadric.cpp"); });
   }
   INFO(failures.report());
@@ -572,53 +657,69 @@ void check_quadrics_at_every_scale(bool capped) {
 
 }  // namespace
 
-TEST_CASE("open cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up to 1e149 long or 1e-301 short, are hit as at unit size",
-          "[ch07]") {
+TEST_CASE(
+    "open cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up to "
+    "1e149 long or 1e-301 short, are hit as at unit size",
+    "[ch07]") {
   check_quadrics_at_every_scale(false);
 }
 
-TEST_CASE("capped cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up to 1e149 long or 1e-301 short, are hit as at unit size",
-          "[exercise][ch07]") {
+TEST_CASE(
+    "capped cones, paraboloids and hyperboloids 1e144 large or 1e-144 small, along directions up "
+    "to 1e149 long or 1e-301 short, are hit as at unit size",
+    "[exercise][ch07]") {
   check_quadrics_at_every_scale(true);
 }
 
-TEST_CASE("a torus 1e144 large or 1e-271 small, along directions up to 1e149 long or 1e-301 short, is hit as at unit size, with the same normal",
-          "[ch07]") {
+TEST_CASE(
+    "a torus 1e144 large or 1e-271 small, along directions up to 1e149 long or 1e-301 short, is "
+    "hit as at unit size, with the same normal",
+    "[ch07]") {
   Random rng(0x07a12);
   std::vector<UnitCase<Torus>> unit;
   for (int i = 0; i < 30; ++i) {
     const real R = rng.uniform(0.8, 1.5);
-    const Torus torus{rng.in_cube(1), rng.unit_vector() * rng.uniform(0.5, 2), R, R * rng.uniform(0.15, 0.6)};
+    const Torus torus{rng.in_cube(1), rng.unit_vector() * rng.uniform(0.5, 2), R,
+                      R * rng.uniform(0.15, 0.6)};
     const Basis frame = orthonormal_basis(glm::normalize(torus.axis));
     const real phi = rng.uniform(0, 2 * k_pi);
     // A point of the tube's centre circle: aimed at from outside (a hit), and a start inside.
-    const vec3 in_tube = torus.center + R * (std::cos(phi) * frame.tangent + std::sin(phi) * frame.bitangent);
+    const vec3 in_tube =
+        torus.center + R * (std::cos(phi) * frame.tangent + std::sin(phi) * frame.bitangent);
     for (const vec3& aim : {in_tube, torus.center + rng.in_cube(2)}) {
       const vec3 origin = torus.center + rng.uniform(3, 6) * rng.unit_vector();
       unit.push_back({torus, {origin, rng.uniform(0.3, 3) * glm::normalize(aim - origin)}});
     }
     unit.push_back({torus, {in_tube, rng.uniform(0.3, 3) * rng.unit_vector()}});
   }
-  const auto intersect_torus = [](const Ray& ray, const Torus& t) { return intersect(ray, t, Interval::in_front()); };
+  const auto intersect_torus = [](const Ray& ray, const Torus& t) {
+    return intersect(ray, t, Interval::in_front());
+  };
   const auto scale = [](const Torus& t, int m) {
-    return Torus{scale_by_power_of_two(t.center, m), scale_by_power_of_two(t.axis, m), std::ldexp(t.major_radius, m),
-                 std::ldexp(t.minor_radius, m)};
+    return Torus{scale_by_power_of_two(t.center, m), scale_by_power_of_two(t.axis, m),
+                 std::ldexp(t.major_radius, m), std::ldexp(t.minor_radius, m)};
   };
   const auto describe = [](const Torus& t) {
-    return "torus centre " + str(t.center) + " axis " + str(t.axis) + " R " + num(t.major_radius) + " r " + num(t.minor_radius);
+    return "torus centre " + str(t.center) + " axis " + str(t.axis) + " R " + num(t.major_radius) +
+           " r " + num(t.minor_radius);
   };
   std::vector<int> scenes = k_scene_exponents;
   scenes.insert(scenes.end(), k_tiny_scene_exponents.begin(), k_tiny_scene_exponents.end());
   std::vector<int> directions = k_direction_exponents;
   directions.push_back(k_longest_direction_exponent);
   Failures failures("the same torus at another scale gives the same hit, scaled");
-  check_every_scale(failures, unit, scenes, directions, intersect_torus, scale, describe, [](const ScaledRun<Torus>& run) {
-    return run.got && run.expected && std::abs(run.got->t - run.expected->t) <= k_every_scale_t_tolerance * run.expected->t
-               ? std::string("hint: t is right, the normal is not: form it from the scaled local point and the scaled R "
-                             "(R p.x underflows at world scale below R = 1e-154); see "
-                             "docs/07_more_primitives.md#the-whole-range-of-double")
-               : framework_hint("torus.cpp");
-  });
+  check_every_scale(failures, unit, scenes, directions, intersect_torus, scale, describe,
+                    [](const ScaledRun<Torus>& run) {
+                      return run.got && run.expected &&
+                                     std::abs(run.got->t - run.expected->t) <=
+                                         k_every_scale_t_tolerance * run.expected->t
+                                 ? std::string(
+                                       "hint: t is right, the normal is not: form it from the "
+                                       "scaled local point and the scaled R "
+                                       "(R p.x underflows at world scale below R = 1e-154); see "
+                                       "docs/07_more_primitives.md#the-whole-range-of-double")
+                                 : framework_hint("torus.cpp");
+                    });
   INFO(failures.report());
   CHECK(failures.none());
 }

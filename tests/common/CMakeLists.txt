@@ -17,4 +17,4 @@ set_tests_properties("common: tests reach Catch2 only through rt_test.h"
                      PROPERTIES LABELS "common;framework")
 set_tests_properties("common: the Catch2 check flags each version-specific name"
                      PROPERTIES LABELS "common;framework"
-                     PASS_REGULAR_EXPRESSION "names_catch2_directly.cpp:3:.*names_catch2_directly.cpp:7:.*names_catch2_directly.cpp:8:.*names_catch2_directly.cpp:9:.*names_catch2_directly.cpp:10:.*5 line")
+                     PASS_REGULAR_EXPRESSION "names_catch2_directly.cpp:3:.*names_catch2_directly.cpp:8:.*names_catch2_directly.cpp:9:.*names_catch2_directly.cpp:10:.*names_catch2_directly.cpp:11:.*5 line")

@@ -56,6 +56,11 @@ inline const bool k_test_chapter_known = set_test_chapter(RT_TEST_CHAPTER);
 std::string str(const vec3& v);
 std::string num(real x);
 
+// How far a is from b, relative to b's size (absolute where |b| < 1); infinite for NaN, so
+// that a NaN answer is always the worst case.
+real relative_distance(real a, real b);
+real relative_distance(const vec3& a, const vec3& b);
+
 // --- Diagnosis: which typical mistake explains a wrong answer ---------------------------
 // A check that fails prints what was asked, what came back, and one hint. The hint comes
 // from comparing the answer with small models of the exercise's typical mistakes, each
@@ -68,13 +73,14 @@ std::string num(real x);
 //       "hint: the ray must pass through the pixel's centre; see docs/01_rays.md#...");
 template <class Answer>
 struct Mistake {
-  const char* name;                 // "the textbook discriminant"
-  std::function<Answer()> answer;   // what code with that mistake returns on this input
-  std::string hint;                 // "hint: ..." in the page's notation, with where to read
+  const char* name;                // "the textbook discriminant"
+  std::function<Answer()> answer;  // what code with that mistake returns on this input
+  std::string hint;                // "hint: ..." in the page's notation, with where to read
 };
 
 template <class Answer, class Reproduces>
-std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>& mistakes, const std::string& otherwise) {
+std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>& mistakes,
+                     const std::string& otherwise) {
   for (const Mistake<Answer>& m : mistakes)
     if (reproduces(m.answer())) return m.hint;
   return otherwise;
@@ -85,13 +91,17 @@ std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>
 // test's own line; rt::test::expect the same from a function of the tests' own.
 template <class Message>
 void expect(bool ok, Message&& message) {
-  if (!ok) FAIL_CHECK(message());
-  else SUCCEED("");
+  if (!ok)
+    FAIL_CHECK(message());
+  else
+    SUCCEED("");
 }
-#define RT_EXPECT(ok, ...)                   \
-  do {                                       \
-    if (!(ok)) FAIL_CHECK((__VA_ARGS__)());  \
-    else SUCCEED("");                        \
+#define RT_EXPECT(ok, ...)         \
+  do {                             \
+    if (!(ok))                     \
+      FAIL_CHECK((__VA_ARGS__)()); \
+    else                           \
+      SUCCEED("");                 \
   } while (false)
 
 // --- Many cases, one message ------------------------------------------------------------

@@ -1,11 +1,12 @@
-#include "rt_test.h"
-
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
 #include "rt/cli.h"
 #include "rt/todo.h"
+#include "rt_test.h"
 
 // An unfinished exercise: one line on standard output exactly as thrown, which
 // tools/rt_progress reads, and the test ends there. (ctest runs one test case per process; a
@@ -43,6 +44,16 @@ std::string num(real x) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.17g", x);
   return buffer;
+}
+
+real relative_distance(real a, real b) {
+  const real d = std::abs(a - b) / std::max(real(1), std::abs(b));
+  return std::isnan(d) ? k_infinity : d;
+}
+
+real relative_distance(const vec3& a, const vec3& b) {
+  const real d = glm::length(a - b) / std::max(real(1), glm::length(b));
+  return std::isnan(d) ? k_infinity : d;
 }
 
 std::string Failures::report() const {

@@ -38,7 +38,9 @@ struct Problem {
 // for converting t.
 template <bool scaled>
 HitResult solve(const Ray& ray, const Sphere& sphere, const Interval& interval, const Problem& p) {
-  const auto to_world = [&p](real t_solved) { return scaled ? std::ldexp(t_solved, p.t_exponent) : t_solved; };
+  const auto to_world = [&p](real t_solved) {
+    return scaled ? std::ldexp(t_solved, p.t_exponent) : t_solved;
+  };
   const vec3& f = p.f;
   const vec3& d = p.d;
   const real r = p.r;
@@ -105,8 +107,9 @@ HitResult solve(const Ray& ray, const Sphere& sphere, const Interval& interval, 
 }  // namespace
 
 HitResult intersect(const Ray& ray, const Sphere& sphere, const Interval& interval) {
-  if (!(sphere.radius > 0) ||
-      !(magnitude(ray.origin) + magnitude(ray.direction) + magnitude(sphere.center) + sphere.radius < k_max_coordinate))
+  if (!(sphere.radius > 0) || !(magnitude(ray.origin) + magnitude(ray.direction) +
+                                    magnitude(sphere.center) + sphere.radius <
+                                k_max_coordinate))
     return std::nullopt;
   Problem problem{ray.origin - sphere.center, ray.direction, sphere.radius};
   const real a = glm::dot(problem.d, problem.d), f_squared = glm::dot(problem.f, problem.f);
@@ -123,7 +126,8 @@ HitResult intersect(const Ray& ray, const Sphere& sphere, const Interval& interv
   if (!(magnitude(problem.d) > 0)) return std::nullopt;  // a zero direction
   const int m = std::ilogb(std::max(largest_coordinate(problem.f), problem.r));
   const int k = std::ilogb(largest_coordinate(problem.d));
-  problem = {scale_by_power_of_two(problem.f, -m), scale_by_power_of_two(problem.d, -k), std::ldexp(problem.r, -m), m, m - k};
+  problem = {scale_by_power_of_two(problem.f, -m), scale_by_power_of_two(problem.d, -k),
+             std::ldexp(problem.r, -m), m, m - k};
   return solve<true>(ray, sphere, interval, problem);
 }
 

@@ -16,7 +16,9 @@ constexpr real k_min_unscaled = 1e-100;
 constexpr real k_max_unscaled = 1e100;
 }  // namespace
 
-Plane plane_through(const vec3& point, const vec3& normal) { return {normal, dot_accurate(normal, point)}; }
+Plane plane_through(const vec3& point, const vec3& normal) {
+  return {normal, dot_accurate(normal, point)};
+}
 
 HitResult intersect(const Ray& ray, const Plane& plane, const Interval& interval) {
   if (!is_finite(ray.origin) || !is_finite(ray.direction) || !is_finite(plane.normal) ||
@@ -24,7 +26,8 @@ HitResult intersect(const Ray& ray, const Plane& plane, const Interval& interval
     return std::nullopt;
   // A tiny or huge normal is scaled by a power of two (exact) to about 1 long, so that the
   // products below neither underflow nor overflow; (s n, s d) is the same plane.
-  const real largest = std::max({std::abs(plane.normal.x), std::abs(plane.normal.y), std::abs(plane.normal.z)});
+  const real largest =
+      std::max({std::abs(plane.normal.x), std::abs(plane.normal.y), std::abs(plane.normal.z)});
   if (!(largest > 0)) return std::nullopt;
   const bool in_range = largest > k_min_unscaled && largest < k_max_unscaled;
   const int exponent = in_range ? 0 : -std::ilogb(largest);

@@ -26,11 +26,14 @@ constexpr real k_unscaled_min_product = k_unscaled_min_edge * k_unscaled_min_edg
 constexpr real k_unscaled_max_product = k_unscaled_max_edge * k_unscaled_max_edge;
 
 bool unscaled_edge(real edge) { return edge >= k_unscaled_min_edge && edge <= k_unscaled_max_edge; }
-bool unscaled_product(real product) { return product >= k_unscaled_min_product && product <= k_unscaled_max_product; }
+bool unscaled_product(real product) {
+  return product >= k_unscaled_min_product && product <= k_unscaled_max_product;
+}
 
 // The size of a 2D triangle's edges: the largest |component| of b - a and c - a.
 real edge_size(const vec2& a, const vec2& b, const vec2& c) {
-  return std::max({std::abs(b.x - a.x), std::abs(b.y - a.y), std::abs(c.x - a.x), std::abs(c.y - a.y)});
+  return std::max(
+      {std::abs(b.x - a.x), std::abs(b.y - a.y), std::abs(c.x - a.x), std::abs(c.y - a.y)});
 }
 
 }  // namespace
@@ -47,7 +50,8 @@ Plane supporting_plane(const Triangle& triangle) {
     const real edges = std::max(largest_coordinate(u), largest_coordinate(v));
     if (edges > 0 && std::isfinite(edges)) {
       const int exponent = -std::ilogb(edges);
-      area_normal = glm::cross(scale_by_power_of_two(u, exponent), scale_by_power_of_two(v, exponent));
+      area_normal =
+          glm::cross(scale_by_power_of_two(u, exponent), scale_by_power_of_two(v, exponent));
     }
   }
   if (area_normal == vec3(0)) return {vec3(0), 0};  // degenerate: no plane
@@ -61,7 +65,9 @@ int dominant_axis(const vec3& normal) {
   return m.y >= m.z ? 1 : 2;
 }
 
-vec2 drop_axis(const vec3& point, int axis) { return {point[(axis + 1) % 3], point[(axis + 2) % 3]}; }
+vec2 drop_axis(const vec3& point, int axis) {
+  return {point[(axis + 1) % 3], point[(axis + 2) % 3]};
+}
 
 bool inside_triangle_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin) {
   const real area = edge_function(a, b, c);  // twice the signed area: its sign is the winding
@@ -84,20 +90,24 @@ HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& in
 
   const int axis = dominant_axis(plane.normal);
   vec2 p = drop_axis(hit->point, axis);
-  vec2 a = drop_axis(triangle.a, axis), b = drop_axis(triangle.b, axis), c = drop_axis(triangle.c, axis);
+  vec2 a = drop_axis(triangle.a, axis), b = drop_axis(triangle.b, axis),
+       c = drop_axis(triangle.c, axis);
 
   // |dir| of 1e-200 or 1e200 has a length of 0 or infinity: there, take the cosine of the
   // direction scaled by a power of two to about 1 long (the same cosine, to the last bit).
   const real dir_squared = glm::dot(ray.direction, ray.direction);
   real cosine = std::abs(glm::dot(plane.normal, ray.direction)) / std::sqrt(dir_squared);
   if (!unscaled_product(dir_squared)) {
-    const real steep = largest_coordinate(ray.direction);  // > 0: chapter 03 misses a zero direction
+    const real steep =
+        largest_coordinate(ray.direction);  // > 0: chapter 03 misses a zero direction
     const vec3 dir = scale_by_power_of_two(ray.direction, steep > 0 ? -std::ilogb(steep) : 0);
     cosine = std::abs(glm::dot(plane.normal, dir)) / glm::length(dir);
   }
   const real magnitude = std::max({largest_coordinate(triangle.a), largest_coordinate(triangle.b),
-                                   largest_coordinate(triangle.c)}) + largest_coordinate(hit->point);
-  real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);
+                                   largest_coordinate(triangle.c)}) +
+                         largest_coordinate(hit->point);
+  real margin =
+      k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);
 
   // The edge functions are products of two coordinate differences, about |edge|^2: for a
   // triangle with edges of 1e-160 they underflow, and it looks degenerate. Scaling the 2D
@@ -107,7 +117,9 @@ HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& in
   const real size = edge_size(a, b, c);  // > 0: the triangle has a plane
   if (!unscaled_edge(size) && size > 0) {
     const int e = std::ilogb(size);
-    const auto scaled = [e](const vec2& q) { return vec2(std::ldexp(q.x, -e), std::ldexp(q.y, -e)); };
+    const auto scaled = [e](const vec2& q) {
+      return vec2(std::ldexp(q.x, -e), std::ldexp(q.y, -e));
+    };
     p = scaled(p), a = scaled(a), b = scaled(b), c = scaled(c);
     margin = std::ldexp(margin, -e);
   }
@@ -116,7 +128,8 @@ HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& in
   // Barycentric weights: each corner's weight is the area of the triangle the point makes
   // with the opposite edge, over the whole area (areas in the projection keep their ratios).
   const real area = edge_function(a, b, c);
-  hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area, edge_function(a, b, p) / area};
+  hit->barycentric = {edge_function(b, c, p) / area, edge_function(c, a, p) / area,
+                      edge_function(a, b, p) / area};
   return hit;
 }
 

@@ -18,7 +18,9 @@ namespace {
 constexpr real k_unscaled_min_length = 0x1p-100;
 constexpr real k_unscaled_max_length = 0x1p100;
 
-bool unscaled(real length) { return length > k_unscaled_min_length && length < k_unscaled_max_length; }
+bool unscaled(real length) {
+  return length > k_unscaled_min_length && length < k_unscaled_max_length;
+}
 
 // v 2^-e with 2^e the size of v's largest component (v itself when it is 0 or not finite),
 // and e: a vector of size about 1 for the products, and the power of two to scale back with.
@@ -36,10 +38,13 @@ Scaled scaled_to_unit(const vec3& v) {
 // True when |d|, the corners' distances from o (a = A - o, ...) and the edges all lie within
 // [2^-100, 2^100].
 bool in_range(const vec3& d, const vec3& a, const vec3& b, const vec3& c, real edge_size) {
-  const real corner_size = std::max({largest_coordinate(a), largest_coordinate(b), largest_coordinate(c)});
+  const real corner_size =
+      std::max({largest_coordinate(a), largest_coordinate(b), largest_coordinate(c)});
   return unscaled(largest_coordinate(d)) && unscaled(corner_size) && unscaled(edge_size);
 }
-real edge_size(const Triangle& t) { return std::max(largest_coordinate(t.b - t.a), largest_coordinate(t.c - t.a)); }
+real edge_size(const Triangle& t) {
+  return std::max(largest_coordinate(t.b - t.a), largest_coordinate(t.c - t.a));
+}
 
 // A triple product that is finite and at least 2^-500 in size has its sign right whatever the
 // scale, for a direction below k_max_coordinate (2^498) as the contract has it: what underflowed
@@ -65,8 +70,8 @@ HitResult solve_checked(const Ray& ray, const Triangle& triangle, const Interval
 
 // Cramer's rule for d and a = A - o, b = B - o, c = C - o (scaled or not, as mode says).
 template <Mode mode>
-HitResult solve(const Ray& ray, const Triangle& triangle, const Interval& interval, const vec3& d, const vec3& a,
-                const vec3& b, const vec3& c, const Scaling& scaling) {
+HitResult solve(const Ray& ray, const Triangle& triangle, const Interval& interval, const vec3& d,
+                const vec3& a, const vec3& b, const vec3& c, const Scaling& scaling) {
   // o + t d = alpha A + beta B + gamma C with alpha + beta + gamma = 1. Cramer's rule gives
   // each unknown as a ratio of 3x3 determinants; expanded around the ray's origin, with
   // a = A - o, b = B - o, c = C - o, they are the triple products
@@ -83,26 +88,32 @@ HitResult solve(const Ray& ray, const Triangle& triangle, const Interval& interv
   const real determinant = w_a + w_b + w_c;
   // Most rays are decided by the w's alone, so the fast path checks them after the fact;
   // only where one is not sure is the problem checked against the range (and maybe scaled).
-  if (mode == Mode::fast && !sure(w_a, w_b, w_c, determinant)) return solve_checked(ray, triangle, interval);
+  if (mode == Mode::fast && !sure(w_a, w_b, w_c, determinant))
+    return solve_checked(ray, triangle, interval);
   const bool some_negative = w_a < 0 || w_b < 0 || w_c < 0;
   const bool some_positive = w_a > 0 || w_b > 0 || w_c > 0;
   if (some_negative && some_positive) return std::nullopt;  // outside one of the edges
-  if (!(determinant != 0) || !std::isfinite(determinant)) return std::nullopt;  // parallel, degenerate or NaN
+  if (!(determinant != 0) || !std::isfinite(determinant))
+    return std::nullopt;  // parallel, degenerate or NaN
 
   // t from the same system: Cramer's t is n . (A - o) / n . d with n = (B - A) x (C - A),
   // computed from the short edge vectors, so it stays accurate far from the origin. It is
   // about |edge|^2 |A - o|, where the w's may be right and t not: the fast path checks first.
-  if (mode == Mode::fast && !in_range(d, a, b, c, edge_size(triangle))) return solve_checked(ray, triangle, interval);
-  const vec3 n = mode == Mode::scaled ? glm::cross(scaling.edge_b, scaling.edge_c)
-                                      : glm::cross(triangle.b - triangle.a, triangle.c - triangle.a);
+  if (mode == Mode::fast && !in_range(d, a, b, c, edge_size(triangle)))
+    return solve_checked(ray, triangle, interval);
+  const vec3 n = mode == Mode::scaled
+                     ? glm::cross(scaling.edge_b, scaling.edge_c)
+                     : glm::cross(triangle.b - triangle.a, triangle.c - triangle.a);
   const real approach = dot_adaptive(n, d);
   if (!(approach != 0)) return std::nullopt;
   const real t_solved = dot_adaptive(n, a) / approach;
   const real t = mode == Mode::scaled ? std::ldexp(t_solved, scaling.t_exponent) : t_solved;
   if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;
 
-  Hit hit{t, ray.origin + t * ray.direction, unit_vector_of(n), approach < 0, vec3(w_a, w_b, w_c) / determinant};
-  if (!is_finite(hit.point) || !is_finite(hit.normal) || !is_finite(hit.barycentric)) return std::nullopt;
+  Hit hit{t, ray.origin + t * ray.direction, unit_vector_of(n), approach < 0,
+          vec3(w_a, w_b, w_c) / determinant};
+  if (!is_finite(hit.point) || !is_finite(hit.normal) || !is_finite(hit.barycentric))
+    return std::nullopt;
   return hit;
 }
 
@@ -117,16 +128,20 @@ HitResult solve_checked(const Ray& ray, const Triangle& triangle, const Interval
   const vec3& d = ray.direction;
   const vec3 a = triangle.a - ray.origin, b = triangle.b - ray.origin, c = triangle.c - ray.origin;
   const real edges = edge_size(triangle);
-  if (in_range(d, a, b, c, edges)) return solve<Mode::checked>(ray, triangle, interval, d, a, b, c, {});
+  if (in_range(d, a, b, c, edges))
+    return solve<Mode::checked>(ray, triangle, interval, d, a, b, c, {});
   const real d_size = largest_coordinate(d);
-  const real corner_size = std::max({largest_coordinate(a), largest_coordinate(b), largest_coordinate(c)});
-  if (!(d_size > 0) || !(corner_size > 0) || !(edges > 0) || !std::isfinite(d_size + corner_size + edges))
+  const real corner_size =
+      std::max({largest_coordinate(a), largest_coordinate(b), largest_coordinate(c)});
+  if (!(d_size > 0) || !(corner_size > 0) || !(edges > 0) ||
+      !std::isfinite(d_size + corner_size + edges))
     return std::nullopt;  // a zero direction, a degenerate triangle, NaN or infinity
   const int k = std::ilogb(d_size), m = std::ilogb(corner_size), j = std::ilogb(edges);
-  const Scaling scaling{scale_by_power_of_two(triangle.b - triangle.a, -j), scale_by_power_of_two(triangle.c - triangle.a, -j),
-                        m - k};
-  return solve<Mode::scaled>(ray, triangle, interval, scale_by_power_of_two(d, -k), scale_by_power_of_two(a, -m),
-                             scale_by_power_of_two(b, -m), scale_by_power_of_two(c, -m), scaling);
+  const Scaling scaling{scale_by_power_of_two(triangle.b - triangle.a, -j),
+                        scale_by_power_of_two(triangle.c - triangle.a, -j), m - k};
+  return solve<Mode::scaled>(ray, triangle, interval, scale_by_power_of_two(d, -k),
+                             scale_by_power_of_two(a, -m), scale_by_power_of_two(b, -m),
+                             scale_by_power_of_two(c, -m), scaling);
 }
 
 }  // namespace

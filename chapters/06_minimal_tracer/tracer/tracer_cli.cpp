@@ -1,7 +1,9 @@
 // tracer SCENE [options]: the course's Whitted-style tracer (see --help). The executable is
 // linked by the last chapter that adds kinds of object (chapter 07), which passes them in.
-#include <cmath>
+#include "tracer_cli.h"
+
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -9,12 +11,10 @@
 #include "command_lines.h"
 #include "rt/cli.h"
 #include "rt/error.h"
+#include "rt/file.h"
 #include "rt/image.h"
 #include "rt/timer.h"
 #include "tracer.h"
-#include "tracer_cli.h"
-
-#include "rt/file.h"
 
 int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
   return rt::run_main("tracer", [&] {
@@ -27,17 +27,25 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
     const bool ap = args.ap, compare = args.compare, stats = args.stats;
 
     // Before anything is read or written: --png scene.h would replace the scene with a picture.
-    rt::require_distinct_files({{scene_path, "the scene file"}},
-                               {{png, "--png"}, {compare ? (diff.empty() ? rt::k_default_image_dir + "/difference.png" : diff) : "", "--diff"}});
+    rt::require_distinct_files(
+        {{scene_path, "the scene file"}},
+        {{png, "--png"},
+         {compare ? (diff.empty() ? rt::k_default_image_dir + "/difference.png" : diff) : "",
+          "--diff"}});
     rt::Scene scene = rt::read_scene(scene_path, more);
     if (size) {
-      if (!scene.contest_size) throw rt::usage_error("--size works for contest scenes; a JSON scene sets camera.width and height");
+      if (!scene.contest_size)
+        throw rt::usage_error(
+            "--size works for contest scenes; a JSON scene sets camera.width and height");
       scene.contest_size = size;
     }
     if (!png.empty()) png = rt::prepare_output_path(png);
     if (compare) {
-      if (!scene.contest_size) throw rt::usage_error("--compare needs a contest scene (.h): the minimal tracer reads only those");
-      diff = diff.empty() ? rt::prepare_output_path(rt::k_default_image_dir, "difference.png") : rt::prepare_output_path(diff);
+      if (!scene.contest_size)
+        throw rt::usage_error(
+            "--compare needs a contest scene (.h): the minimal tracer reads only those");
+      diff = diff.empty() ? rt::prepare_output_path(rt::k_default_image_dir, "difference.png")
+                          : rt::prepare_output_path(diff);
     }
 
     rt::RenderOptions options;
@@ -53,7 +61,8 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
       std::fwrite(text.data(), 1, text.size(), stdout);
     }
     if (!png.empty()) rt::write_png(png, rt::to_image(result), rt::PngEncoding::linear);
-    if (stats) std::fprintf(ap ? stderr : stdout, "%s\n", rt::ray_statistics(result.counts).c_str());
+    if (stats)
+      std::fprintf(ap ? stderr : stdout, "%s\n", rt::ray_statistics(result.counts).c_str());
 
     if (compare) {
       rt::ContestScene contest = rt::read_contest_scene(scene_path);
@@ -76,15 +85,19 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
         }
       const rt::ImageDifference d = rt::compare(ia, ib);
       rt::write_png(diff, rt::difference_image(ia, ib, 10), rt::PngEncoding::linear);
-      std::printf("compare %s (%d x %d): largest difference %.0f, %zu of %zu values differ, PSNR %.1f dB; minimal tracer "
-                  "%.3f s (1 thread), course tracer %.3f s (%d threads): %.2fx; difference x10 -> %s\n",
-                  scene_path.c_str(), a.width, a.height, largest, differing, a.values.size(), d.psnr, minimal_seconds,
-                  result.seconds, threads ? threads : int(std::thread::hardware_concurrency()),
-                  minimal_seconds / result.seconds, diff.c_str());
+      std::printf(
+          "compare %s (%d x %d): largest difference %.0f, %zu of %zu values differ, PSNR %.1f dB; "
+          "minimal tracer "
+          "%.3f s (1 thread), course tracer %.3f s (%d threads): %.2fx; difference x10 -> %s\n",
+          scene_path.c_str(), a.width, a.height, largest, differing, a.values.size(), d.psnr,
+          minimal_seconds, result.seconds,
+          threads ? threads : int(std::thread::hardware_concurrency()),
+          minimal_seconds / result.seconds, diff.c_str());
     }
     if (!ap && !stats && !compare && png.empty())
-      std::printf("rendered %s (%d x %d) in %.3f s; nothing written: add --png FILE, --ap or --stats\n", scene_path.c_str(),
-                  result.width, result.height, result.seconds);
+      std::printf(
+          "rendered %s (%d x %d) in %.3f s; nothing written: add --png FILE, --ap or --stats\n",
+          scene_path.c_str(), result.width, result.height, result.seconds);
     return 0;
   });
 }

@@ -24,8 +24,8 @@ constexpr real k_ordinary_max = 0x1p120;
 
 HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& interval) {
   const real r = cylinder.radius;
-  if (!(r > 0) || !std::isfinite(r) || !is_finite(cylinder.base) || !is_finite(cylinder.top) || !is_finite(ray.origin) ||
-      !is_finite(ray.direction))
+  if (!(r > 0) || !std::isfinite(r) || !is_finite(cylinder.base) || !is_finite(cylinder.top) ||
+      !is_finite(ray.origin) || !is_finite(ray.direction))
     return std::nullopt;
   const vec3 axis = cylinder.top - cylinder.base;
   // The unit axis from the axis scaled by a power of two (unit_vector_of: |axis|^2 underflowed
@@ -63,7 +63,9 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
   // keeps t as it is (|f + t d| = r is |f' + t d'| = r' for f' = f 2^-m, d' = d 2^-m, r' = r 2^-m).
   const real largest = std::max({largest_coordinate(f_across), largest_coordinate(d_across), r});
   const int m = largest < k_ordinary_max ? 0 : std::ilogb(largest);
-  const Ray across = m == 0 ? Ray{f_across, d_across} : Ray{scale_by_power_of_two(f_across, -m), scale_by_power_of_two(d_across, -m)};
+  const Ray across =
+      m == 0 ? Ray{f_across, d_across}
+             : Ray{scale_by_power_of_two(f_across, -m), scale_by_power_of_two(d_across, -m)};
   const Sphere circle{vec3(0), m == 0 ? r : std::ldexp(r, -m)};
   const auto side_hit = [&](const Hit& h) {
     const real s = along(h.t);
@@ -80,7 +82,8 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
   if (const HitResult near = intersect(across, circle, window)) {
     if (on_side(*near)) {
       keep(side_hit(*near));
-    } else if (const HitResult far = intersect(across, circle, {near->t, window.max, End::open, window.max_end})) {
+    } else if (const HitResult far =
+                   intersect(across, circle, {near->t, window.max, End::open, window.max_end})) {
       // The near wall is beyond an end: through that end (open, or its cap) the far wall.
       if (on_side(*far)) keep(side_hit(*far));
     }
@@ -88,14 +91,17 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
 
   // The caps: chapter 03's planes through base and top, each a disc of radius r.
   // r^2 and the rim allowance as written are normal doubles for ordinary sizes only.
-  const bool ordinary = m == 0 && r > k_ordinary_min && largest_coordinate(ray.direction) > k_ordinary_min;
+  const bool ordinary =
+      m == 0 && r > k_ordinary_min && largest_coordinate(ray.direction) > k_ordinary_min;
   if (cylinder.capped) {
-    for (const auto& [centre, outward] : {std::pair{cylinder.base, -u}, std::pair{cylinder.top, u}}) {
+    for (const auto& [centre, outward] :
+         {std::pair{cylinder.base, -u}, std::pair{cylinder.top, u}}) {
       const HitResult h = intersect(ray, plane_through(centre, outward), window);
       if (!h) continue;
       const vec3 from_axis = f_across + h->t * d_across;
       if (ordinary) {
-        const real rim_slack = k_rim_ulps * k_eps * r * (glm::length(f_across) + std::abs(h->t) * glm::length(d_across) + r);
+        const real rim_slack = k_rim_ulps * k_eps * r *
+                               (glm::length(f_across) + std::abs(h->t) * glm::length(d_across) + r);
         if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);
       } else {
         // r^2 underflows below r = 1e-154 (and overflows above 1e154): compare in units of

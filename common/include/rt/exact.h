@@ -56,8 +56,8 @@ real dot_minus_adaptive(const vec3& a, const vec3& b, real c);
 
 // d . (b x c), the triple product, with its sign always right: the plain formula where it is
 // safely away from zero, double-double arithmetic where rounding could have flipped it. It
-// is also exactly antisymmetric, triple_product_adaptive(d, c, b) == -triple_product_adaptive(d, b, c)
-// to the last bit (the pair is put in a fixed order first): two triangles that share an edge
+// is also exactly antisymmetric, triple_product_adaptive(d, c, b) == -triple_product_adaptive(d, b,
+// c) to the last bit (the pair is put in a fixed order first): two triangles that share an edge
 // compute the same number with opposite signs, which is what makes Cramer's rule watertight.
 real triple_product_adaptive(const vec3& d, const vec3& b, const vec3& c);
 

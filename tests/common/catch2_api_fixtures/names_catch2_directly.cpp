@@ -1,6 +1,7 @@
 // Not compiled: the checker's own test (tests/common/CMakeLists.txt) expects it to flag
 // each line below, one per version-specific name.
 #include <catch2/catch_test_macros.hpp>
+
 #include "rt_test.h"
 
 TEST_CASE("a fixture") {
