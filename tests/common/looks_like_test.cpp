@@ -1,6 +1,7 @@
 // rt::test::looks_like: what a wrong answer looks like when no model of a mistake reproduces it.
 #include <cmath>
 
+#include "hit_outputs.h"
 #include "rt_test.h"
 
 using namespace rt;
@@ -32,4 +33,28 @@ TEST_CASE("a wrong vector is named: not normalized, a component's sign, two swap
   CHECK_THAT(looks_like(vec3(n.z, n.y, n.x), n, "n"), test::contains("x and z swapped"));
   CHECK_THAT(looks_like(vec3(glm::vec3(n)), n, "n"), test::contains("computed in float"));
   CHECK(looks_like(glm::normalize(vec3(0.31, -0.8, 0.52)), n, "n").empty());
+}
+
+TEST_CASE("looks_like names an input's length before calling a ratio a constant", "[common]") {
+  const std::vector<rt::test::Quantity> lengths = {{"|d|", 2.5}};
+  CHECK_THAT(looks_like(6.875, 2.75, "t", lengths), test::contains("times |d| = 2.5"));
+  CHECK_THAT(looks_like(1.1, 2.75, "t", lengths), test::contains("divided by |d| = 2.5"));
+  CHECK_THAT(looks_like(2.75 * 6.25, 2.75, "t", lengths), test::contains("(|d| = 2.5)^2"));
+  // No input explains it: the constant factors still speak.
+  CHECK_THAT(looks_like(-2.75, 2.75, "t", lengths), test::contains("-1 times"));
+  CHECK_THAT(looks_like(rt::vec3(2.5, -5, 7.5), rt::vec3(1, -2, 3), "p", lengths),
+             test::contains("times |d| = 2.5"));
+}
+
+TEST_CASE("which_wrong says which outputs of a hit are wrong and which are right", "[common]") {
+  const Hit right{2, vec3(1, 2, 3), vec3(0, 0, 1), true};
+  Hit only_point = right;
+  only_point.point = vec3(1, 2, 4);
+  CHECK(test::which_wrong(only_point, right, 1e-12) ==
+        "only your point is wrong (t, normal and front_face are right)");
+  Hit two = only_point;
+  two.front_face = false;
+  CHECK(test::which_wrong(two, right, 1e-12) ==
+        "your point and front_face are wrong (t and normal are right)");
+  CHECK(test::which_wrong(right, right, 1e-12).empty());
 }

@@ -98,6 +98,20 @@ std::string diagnose(Reproduces&& reproduces, const std::vector<Mistake<Answer>>
 std::string looks_like(real got, real expected, const std::string& what);
 std::string looks_like(const vec3& got, const vec3& expected, const std::string& what);
 
+// A quantity of the input that a wrong answer may carry as a factor: {"|d|", 2.5}.
+struct Quantity {
+  std::string name;
+  real value;
+};
+// As above, but first: is the answer the right one times or divided by one of `inputs`, or
+// by its square ("your t (3.75) is the right one times |d| = 2.5: |d| is in it once too
+// often, or divided out once too few")? A test whose direction has length 2 would otherwise
+// hear "a factor 2": name the input lengths, and choose them unlike 2, 4 or 1/2.
+std::string looks_like(real got, real expected, const std::string& what,
+                       const std::vector<Quantity>& inputs);
+std::string looks_like(const vec3& got, const vec3& expected, const std::string& what,
+                       const std::vector<Quantity>& inputs);
+
 // One check, one message: fails the test case (and goes on) with `message()` when !ok. The
 // message is built only for a failing check. RT_EXPECT(ok, [&] { return ...; }) reports the
 // test's own line; rt::test::expect the same from a function of the tests' own.

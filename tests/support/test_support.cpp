@@ -157,6 +157,58 @@ std::string looks_like(const vec3& got, const vec3& expected, const std::string&
   return "";
 }
 
+namespace {
+
+// The first input quantity q (or q^2) that turns the right value into the answer, in words.
+template <class Value, class Near>
+std::string quantity_factor(const Value& got, const Value& expected, const std::string& yours,
+                            const std::vector<Quantity>& inputs, Near&& near) {
+  for (const Quantity& q : inputs) {
+    if (!std::isfinite(q.value) || q.value == 0 ||
+        std::abs(std::abs(q.value) - 1) <= k_factor_match)
+      continue;  // a quantity of 1 tells nothing apart
+    const std::string named = q.name + " = " + num(q.value);
+    if (near(expected * q.value))
+      return yours + "the right one times " + named + ": " + q.name +
+             " is in it once too often, or divided out once too few";
+    if (near(expected / q.value))
+      return yours + "the right one divided by " + named + ": " + q.name +
+             " is divided out once too often, or a factor " + q.name + " is missing";
+    if (near(expected * (q.value * q.value)))
+      return yours + "the right one times (" + named + ")^2: " + q.name +
+             "^2 is in it once too often";
+    if (near(expected / (q.value * q.value)))
+      return yours + "the right one divided by (" + named + ")^2: " + q.name +
+             "^2 is divided out once too often";
+  }
+  (void)got;
+  return "";
+}
+
+}  // namespace
+
+std::string looks_like(real got, real expected, const std::string& what,
+                       const std::vector<Quantity>& inputs) {
+  if (std::isfinite(got) && std::isfinite(expected) && expected != 0) {
+    const std::string by =
+        quantity_factor(got, expected, "your " + what + " (" + num(got) + ") is ", inputs,
+                        [&](real v) { return std::abs(got - v) <= k_factor_match * std::abs(v); });
+    if (!by.empty()) return by;
+  }
+  return looks_like(got, expected, what);
+}
+
+std::string looks_like(const vec3& got, const vec3& expected, const std::string& what,
+                       const std::vector<Quantity>& inputs) {
+  if (is_finite(got) && is_finite(expected) && expected != vec3(0)) {
+    const std::string by = quantity_factor(
+        got, expected, "your " + what + " " + str(got) + " is ", inputs,
+        [&](const vec3& v) { return glm::length(got - v) <= k_factor_match * glm::length(v); });
+    if (!by.empty()) return by;
+  }
+  return looks_like(got, expected, what);
+}
+
 std::string Failures::report() const {
   std::ostringstream out;
   out << property_ << ": " << failed_ << " of " << cases_ << " cases fail";
