@@ -29,4 +29,11 @@ include(ch08/mistakes.cmake OPTIONAL)
 rt_chapter_tests(09 ch09/box_test.cpp)
 include(ch09/mistakes.cmake OPTIONAL)
 
+# Your own typical mistakes, kept outside the repository (an instructor trying a class's
+# slips, an audit): -DRT_EXTRA_MISTAKES=a.cmake;b.cmake, rt_mistake() lines as in chNN/mistakes.cmake.
+set(RT_EXTRA_MISTAKES "" CACHE STRING "Files of extra rt_mistake() lines, outside the repository")
+foreach(extra IN LISTS RT_EXTRA_MISTAKES)
+  include(${extra})
+endforeach()
+
 include(command_lines.cmake)  # every executable on bad command lines and bad files
