@@ -26,7 +26,7 @@ include(ch07/mistakes.cmake OPTIONAL)
 rt_chapter_tests(08 ch08/accuracy_test.cpp)
 include(ch08/mistakes.cmake OPTIONAL)
 
-rt_chapter_tests(09 ch09/box_test.cpp)
+rt_chapter_tests(09 ch09/box_test.cpp ch09/bvh_test.cpp)
 include(ch09/mistakes.cmake OPTIONAL)
 
 # Your own typical mistakes, kept outside the repository (an instructor trying a class's

@@ -1,5 +1,5 @@
 rt_chapter(NUMBER 06 NAME minimal_tracer SOURCES shading.cpp
-           FRAMEWORK command_lines.cpp contest_scene.cpp minimal_tracer.cpp tracer/scene.cpp tracer/tracer.cpp tracer/tracer_cli.cpp
+           FRAMEWORK command_lines.cpp contest_scene.cpp minimal_tracer.cpp tracer/scene.cpp tracer/scene_search.cpp tracer/tracer.cpp tracer/tracer_cli.cpp
            DEPENDS rt_ch05 nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(rt_ch06 PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/tracer")
 

@@ -25,7 +25,11 @@ CommandLine tracer_command_line(TracerArgs& args) {
   cli.positional(args.scene, "SCENE");
   cli.option("--png", args.png, "FILE", "write the picture as a PNG");
   cli.flag("--ap", args.ap, "print the picture in the contest's ASCII format");
-  cli.flag("--stats", args.stats, "print the ray counts");
+  cli.flag("--stats", args.stats, "print the ray counts and what the search cost to build");
+  cli.option("--accel", args.accel, "list|bvh",
+             "how rays find their hits: bvh (default, chapter 09) or every object in turn; the "
+             "picture is the same",
+             {"list", "bvh"});
   cli.option("--effects", args.effects, "auto|all",
              "auto: only what the scene calls for (default); all: every effect, every ray",
              {"auto", "all"});

@@ -24,6 +24,7 @@ struct TracerArgs {
   std::string effects = "auto";  // auto or all
   std::string shading = "full";  // colour, diffuse, specular or full
   std::string diff;              // with --compare; empty: difference.png in rt::k_default_image_dir
+  std::string accel = "bvh";     // list or bvh (chapter 09)
   int threads = 0;               // 0: all; else 1..1024
   int size = 0;                  // 0: the scene's SIZE; else 1..k_max_square_side
   bool ap = false, compare = false, stats = false;

@@ -1,9 +1,33 @@
 #include "more_primitives.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "scene_reader.h"
 
 namespace rt {
 namespace {
+
+// A solid of revolution between the discs of radius `radius` around `from` and `to`: the box
+// of both discs, each taken as the cube of its radius (a little larger, never smaller).
+Box disc_bounds(const vec3& from, const vec3& to, real radius) {
+  return united(Box{from - vec3(radius), from + vec3(radius)},
+                Box{to - vec3(radius), to + vec3(radius)});
+}
+
+Box bounds_of(const Cylinder& c) { return disc_bounds(c.base, c.top, c.radius); }
+Box bounds_of(const Cone& c) { return disc_bounds(c.apex, c.base, c.radius); }
+Box bounds_of(const Torus& t) {
+  const real reach = t.major_radius + t.minor_radius;
+  return {t.center - vec3(reach), t.center + vec3(reach)};
+}
+// rho^2 = a z^2 + b z + c is largest at an end of [z_min, z_max] (a >= 0: convex in z).
+Box bounds_of(const Quadric& q) {
+  const auto rho2 = [&](real z) { return q.a * z * z + q.b * z + q.c; };
+  const real radius = std::sqrt(std::max({rho2(q.z_min), rho2(q.z_max), real(0)}));
+  const vec3 u = glm::normalize(q.axis);
+  return disc_bounds(q.origin + q.z_min * u, q.origin + q.z_max * u, radius);
+}
 
 template <class Primitive>
 class PrimitiveShape final : public Shape {
@@ -12,6 +36,7 @@ class PrimitiveShape final : public Shape {
   HitResult intersect(const Ray& ray, const Interval& interval) const override {
     return rt::intersect(ray, primitive_, interval);
   }
+  std::optional<Box> bounds() const override { return bounds_of(primitive_); }
 
  private:
   Primitive primitive_;

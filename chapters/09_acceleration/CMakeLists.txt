@@ -1,10 +1,16 @@
 # The chapter's exercise: the ray-box slab test (box.h), its naive variant and the measurement.
-rt_chapter(NUMBER 09 NAME acceleration SOURCES box.cpp FRAMEWORK box_variants.cpp DEPENDS rt_ch01)
+rt_chapter(NUMBER 09 NAME acceleration SOURCES box.cpp FRAMEWORK box_variants.cpp DEPENDS rt_ch01 rt_ch09_bvh)
 
 # Chapter 09: acceleration. For now it is where the course tracer is made: `tracer` needs every
 # chapter's shapes (02-05, 07's cylinders, cones and tori) and chapter 06's shading, so it is
 # linked here, after the last chapter it needs, and no earlier chapter's tests run it.
 add_executable(tracer tracer_main.cpp)
-target_link_libraries(tracer PRIVATE rt_ch07)
+target_link_libraries(tracer PRIVATE rt_ch09_bvh)
+
+# The BVH (not an exercise): over boxes (bvh.cpp), and over a course scene for the tracer
+# (scene_bvh.cpp).
+add_library(rt_ch09_bvh STATIC bvh.cpp scene_bvh.cpp)
+target_include_directories(rt_ch09_bvh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(rt_ch09_bvh PUBLIC rt_ch07)
 
 # Its command-line tests are rows of tests/command_lines/cases.txt.

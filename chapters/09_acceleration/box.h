@@ -8,17 +8,14 @@
 // exercise/box.cpp is where you write it, solution/box.cpp the reference.
 #include <optional>
 
+#include "rt/box.h"
 #include "rt/interval.h"
 #include "rt/ray.h"
 
 namespace rt {
 
-// Closed: the faces, edges and corners belong to the box. lo <= hi on every axis; lo == hi on
-// an axis is a box of zero thickness (the box of a flat triangle), still a box.
-struct Box {
-  vec3 lo{0, 0, 0};
-  vec3 hi{0, 0, 0};
-};
+// rt::Box (rt/box.h): closed, lo <= x <= hi componentwise; the faces, edges and corners belong
+// to the box; lo == hi on an axis is a box of zero thickness (the box of a flat triangle).
 
 // The part of the ray inside a box: every t with t_enter <= t <= t_exit (both ends closed).
 struct BoxSpan {

@@ -16,6 +16,7 @@
 
 #include "contest_scene.h"
 #include "plane.h"
+#include "rt/box.h"
 #include "rt/camera.h"
 #include "rt/mesh.h"
 #include "shading.h"
@@ -37,6 +38,9 @@ class Shape {
   virtual ~Shape() = default;
   // The same contract as every rt::intersect(ray, shape, interval).
   virtual HitResult intersect(const Ray& ray, const Interval& interval) const = 0;
+  // A box that holds the whole shape, or std::nullopt for an unbounded one (a BVH keeps it in
+  // a list of its own). A search pads it for the intersection's rounding.
+  virtual std::optional<Box> bounds() const { return std::nullopt; }
 };
 
 // A mesh's triangles, in the order they were made, and a sphere they all lie inside: a ray

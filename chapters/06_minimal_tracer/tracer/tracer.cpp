@@ -13,7 +13,7 @@
 #include "rt/progress.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "scene_intersect.h"
+#include "scene_search.h"
 
 namespace rt {
 
@@ -62,9 +62,10 @@ std::vector<std::size_t> last_to_first(std::vector<std::size_t> ids) {
 
 class Tracer {
  public:
-  Tracer(const Scene& scene, const RenderOptions& options)
+  Tracer(const Scene& scene, const RenderOptions& options, const SceneSearch& search)
       : scene_(scene),
         options_(options),
+        search_(search),
         hits_(scene.contest_size ? k_contest_hits : Interval::in_front()),
         lift_(scene.contest_size ? 0 : k_spawn_relative),
         lights_(last_to_first(scene.lights())) {}
@@ -134,10 +135,7 @@ class Tracer {
  private:
   // The one search of the scene: the nearest object hit in the interval, ties to the smaller id.
   std::optional<NearestHit> nearest(const Ray& ray, const Interval& interval) const {
-    return rt::nearest(scene_.objects.size(), interval,
-                       [&](std::size_t id, const Interval& within) {
-                         return intersect(ray, scene_.objects[id], within);
-                       });
+    return search_.nearest(ray, interval);
   }
 
   // For lit(): the light if nothing lies between the point and it, else something that does.
@@ -170,10 +168,7 @@ class Tracer {
           hits_.min + k_outside_light_ulps * std::numeric_limits<real>::epsilon() * distance))
       return nearest_id(ray);
     const Interval before{hits_.min, t_light, hits_.min_end, End::open};
-    const std::optional<std::size_t> blocker =
-        first_blocker(scene_.objects.size(), before, [&](std::size_t id, const Interval& within) {
-          return id != light && is_hit(ray, scene_.objects[id], within);
-        });
+    const std::optional<std::size_t> blocker = search_.first_blocker(ray, before, light);
     return blocker ? blocker : light;
   }
 
@@ -184,6 +179,7 @@ class Tracer {
 
   const Scene& scene_;
   const RenderOptions& options_;
+  const SceneSearch& search_;
   const Interval hits_;  // which t count as a hit, for every ray
   const real
       lift_;  // secondary rays start this much times the sizes behind the point off the surface
@@ -229,7 +225,8 @@ Render render(const Scene& scene, const RenderOptions& options) {
   validate_image_size(out.width, out.height, "render");
   out.pixels.assign(std::size_t(out.width) * std::size_t(out.height), radiance(0));
   const CameraFrame frame = scene.contest_size ? CameraFrame{} : camera_frame(scene.camera);
-  const Tracer tracer(scene, options);
+  const ListSearch list(scene);
+  const Tracer tracer(scene, options, options.search ? *options.search : list);
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads =
       std::clamp(options.threads > 0 ? options.threads : int(hardware), 1, std::max(1, out.height));

@@ -14,6 +14,7 @@
 #include "minimal_tracer.h"  // RayCounts
 #include "rt/image.h"
 #include "scene.h"
+#include "scene_search.h"
 
 namespace rt {
 
@@ -36,6 +37,9 @@ struct RenderOptions {
   Shading shading = Shading::full;
   int threads = 0;       // 0: all hardware threads
   bool progress = true;  // a progress bar on a terminal for renders longer than a second
+  // How rays find their hits: nullptr is every object in turn (ListSearch); chapter 09's
+  // BVH gives the same picture, bit for bit, faster. It must be made for this scene.
+  const SceneSearch* search = nullptr;
 };
 
 struct Render {

@@ -1,5 +1,5 @@
 // tracer SCENE [options]: the course's Whitted-style tracer (see --help). The executable is
-// linked by the last chapter that adds kinds of object (chapter 07), which passes them in.
+// linked by chapter 09, the last chapter it needs, which passes in its kinds and searches.
 #include "tracer_cli.h"
 
 #include <algorithm>
@@ -16,7 +16,7 @@
 #include "rt/timer.h"
 #include "tracer.h"
 
-int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
+int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const SceneSearches& searches) {
   return rt::run_main("tracer", [&] {
     rt::TracerArgs args;
     rt::CommandLine cli = rt::tracer_command_line(args);
@@ -48,7 +48,19 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
                           : rt::prepare_output_path(diff);
     }
 
+    std::unique_ptr<rt::SceneSearch> search;
+    if (args.accel == "list") {
+      search = std::make_unique<rt::ListSearch>(scene);
+    } else {
+      const auto maker = searches.find(args.accel);
+      if (maker == searches.end())
+        throw rt::usage_error("--accel " + args.accel +
+                              ": not in this build; expected --accel list");
+      search = maker->second(scene);
+    }
+
     rt::RenderOptions options;
+    options.search = search.get();
     options.effects = effects == "all" ? rt::Effects::all() : rt::effects_needed(scene);
     options.threads = threads;
     if (shading == "colour") options.shading = rt::Shading::colour_only;
@@ -62,7 +74,8 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more) {
     }
     if (!png.empty()) rt::write_png(png, rt::to_image(result), rt::PngEncoding::linear);
     if (stats)
-      std::fprintf(ap ? stderr : stdout, "%s\n", rt::ray_statistics(result.counts).c_str());
+      std::fprintf(ap ? stderr : stdout, "%s\n%s\n", rt::ray_statistics(result.counts).c_str(),
+                   search->statistics().c_str());
 
     if (compare) {
       rt::ContestScene contest = rt::read_contest_scene(scene_path);

@@ -1,0 +1,47 @@
+#pragma once
+// scene_bvh.h: the course tracer's BVH search (tracer --accel bvh, the default). Every bounded
+// primitive of the scene (a sphere, a triangle, each triangle of a mesh, chapter 07's shapes)
+// is one primitive of the BVH, known by its padded box; planes, unbounded, are tested by every
+// ray as before. The primitives are numbered in the order of the file (a mesh's triangles in
+// their order inside it), so "the smaller id wins a tie" picks the same object, and the same
+// triangle of a mesh, as the list does: the picture is the list's, bit for bit.
+#include <cstdint>
+#include <vector>
+
+#include "bvh.h"
+#include "scene_search.h"
+
+namespace rt {
+
+// How far a primitive's box is grown beyond the shape, relative to the size of the scene
+// (its largest coordinate, the camera's included). An intersection decides "hit" with a
+// rounding error of a few ulps of the numbers it computes with, which are at most that size
+// (a ray starts at the eye or on a surface): 1024 ulps leaves a wide margin, and it is far
+// below anything that changes which nodes a ray visits.
+inline constexpr real k_box_margin_relative = 1024 * k_epsilon;
+
+class BvhSearch final : public SceneSearch {
+ public:
+  explicit BvhSearch(const Scene& scene);
+  std::optional<NearestHit> nearest(const Ray& ray, const Interval& interval) const override;
+  std::optional<std::size_t> first_blocker(const Ray& ray, const Interval& interval,
+                                           std::size_t skip) const override;
+  std::string statistics() const override;
+  const Bvh& bvh() const { return bvh_; }
+
+ private:
+  struct Primitive {
+    std::uint32_t object;    // its id in the scene
+    std::uint32_t triangle;  // for a mesh, which of its triangles; else 0
+  };
+  HitResult hit_of(std::size_t primitive, const Ray& ray, const Interval& interval) const;
+  bool is_hit(std::size_t primitive, const Ray& ray, const Interval& interval) const;
+
+  const Scene& scene_;
+  std::vector<Primitive> primitives_;       // in the order of the file
+  std::vector<std::uint32_t> unbounded_;    // the primitives outside the BVH (planes)
+  std::vector<std::uint32_t> bounded_ids_;  // BVH primitive i is primitives_[bounded_ids_[i]]
+  Bvh bvh_;
+};
+
+}  // namespace rt
