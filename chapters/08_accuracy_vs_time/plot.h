@@ -2,6 +2,7 @@
 // Chapter 08: a log-log scatter plot as SVG, made by the project's own code (a few dozen
 // lines of text; no library). One point per variant and precision, labelled.
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rt::study {
@@ -15,5 +16,14 @@ struct PlotPoint {
 // The SVG text of the plot.
 std::string log_log_plot(const std::string& title, const std::string& x_label,
                          const std::string& y_label, const std::vector<PlotPoint>& points);
+
+// A curve of measured points (x, y > 0), drawn as a line through its points (in the order
+// given) with the label in the legend: chapter 09's time per ray against triangles.
+struct PlotSeries {
+  std::string label;
+  std::vector<std::pair<double, double>> points;
+};
+std::string log_log_lines(const std::string& title, const std::string& x_label,
+                          const std::string& y_label, const std::vector<PlotSeries>& series);
 
 }  // namespace rt::study

@@ -14,3 +14,17 @@ target_include_directories(rt_ch09_bvh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rt_ch09_bvh PUBLIC rt_ch07)
 
 # Its command-line tests are rows of tests/command_lines/cases.txt.
+
+# What the BVH buys: ch09_benchmark (a benchmark, not a test), against Embree 3 where the build
+# finds it (Debian libembree-dev; optional: without it the benchmark says so and skips it).
+add_executable(ch09_benchmark bvh_benchmark.cpp)
+target_link_libraries(ch09_benchmark PRIVATE rt_ch09_bvh rt_ch08)
+find_package(embree 3 CONFIG QUIET)
+if(embree_FOUND)
+  message(STATUS "intersect: Embree ${embree_VERSION} (ch09_benchmark compares with it)")
+  target_link_libraries(ch09_benchmark PRIVATE embree)
+  target_compile_definitions(ch09_benchmark PRIVATE RT_HAVE_EMBREE=1)
+else()
+  message(STATUS "intersect: Embree 3 not found (ch09_benchmark runs without it; libembree-dev)")
+  target_compile_definitions(ch09_benchmark PRIVATE RT_HAVE_EMBREE=0)
+endif()
