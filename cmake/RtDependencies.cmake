@@ -1,4 +1,4 @@
-# The three dependencies, found on the system (never downloaded, never vendored).
+# The dependencies, found on the system (never downloaded, never vendored).
 # A missing one stops the configure step with one line naming the package to install.
 
 function(rt_missing what debian_package)
@@ -47,6 +47,13 @@ endif()
 find_package(nlohmann_json 3 CONFIG QUIET)
 if(NOT nlohmann_json_FOUND)
   rt_missing("nlohmann-json (JSON scene files)" "nlohmann-json3-dev")
+endif()
+
+# --- tinyobjloader: Wavefront OBJ meshes in JSON scenes (chapter 09) ---------------------
+# Its double-precision build: coordinates are read as the file writes them, not rounded to float.
+find_package(tinyobjloader CONFIG QUIET)
+if(NOT TARGET tinyobjloader::tinyobjloader_double)
+  rt_missing("tinyobjloader (OBJ meshes, in double precision)" "libtinyobjloader-dev")
 endif()
 
 set(THREADS_PREFER_PTHREAD_FLAG ON)

@@ -11,5 +11,6 @@ endfunction()
 rt_fuzz_target(fuzz_contest_scene rt_ch06)
 rt_fuzz_target(fuzz_json_scene rt_ch07)
 rt_fuzz_target(fuzz_command_line rt_ch06 rt_tool_command_lines)
+rt_fuzz_target(fuzz_obj rt_ch09_bvh)
 
-add_custom_target(fuzz-targets DEPENDS fuzz_contest_scene fuzz_json_scene fuzz_command_line)
+add_custom_target(fuzz-targets DEPENDS fuzz_contest_scene fuzz_json_scene fuzz_command_line fuzz_obj)

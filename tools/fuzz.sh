@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # tools/fuzz.sh [BUILD_DIR] [SECONDS]: runs every libFuzzer target of a fuzz build (cmake
-# --workflow --preset fuzz, or the clang preset) for SECONDS (default 60), all three at once,
+# --workflow --preset fuzz, or the clang preset) for SECONDS (default 60), all four at once,
 # the way CI does. Fails on any crash,
 # leak, undefined behaviour (UBSan aborts), an input slower than 10 s (libFuzzer's -timeout) or
 # a run that does not end (timeout below). The corpora start from the project's own scenes,
@@ -21,10 +21,11 @@ seed() {  # seed TARGET FILES...: copy the seed files into the target's corpus
 seed fuzz_contest_scene "$scenes"/contest/*.h "$bad"/*.h "$root"/tests/ch06/good_scenes/*.h
 seed fuzz_json_scene "$scenes"/*.json "$bad"/*.json "$root"/chapters/07_more_primitives/scenes/*.json "$root"/tests/ch07/bad_scenes/*.json
 seed fuzz_command_line "$root"/fuzz/corpus/command_line/*
+seed fuzz_obj "$root"/chapters/09_acceleration/scenes/models/*.obj "$root"/tests/ch09/bad_objs/*.obj
 mkdir -p "$build/artifacts"
 
-targets="fuzz_contest_scene fuzz_json_scene fuzz_command_line"
-# All at once: on a 2-core machine three targets share the cores for SECONDS of wall time.
+targets="fuzz_contest_scene fuzz_json_scene fuzz_command_line fuzz_obj"
+# All at once: on a 2-core machine four targets share the cores for SECONDS of wall time.
 for target in $targets; do
   # -seed fixes the mutation sequence; -timeout makes one slow input a failure; the outer
   # timeout catches a hang that libFuzzer itself cannot interrupt.

@@ -179,7 +179,7 @@ Row measure(std::size_t target, int size, int runs, int hardware, bool brute) {
   scene.materials.push_back({});
   std::vector<Triangle> triangles = bumpy_sphere(target);
   const Sphere bound = bounding_sphere(triangles);
-  scene.objects.push_back({TriangleMesh{triangles, bound}, 0});
+  scene.objects.push_back({TriangleMesh{triangles, bound, {}}, 0});
   Row row;
   row.triangles = triangles.size();
 

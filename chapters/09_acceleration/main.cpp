@@ -1,16 +1,20 @@
 // Chapter 09: boxes rendered with the slab test alone (the bounding volumes a BVH tests), then
 // the naive slab test against the rounding-safe one: grazing rays it misses, and what each
-// costs per test.
+// costs per test; then models from OBJ files rendered through the BVH and without it.
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
 #include "box.h"
 #include "box_variants.h"
+#include "more_primitives.h"
+#include "obj_mesh.h"
 #include "render.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/timer.h"
+#include "scene_bvh.h"
+#include "tracer.h"
 
 namespace {
 
@@ -42,6 +46,102 @@ Misses count_misses(const rt::Box& box, const std::vector<rt::Ray>& rays) {
   return m;
 }
 
+// Step 1: the boxes, each pixel the nearest box by t_enter shaded by its distance (the flat box
+// is hit like the others). Returns the milliseconds it took.
+double render_boxes(const std::string& path, int width, int height) {
+  rt::Timer timer;
+  const rt::CameraFrame camera =
+      rt::camera_frame({{2.5, 2.2, 4.5}, {0, -0.3, -0.5}, {0, 1, 0}, 40, width, height});
+  const rt::Image image = rt::render(camera, [](const rt::Ray& ray) {
+    rt::real nearest = rt::k_infinity;
+    rt::color colour{0.1f, 0.1f, 0.12f};
+    for (const auto& [box, box_colour] : k_boxes)
+      if (const auto span = rt::intersect(ray, box, rt::Interval::in_front());
+          span && span->t_enter < nearest) {
+        nearest = span->t_enter;
+        colour = box_colour * float(6 / (6 + span->t_enter));
+      }
+    return colour;
+  });
+  const double ms = timer.milliseconds();
+  rt::write_png(path, image);
+  return ms;
+}
+
+constexpr int k_rays = 200000;
+
+// Step 2: grazing rays at boxes near and far, missed by the naive test and the safe one.
+void measure_grazing_misses() {
+  std::printf("  grazing rays: %d rays from near the eye aimed at points on a box's edges\n",
+              k_rays);
+  std::printf("    %-10s %10s %14s %14s %16s\n", "offset", "touching", "naive misses",
+              "safe misses", "safe, not touching");
+  for (const rt::real offset : {1.0, 1e4, 1e8}) {
+    // A box about 1 in size at `offset` from the eye (at the world origin): t ~ offset.
+    const rt::vec3 centre = offset * rt::vec3(0.6, -0.48, 0.64);
+    const rt::Box box{centre - rt::vec3(0.5, 0.35, 0.45), centre + rt::vec3(0.5, 0.35, 0.45)};
+    const Misses m = count_misses(box, rt::rays_at_box_edges(box, {0, 0, 0}, 0.01, k_rays, 0x09e0));
+    std::printf("    %-10g %10d %14d %14d %16d\n", offset, m.touching, m.naive_missed,
+                m.safe_missed, m.safe_extra);
+  }
+}
+
+// Step 3: what each test costs. Rays from around (3, 2.5, 4) at a box near the origin, about
+// half of them hitting it, timed in turns, one pass of each per round, so that a slow moment
+// of a shared machine falls on both; the median round of each is kept.
+void measure_cost() {
+  const rt::Box box{{-0.5, -0.35, -0.45}, {0.5, 0.35, 0.45}};
+  const std::vector<rt::Ray> rays = rt::rays_at_box_edges(box, {3, 2.5, 4}, 1.5, k_rays, 0x09e1);
+  constexpr int k_rounds = 9;
+  std::vector<double> naive_times, safe_times;
+  volatile double checksum = 0;
+  const auto pass = [&](auto&& test) {
+    rt::Timer timer;
+    double sum = 0;
+    for (const rt::Ray& ray : rays)
+      if (const auto span = test(ray, box, rt::Interval::in_front())) sum += span->t_enter;
+    checksum = checksum + sum;
+    return timer.seconds() * 1e9 / double(rays.size());
+  };
+  const auto safe = [](const rt::Ray& r, const rt::Box& b, const rt::Interval& i) {
+    return rt::intersect(r, b, i);
+  };
+  for (int round = 0; round < k_rounds; ++round) {
+    naive_times.push_back(pass(rt::intersect_naive));
+    safe_times.push_back(pass(safe));
+  }
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const double naive_ns = median(naive_times), safe_ns = median(safe_times);
+  std::printf(
+      "  cost: %.2f ns per ray-box test naive, %.2f ns rounding-safe (ratio %.2f; median "
+      "of %d rounds, in turns, over %zu tests; on %s)\n",
+      naive_ns, safe_ns, safe_ns / naive_ns, k_rounds, rays.size(),
+      rt::machine_description().c_str());
+}
+
+// Step 4: models from OBJ files (scenes/models.json) rendered by the course tracer through the
+// BVH, and through every object in turn: the same picture, bit for bit, in less time.
+void render_models(const std::string& path) {
+  const rt::Scene scene = rt::read_scene(std::string(RT_CH09_SCENE_DIR) + "/models.json",
+                                         rt::more_primitive_kinds(), rt::obj_mesh_sources());
+  rt::RenderOptions options;
+  options.effects = rt::effects_needed(scene);
+  options.progress = false;
+  const rt::Render list = rt::render(scene, options);
+  const rt::BvhSearch bvh(scene);
+  options.search = &bvh;
+  const rt::Render fast = rt::render(scene, options);
+  rt::write_png(path, rt::to_image(fast), rt::PngEncoding::linear);
+  std::printf(
+      "  models.json (%zu triangles from OBJ files): every object in turn %.3f s, the BVH %.3f s "
+      "(%.1fx; %s); the same picture: %s\n",
+      scene.triangle_count(), list.seconds, fast.seconds, list.seconds / fast.seconds,
+      rt::describe(bvh.bvh().stats()).c_str(), list.pixels == fast.pixels ? "yes" : "NO");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,79 +149,20 @@ int main(int argc, char** argv) {
     std::string out_dir = rt::k_default_image_dir;
     int width = 320, height = 240;
     rt::CommandLine cli("ch09_acceleration",
-                        "Chapter 09: the ray-box slab test; boxes, and grazing rays measured.");
+                        "Chapter 09: the ray-box slab test; boxes, grazing rays measured; models "
+                        "from OBJ files through the BVH.");
     cli.picture_options(out_dir, width, height);
     if (!cli.parse(argc, argv)) return 0;
-    const std::string path = rt::prepare_output_path(out_dir, "09_boxes.png");
-
-    rt::Timer timer;
-    const rt::CameraFrame camera =
-        rt::camera_frame({{2.5, 2.2, 4.5}, {0, -0.3, -0.5}, {0, 1, 0}, 40, width, height});
-    // The nearest box by t_enter, shaded by its distance; the flat box is hit like the others.
-    const rt::Image image = rt::render(camera, [](const rt::Ray& ray) {
-      rt::real nearest = rt::k_infinity;
-      rt::color colour{0.1f, 0.1f, 0.12f};
-      for (const auto& [box, box_colour] : k_boxes)
-        if (const auto span = rt::intersect(ray, box, rt::Interval::in_front());
-            span && span->t_enter < nearest) {
-          nearest = span->t_enter;
-          colour = box_colour * float(6 / (6 + span->t_enter));
-        }
-      return colour;
-    });
-    const double render_ms = timer.milliseconds();
-    rt::write_png(path, image);
-
-    constexpr int k_rays = 200000;
-    std::printf("  grazing rays: %d rays from near the eye aimed at points on a box's edges\n",
-                k_rays);
-    std::printf("    %-10s %10s %14s %14s %16s\n", "offset", "touching", "naive misses",
-                "safe misses", "safe, not touching");
-    for (const rt::real offset : {1.0, 1e4, 1e8}) {
-      // A box about 1 in size at `offset` from the eye (at the world origin): t ~ offset.
-      const rt::vec3 centre = offset * rt::vec3(0.6, -0.48, 0.64);
-      const rt::Box box{centre - rt::vec3(0.5, 0.35, 0.45), centre + rt::vec3(0.5, 0.35, 0.45)};
-      const Misses m =
-          count_misses(box, rt::rays_at_box_edges(box, {0, 0, 0}, 0.01, k_rays, 0x09e0));
-      std::printf("    %-10g %10d %14d %14d %16d\n", offset, m.touching, m.naive_missed,
-                  m.safe_missed, m.safe_extra);
-    }
-
-    // Cost: rays from around (3, 2.5, 4) at a box near the origin, about half of them hitting it.
-    const rt::Box box{{-0.5, -0.35, -0.45}, {0.5, 0.35, 0.45}};
-    const std::vector<rt::Ray> rays = rt::rays_at_box_edges(box, {3, 2.5, 4}, 1.5, k_rays, 0x09e1);
-    // The two are timed in turns, one pass of each per round, so that a slow moment of a
-    // shared machine falls on both; the median round of each is kept.
-    constexpr int k_rounds = 9;
-    std::vector<double> naive_times, safe_times;
-    volatile double checksum = 0;
-    const auto pass = [&](auto&& test) {
-      rt::Timer timer;
-      double sum = 0;
-      for (const rt::Ray& ray : rays)
-        if (const auto span = test(ray, box, rt::Interval::in_front())) sum += span->t_enter;
-      checksum = checksum + sum;
-      return timer.seconds() * 1e9 / double(rays.size());
-    };
-    const auto safe = [](const rt::Ray& r, const rt::Box& b, const rt::Interval& i) {
-      return rt::intersect(r, b, i);
-    };
-    for (int round = 0; round < k_rounds; ++round) {
-      naive_times.push_back(pass(rt::intersect_naive));
-      safe_times.push_back(pass(safe));
-    }
-    const auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v[v.size() / 2];
-    };
-    const double naive_ns = median(naive_times), safe_ns = median(safe_times);
+    const std::string boxes = rt::prepare_output_path(out_dir, "09_boxes.png");
+    const std::string models = rt::prepare_output_path(out_dir, "09_models.png");
+    const double render_ms = render_boxes(boxes, width, height);
+    measure_grazing_misses();
+    measure_cost();
+    render_models(models);
     std::printf(
-        "  cost: %.2f ns per ray-box test naive, %.2f ns rounding-safe (ratio %.2f; median "
-        "of %d rounds, in turns, over %zu tests; on %s)\n",
-        naive_ns, safe_ns, safe_ns / naive_ns, k_rounds, rays.size(),
-        rt::machine_description().c_str());
-    std::printf("ch09_acceleration: %zu boxes by the slab test, %d x %d rays -> %s in %.0f ms\n",
-                k_boxes.size(), width, height, path.c_str(), render_ms);
+        "ch09_acceleration: %zu boxes by the slab test, %d x %d rays -> %s in %.0f ms; "
+        "the models -> %s\n",
+        k_boxes.size(), width, height, boxes.c_str(), render_ms, models.c_str());
     return 0;
   });
 }

@@ -57,7 +57,7 @@ HitResult BvhSearch::hit_of(std::size_t primitive, const Ray& ray, const Interva
   const Primitive& p = primitives_[primitive];
   const SceneObject& object = scene_.objects[p.object];
   if (const TriangleMesh* mesh = std::get_if<TriangleMesh>(&object.shape))
-    return intersect(ray, mesh->triangles[p.triangle], interval);
+    return intersect(ray, *mesh, p.triangle, interval);
   return intersect(ray, object, interval);
 }
 

@@ -1,14 +1,16 @@
 // The course tracer, `tracer --help`: chapter 06's command line (tracer/tracer_cli.cpp) with
 // chapter 07's cylinders, cones and tori among the kinds of object a JSON scene may hold, and
-// this chapter's BVH as the way rays find their hits (--accel bvh, the default).
+// meshes from OBJ files, and this chapter's BVH as the way rays find their hits (--accel bvh,
+// the default).
 #include <memory>
 
 #include "more_primitives.h"
+#include "obj_mesh.h"
 #include "scene_bvh.h"
 #include "tracer_cli.h"
 
 int main(int argc, char** argv) {
   const rt::SceneSearches searches{
       {"bvh", [](const rt::Scene& scene) { return std::make_unique<rt::BvhSearch>(scene); }}};
-  return rt::tracer_main(argc, argv, rt::more_primitive_kinds(), searches);
+  return rt::tracer_main(argc, argv, rt::more_primitive_kinds(), rt::obj_mesh_sources(), searches);
 }

@@ -12,6 +12,7 @@
 
 #include "box_variants.h"
 #include "more_primitives.h"
+#include "obj_mesh.h"
 #include "rt_test.h"
 #include "scene_bvh.h"
 #include "tracer.h"
@@ -201,12 +202,12 @@ TEST_CASE("the BVH's slab test never refuses a box that a ray touches, at any sc
 
 TEST_CASE("with the BVH the course's scenes render bit for bit as with the list", "[ch09]") {
   std::vector<std::string> files = {std::string(RT_CH06_SCENE_DIR) + "/contest/test1.h"};
-  for (const char* dir : {RT_CH06_SCENE_DIR, RT_CH07_SCENE_DIR})
+  for (const char* dir : {RT_CH06_SCENE_DIR, RT_CH07_SCENE_DIR, RT_CH09_SCENE_DIR})
     for (const auto& entry : std::filesystem::directory_iterator(dir))
       if (entry.path().extension() == ".json") files.push_back(entry.path().string());
   std::sort(files.begin(), files.end());
   for (const std::string& file : files) {
-    Scene scene = read_scene(file, more_primitive_kinds());
+    Scene scene = read_scene(file, more_primitive_kinds(), obj_mesh_sources());
     // Smaller, the same picture's rays: a quarter of the width and height.
     if (scene.contest_size)
       scene.contest_size = 64;

@@ -205,8 +205,8 @@ std::size_t triangles_asked(const json& o, std::string& where) {
 
 // The triangles the objects ask for, counted before any mesh is made, so that a scene over the
 // budget costs nothing to refuse.
-void check_triangle_budget(const json& objects, const std::string& name,
-                           std::size_t max_triangles) {
+std::size_t check_triangle_budget(const json& objects, const std::string& name,
+                                  std::size_t max_triangles) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < objects.size(); ++i) {
     std::string where;
@@ -216,6 +216,7 @@ void check_triangle_budget(const json& objects, const std::string& name,
           .fail("the scene would have " + std::to_string(count) + " triangles; expected at most " +
                 std::to_string(max_triangles));
   }
+  return count;
 }
 
 Sphere read_sphere(const SceneReader& s) {
@@ -242,7 +243,16 @@ Triangle read_triangle(const SceneReader& t) {
   return triangle;
 }
 
-TriangleMesh read_mesh(const SceneReader& m) {
+TriangleMesh read_mesh(const SceneReader& m, const MeshSources& sources,
+                       std::size_t& triangles_left) {
+  for (const auto& [key, source] : sources)
+    if (m.has(key.c_str())) {
+      TriangleMesh made = source(m, triangles_left);
+      triangles_left -= std::min(triangles_left, made.triangles.size());
+      return made;
+    }
+  std::string kinds = "icosphere, box";
+  for (const auto& source : sources) kinds += ", " + source.first;
   Mesh mesh;
   if (m.has("icosphere")) {
     const SceneReader s = m.object("icosphere");
@@ -258,16 +268,16 @@ TriangleMesh read_mesh(const SceneReader& m) {
     mesh = box(lo, hi);
     b.no_other_keys("min or max");
   } else {
-    m.fail("expected icosphere or box");
+    m.fail("expected one of " + kinds);
   }
-  m.no_other_keys("icosphere or box");
+  m.no_other_keys("one of " + kinds);
   std::vector<Triangle> triangles;
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
     const auto [a, b, c] = mesh.corners(k);
     triangles.push_back({a, b, c});
   }
   const Sphere bound = bounding_sphere(triangles);
-  return {std::move(triangles), bound};
+  return {std::move(triangles), bound, {}};
 }
 
 // The kinds of object a scene may hold: the four of this chapter, then `more`.
@@ -284,7 +294,8 @@ struct Kinds {
 };
 
 SceneObject read_object(const SceneReader& o, const Kinds& kinds,
-                        const std::map<std::string, std::size_t>& index_of) {
+                        const std::map<std::string, std::size_t>& index_of,
+                        const MeshSources& meshes, std::size_t& triangles_left) {
   int count =
       int(o.has("sphere")) + int(o.has("plane")) + int(o.has("triangle")) + int(o.has("mesh"));
   for (const auto& kind : kinds.more) count += int(o.has(kind.first.c_str()));
@@ -301,7 +312,7 @@ SceneObject read_object(const SceneReader& o, const Kinds& kinds,
   else if (o.has("triangle"))
     object.shape = read_triangle(o.object("triangle"));
   else
-    object.shape = read_mesh(o.object("mesh"));
+    object.shape = read_mesh(o.object("mesh"), meshes, triangles_left);
   const std::string material = o.text("material");
   const auto found = index_of.find(material);
   if (found == index_of.end())
@@ -314,7 +325,7 @@ SceneObject read_object(const SceneReader& o, const Kinds& kinds,
 }  // namespace
 
 Scene parse_json_scene(const std::string& text, const std::string& name, const ObjectKinds& more,
-                       std::size_t max_triangles) {
+                       std::size_t max_triangles, const MeshSources& meshes) {
   const json root = parse_strict(text, name);
   const SceneReader r(root, "scene", name);
   Scene scene;
@@ -324,21 +335,23 @@ Scene parse_json_scene(const std::string& text, const std::string& name, const O
   const std::map<std::string, std::size_t> index_of = read_materials(r, scene);
   const json& objects = r.raw("objects");
   if (!objects.is_array()) r.at("objects").fail("expected an array of objects");
-  check_triangle_budget(objects, name, max_triangles);
+  // What meshes from other sources (a file) may still hold: counted as they are read.
+  std::size_t triangles_left = max_triangles - check_triangle_budget(objects, name, max_triangles);
   const Kinds kinds(more);
   for (std::size_t i = 0; i < objects.size(); ++i)
-    scene.objects.push_back(read_object(
-        SceneReader(objects[i], "objects[" + std::to_string(i) + "]", name), kinds, index_of));
+    scene.objects.push_back(
+        read_object(SceneReader(objects[i], "objects[" + std::to_string(i) + "]", name), kinds,
+                    index_of, meshes, triangles_left));
   r.no_other_keys("camera, depth, ambient, materials or objects");
   return scene;
 }
 
-Scene read_scene(const std::string& path, const ObjectKinds& more) {
+Scene read_scene(const std::string& path, const ObjectKinds& more, const MeshSources& meshes) {
   if (path.size() >= 2 && path.compare(path.size() - 2, 2, ".h") == 0)
     return from_contest(read_contest_scene(path));
   const std::string text = read_file(path, "scene file");
   try {
-    return parse_json_scene(text, path, more);
+    return parse_json_scene(text, path, more, k_max_scene_triangles, meshes);
   } catch (const invalid_input& e) {
     // A contest header under another name (scene.H, scene.txt) fails as JSON at its first
     // character, which helps no one: say how the two formats are told apart.

@@ -6,6 +6,7 @@
 // depth. Lights are the spheres whose material has kl > 0, as in the contest. A scene comes
 // from a contest header (read_scene on a .h file) or from the course's JSON format
 // (docs/06_minimal_tracer.md, "Scene files").
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -48,6 +49,9 @@ class Shape {
 struct TriangleMesh {
   std::vector<Triangle> triangles;
   Sphere bound;
+  // Each triangle's normals at its corners a, b, c (a model from a file): the hit's normal is
+  // theirs, blended by the hit's barycentric weights (chapter 05). Empty: each triangle flat.
+  std::vector<std::array<vec3, 3>> normals;
 };
 
 using ShapeHandle = std::shared_ptr<const Shape>;
@@ -105,15 +109,24 @@ class SceneReader;
 using ObjectKind = std::function<std::shared_ptr<const Shape>(const SceneReader& object)>;
 using ObjectKinds = std::map<std::string, ObjectKind>;
 
+// More sources of meshes for JSON scenes, beside icosphere and box: the key inside "mesh"
+// ("obj", chapter 09) and how to read it, with at most max_triangles triangles (throwing
+// through the reader on any bad value, or beyond that).
+using MeshSource = std::function<TriangleMesh(const SceneReader& mesh, std::size_t max_triangles)>;
+using MeshSources = std::map<std::string, MeshSource>;
+
 // A scene file: a contest header (name ending in .h) or a JSON scene with sphere, plane,
 // triangle and mesh objects and the kinds in `more`. Throws rt::invalid_input with one line
 // "FILE: where: what is wrong; what was expected", rt::io_error when unreadable. A JSON scene
 // is refused when it has more than max_triangles triangles (counted before any mesh is made;
 // the fuzzer passes a smaller budget, to spend its time on the parser).
-Scene read_scene(const std::string& path, const ObjectKinds& more = {});
+// Meshes may also come from the sources in `meshes`.
+Scene read_scene(const std::string& path, const ObjectKinds& more = {},
+                 const MeshSources& meshes = {});
 Scene parse_json_scene(const std::string& text, const std::string& name,
                        const ObjectKinds& more = {},
-                       std::size_t max_triangles = k_max_scene_triangles);
+                       std::size_t max_triangles = k_max_scene_triangles,
+                       const MeshSources& meshes = {});
 
 // A bounding sphere of a list of triangles (centre of the corners' box, radius to the
 // farthest corner, a little larger so that rounding cannot cut a corner off).

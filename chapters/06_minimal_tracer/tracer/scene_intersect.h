@@ -23,6 +23,26 @@ inline bool clearly_misses(const Ray& ray, const Sphere& sphere, const Interval&
 
 }  // namespace scene_detail
 
+// Triangle i of the mesh: chapter 05's intersection, and for a mesh with corner normals the
+// hit's normal blended from them by its barycentric weights (chapter 05's weights' first use),
+// turned to the side of the triangle's own normal so that front_face and the side a secondary
+// ray leaves to stay the triangle's.
+inline HitResult intersect(const Ray& ray, const TriangleMesh& mesh, std::size_t i,
+                           const Interval& interval) {
+  HitResult hit = intersect(ray, mesh.triangles[i], interval);
+  if (hit && !mesh.normals.empty()) {
+    const std::array<vec3, 3>& n = mesh.normals[i];
+    const vec3& w = hit->barycentric;
+    const vec3 blended = w.x * n[0] + w.y * n[1] + w.z * n[2];
+    // A blend of normals pointing apart can be 0: the triangle's own normal stays.
+    if (glm::length(blended) > 0) {
+      const vec3 shading = glm::normalize(blended);
+      hit->normal = glm::dot(shading, hit->normal) < 0 ? -shading : shading;
+    }
+  }
+  return hit;
+}
+
 // The object's intersection, with the contract of rt::intersect (the nearest hit in the
 // interval, or std::nullopt): chapter 02's sphere, 03's plane, 05's triangle (a mesh: its
 // nearest triangle, ties to the first), or the shape's own. For a bounded object it first
@@ -39,10 +59,9 @@ inline HitResult intersect(const Ray& ray, const SceneObject& object, const Inte
     HitResult operator()(const Triangle& t) const { return intersect(ray, t, interval); }
     HitResult operator()(const TriangleMesh& mesh) const {
       if (!scene_detail::may_hit(ray, mesh, interval)) return std::nullopt;
-      const std::optional<NearestHit> found =
-          nearest(mesh.triangles.size(), interval, [&](std::size_t i, const Interval& within) {
-            return intersect(ray, mesh.triangles[i], within);
-          });
+      const std::optional<NearestHit> found = nearest(
+          mesh.triangles.size(), interval,
+          [&](std::size_t i, const Interval& within) { return intersect(ray, mesh, i, within); });
       return found ? HitResult(found->hit) : std::nullopt;
     }
     HitResult operator()(const ShapeHandle& shape) const { return shape->intersect(ray, interval); }

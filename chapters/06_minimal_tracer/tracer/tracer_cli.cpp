@@ -16,7 +16,8 @@
 #include "rt/timer.h"
 #include "tracer.h"
 
-int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const SceneSearches& searches) {
+int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const MeshSources& meshes,
+                    const SceneSearches& searches) {
   return rt::run_main("tracer", [&] {
     rt::TracerArgs args;
     rt::CommandLine cli = rt::tracer_command_line(args);
@@ -32,7 +33,7 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const SceneS
         {{png, "--png"},
          {compare ? (diff.empty() ? rt::k_default_image_dir + "/difference.png" : diff) : "",
           "--diff"}});
-    rt::Scene scene = rt::read_scene(scene_path, more);
+    rt::Scene scene = rt::read_scene(scene_path, more, meshes);
     if (size) {
       if (!scene.contest_size)
         throw rt::usage_error(

@@ -17,8 +17,10 @@ using SceneSearchMaker = std::function<std::unique_ptr<SceneSearch>(const Scene&
 using SceneSearches = std::map<std::string, SceneSearchMaker>;
 
 // Runs `tracer` with argv; JSON scenes may use the kinds in `more` besides sphere, plane,
-// triangle and mesh, and --accel the searches in `searches`. Returns the exit code
+// triangle and mesh, meshes from the sources in `meshes` and --accel the searches in
+// `searches`. Returns the exit code
 // (rt::run_main's).
-int tracer_main(int argc, char** argv, const ObjectKinds& more, const SceneSearches& searches);
+int tracer_main(int argc, char** argv, const ObjectKinds& more, const MeshSources& meshes,
+                const SceneSearches& searches);
 
 }  // namespace rt

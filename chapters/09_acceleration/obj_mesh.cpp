@@ -1,0 +1,278 @@
+#include "obj_mesh.h"
+
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+
+#include "rt/error.h"
+#include "rt/file.h"
+
+namespace rt {
+namespace {
+
+// --- The strict check, line by line -------------------------------------------------------
+// tinyobjloader reads leniently (a "v 0 0 x" is a vertex at the origin, an index beyond the
+// vertices a warning): every line is checked here first, so that a bad file is refused with
+// its line, never read as a different mesh.
+
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && (line[i] == ' ' || line[i] == '\t' || line[i] == '\r')) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r') ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+class ObjChecker {
+ public:
+  ObjChecker(const std::string& text, const std::string& name) : name_(name) {
+    // The counts of the whole file first: an index may refer to a vertex defined later.
+    for_each_line(text, [&](const std::vector<std::string_view>& w) {
+      if (w[0] == "v") ++vertices_;
+      if (w[0] == "vn") ++normals_;
+      if (w[0] == "vt") ++texture_;
+    });
+    std::size_t v = 0, vn = 0, vt = 0;
+    for_each_line(text, [&](const std::vector<std::string_view>& w) {
+      const std::string_view s = w[0];
+      if (s == "v") {
+        check_numbers(w, 3, 7, "a vertex v x y z (an optional w or colour after it)", true);
+        ++v;
+      } else if (s == "vn") {
+        check_numbers(w, 3, 3, "a normal vn x y z", false);
+        real length = 0;
+        for (int i = 1; i <= 3; ++i) length = std::max(length, std::abs(number(w[std::size_t(i)])));
+        if (length == 0) fail("the normal has length 0; expected a direction");
+        ++vn;
+      } else if (s == "vt") {
+        check_numbers(w, 1, 3, "texture coordinates vt u [v [w]]", false);
+        ++vt;
+      } else if (s == "f") {
+        if (w.size() < 4)
+          fail("a face with " + std::to_string(w.size() - 1) + " corners; expected at least 3");
+        for (std::size_t i = 1; i < w.size(); ++i) check_corner(w[i], v, vt, vn);
+      } else if (s != "o" && s != "g" && s != "s" && s != "usemtl" && s != "mtllib" && s != "l" &&
+                 s != "p") {
+        fail("unknown statement '" + std::string(s) +
+             "'; expected v, vn, vt, f, o, g, s, usemtl, mtllib, l or p (or a # comment)");
+      }
+    });
+  }
+
+ private:
+  template <class Each>
+  void for_each_line(const std::string& text, Each&& each) {
+    line_ = 0;
+    std::size_t start = 0;
+    while (start <= text.size()) {
+      std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) end = text.size();
+      ++line_;
+      std::string_view line(text.data() + start, end - start);
+      line = line.substr(0, line.find('#'));
+      const std::vector<std::string_view> w = words(line);
+      if (!w.empty()) each(w);
+      start = end + 1;
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw invalid_input(name_ + ":" + std::to_string(line_) + ": " + what);
+  }
+
+  real number(std::string_view word) const {
+    real x = 0;
+    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), x);
+    if (error != std::errc() || end != word.data() + word.size()) {
+      if (error == std::errc::result_out_of_range)
+        fail("'" + std::string(word) + "' is out of range; expected numbers within +-" +
+             number_text(k_max_coordinate));
+      fail("'" + std::string(word) + "' is not a number; expected a number such as 0.25 or -1e3");
+    }
+    return x;
+  }
+
+  void check_numbers(const std::vector<std::string_view>& w, std::size_t least, std::size_t most,
+                     const std::string& expected, bool coordinates) const {
+    if (w.size() - 1 < least || w.size() - 1 > most)
+      fail(std::to_string(w.size() - 1) + " numbers; expected " + expected);
+    for (std::size_t i = 1; i < w.size(); ++i) {
+      const real x = number(w[i]);
+      if (!std::isfinite(x))
+        fail("'" + std::string(w[i]) + "' is not finite; expected finite numbers");
+      if (coordinates && i <= 3 && !(std::abs(x) <= k_max_coordinate))
+        fail("'" + std::string(w[i]) + "' is out of range; expected coordinates within +-" +
+             number_text(k_max_coordinate));
+    }
+  }
+
+  // One index of a corner: 1-based, or negative (from the last one so far); never 0. `what`
+  // and `what_plural` name the kind ("vertex", "vertices").
+  void check_index(std::string_view word, std::size_t so_far, std::size_t total, const char* what,
+                   const char* what_plural) const {
+    long long i = 0;
+    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), i);
+    if (error != std::errc() || end != word.data() + word.size())
+      fail("'" + std::string(word) + "' is not an index; expected a whole number (1 is the first " +
+           what + ")");
+    if (i == 0)
+      fail("index 0; expected 1 for the first " + std::string(what) +
+           " (OBJ counts from 1), or -1 for the last");
+    const bool in_range = i > 0 ? std::size_t(i) <= total : std::size_t(-i) <= so_far;
+    if (!in_range)
+      fail("index " + std::to_string(i) + " is beyond the " +
+           std::to_string(i > 0 ? total : so_far) + " " + what_plural +
+           (i > 0 ? " of the file" : " so far") + "; expected an index of one that exists");
+  }
+
+  // v, v/t, v//n or v/t/n.
+  void check_corner(std::string_view corner, std::size_t v, std::size_t vt, std::size_t vn) const {
+    const std::size_t a = corner.find('/');
+    check_index(corner.substr(0, a), v, vertices_, "vertex", "vertices");
+    if (a == std::string_view::npos) return;
+    const std::size_t b = corner.find('/', a + 1);
+    const std::string_view t = corner.substr(a + 1, b == std::string_view::npos ? b : b - a - 1);
+    if (!t.empty()) check_index(t, vt, texture_, "texture coordinate", "texture coordinates");
+    if (b == std::string_view::npos) return;
+    check_index(corner.substr(b + 1), vn, normals_, "normal", "normals");
+  }
+
+  const std::string& name_;
+  std::size_t line_ = 0;
+  std::size_t vertices_ = 0, normals_ = 0, texture_ = 0;
+};
+
+vec3 vertex(const tinyobj::attrib_t& attrib, int index) {
+  const std::size_t i = 3 * std::size_t(index);
+  return {attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
+}
+vec3 normal(const tinyobj::attrib_t& attrib, int index) {
+  const std::size_t i = 3 * std::size_t(index);
+  return {attrib.normals[i], attrib.normals[i + 1], attrib.normals[i + 2]};
+}
+
+}  // namespace
+
+ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t max_triangles) {
+  const ObjChecker checked(text, name);
+  tinyobj::ObjReader reader;
+  tinyobj::ObjReaderConfig config;
+  config.triangulate = true;
+  config.vertex_color = false;
+  if (!reader.ParseFromString(text, "", config))
+    throw invalid_input(name + ": " + reader.Error().substr(0, reader.Error().find('\n')) +
+                        "; expected a Wavefront OBJ file");
+  const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  ObjMesh mesh;
+  bool any_normals = false;
+  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    const std::vector<tinyobj::index_t>& corners = shape.mesh.indices;
+    for (std::size_t f = 0; f + 2 < corners.size(); f += 3) {
+      const Triangle t{vertex(attrib, corners[f].vertex_index),
+                       vertex(attrib, corners[f + 1].vertex_index),
+                       vertex(attrib, corners[f + 2].vertex_index)};
+      // A triangle without an area can never be hit: left out (models have some).
+      const vec3 own = glm::cross(t.b - t.a, t.c - t.a);
+      if (!(glm::length(own) > 0)) continue;
+      if (mesh.triangles.size() == max_triangles)
+        throw invalid_input(name + ": more than " + std::to_string(max_triangles) +
+                            " triangles; expected at most that many in the scene");
+      mesh.triangles.push_back(t);
+      std::array<vec3, 3> n;
+      bool has_normals = true;
+      for (std::size_t k = 0; k < 3; ++k) {
+        has_normals = has_normals && corners[f + k].normal_index >= 0;
+        if (has_normals) n[k] = glm::normalize(normal(attrib, corners[f + k].normal_index));
+      }
+      any_normals = any_normals || has_normals;
+      if (!has_normals) n = {glm::normalize(own), glm::normalize(own), glm::normalize(own)};
+      mesh.normals.push_back(n);
+    }
+  }
+  if (mesh.triangles.empty())
+    throw invalid_input(
+        name + ": no triangle with an area; expected faces (f lines) of three or more vertices");
+  if (!any_normals) mesh.normals.clear();
+  return mesh;
+}
+
+namespace {
+
+// Scale, then rotate about an axis through the origin, then translate: the JSON's transform.
+struct Transform {
+  vec3 scale{1, 1, 1};
+  vec3 axis{0, 0, 1};
+  real degrees = 0;
+  vec3 translate{0, 0, 0};
+
+  vec3 rotated(const vec3& p) const {  // Rodrigues' formula about the unit axis
+    const real a = radians(degrees), c = std::cos(a), s = std::sin(a);
+    return c * p + s * glm::cross(axis, p) + (1 - c) * glm::dot(axis, p) * axis;
+  }
+  vec3 point(const vec3& p) const { return rotated(p * scale) + translate; }
+  // Normals transform by the inverse transpose: 1 / scale, then the same rotation.
+  vec3 normal(const vec3& n) const { return glm::normalize(rotated(n / scale)); }
+};
+
+Transform read_transform(const SceneReader& m) {
+  Transform t;
+  if (m.has("scale")) {
+    const SceneReader::json& s = m.raw("scale");
+    t.scale = s.is_array() ? m.vector("scale") : vec3(m.number("scale"));
+    for (int i = 0; i < 3; ++i)
+      if (!(t.scale[i] > 0))
+        m.at("scale").fail(number_text(t.scale[i]) +
+                           " is out of range; expected a scale > 0 (one number, or [x, y, z])");
+  }
+  if (m.has("rotate")) {
+    const SceneReader r = m.object("rotate");
+    t.axis = glm::normalize(r.direction("axis", "an axis direction"));
+    t.degrees = r.number("degrees", -360, 360);
+    r.no_other_keys("axis or degrees");
+  }
+  if (m.has("translate")) t.translate = m.vector("translate");
+  return t;
+}
+
+}  // namespace
+
+TriangleMesh read_obj_mesh(const SceneReader& m, std::size_t max_triangles) {
+  const std::string relative = m.text("obj");
+  const std::filesystem::path folder = std::filesystem::path(m.file()).parent_path();
+  const std::string path = (folder / relative).string();
+  const Transform transform = read_transform(m);
+  m.no_other_keys("obj, scale, rotate or translate");
+  const ObjMesh obj = parse_obj(read_file(path, "OBJ file"), path, max_triangles);
+  TriangleMesh mesh;
+  for (std::size_t i = 0; i < obj.triangles.size(); ++i) {
+    const Triangle& t = obj.triangles[i];
+    const Triangle moved{transform.point(t.a), transform.point(t.b), transform.point(t.c)};
+    for (const vec3& p : {moved.a, moved.b, moved.c})
+      if (!(largest_coordinate(p) <= k_max_coordinate))
+        m.fail(path + ": triangle " + std::to_string(i + 1) + " is moved to " +
+               number_text(largest_coordinate(p)) +
+               " from the origin; expected coordinates within +-" + number_text(k_max_coordinate));
+    mesh.triangles.push_back(moved);
+    if (!obj.normals.empty())
+      mesh.normals.push_back({transform.normal(obj.normals[i][0]),
+                              transform.normal(obj.normals[i][1]),
+                              transform.normal(obj.normals[i][2])});
+  }
+  mesh.bound = bounding_sphere(mesh.triangles);
+  return mesh;
+}
+
+const MeshSources& obj_mesh_sources() {
+  static const MeshSources sources{{"obj", read_obj_mesh}};
+  return sources;
+}
+
+}  // namespace rt
