@@ -68,20 +68,26 @@ class Bvh {
   // intersection can report a hit (padded for that routine's rounding, by the caller).
   explicit Bvh(const std::vector<Box>& boxes);
 
+  // Primitives are asked for by their slot, their place in the order the leaves keep them
+  // (order()[slot] is the primitive's id): a caller that keeps its primitives' data in that
+  // order reads it in order too.
+
   // Offers to `search` the hit of every primitive whose box the ray may enter, nearest boxes
-  // first, each asked (hit_of(id, interval)) only up to the nearest hit so far.
+  // first, each asked (hit_of(slot, interval)) only up to the nearest hit so far, and offered
+  // with its id, so that a tie goes to the smaller id.
   template <class HitOf>
   void nearest(const Ray& ray, const Interval& interval, NearestSoFar<Hit>& search,
                HitOf&& hit_of) const;
 
-  // The first primitive found (not necessarily the smallest id) with is_hit(id, interval);
-  // std::nullopt when none. A shadow ray stops there.
+  // The id of the first primitive found (not necessarily the smallest id) with
+  // is_hit(slot, interval); std::nullopt when none. A shadow ray stops there.
   template <class IsHit>
   std::optional<std::size_t> first_blocker(const Ray& ray, const Interval& interval,
                                            IsHit&& is_hit) const;
 
   const BvhStats& stats() const { return stats_; }
   const std::vector<BvhNode>& nodes() const { return nodes_; }
+  const std::vector<std::uint32_t>& order() const { return order_; }
 
  private:
   template <class Leaf>
@@ -134,8 +140,8 @@ void Bvh::nearest(const Ray& ray, const Interval& interval, NearestSoFar<Hit>& s
                   HitOf&& hit_of) const {
   traverse(ray, search.narrowed(interval),
            [&](std::uint32_t first, std::uint32_t count, const Interval&) {
-             for (std::uint32_t i = first; i < first + count; ++i)
-               search.offer(hit_of(std::size_t(order_[i]), search.narrowed(interval)), order_[i]);
+             for (std::uint32_t slot = first; slot < first + count; ++slot)
+               search.offer(hit_of(std::size_t(slot), search.narrowed(interval)), order_[slot]);
              return search.narrowed(interval);
            });
 }
@@ -145,9 +151,9 @@ std::optional<std::size_t> Bvh::first_blocker(const Ray& ray, const Interval& in
                                               IsHit&& is_hit) const {
   std::optional<std::size_t> found;
   traverse(ray, interval, [&](std::uint32_t first, std::uint32_t count, const Interval& left) {
-    for (std::uint32_t i = first; i < first + count; ++i)
-      if (is_hit(std::size_t(order_[i]), interval)) {
-        found = order_[i];
+    for (std::uint32_t slot = first; slot < first + count; ++slot)
+      if (is_hit(std::size_t(slot), interval)) {
+        found = order_[slot];
         return Interval::open(0, 0);  // empty: stop
       }
     return left;

@@ -51,37 +51,48 @@ BvhSearch::BvhSearch(const Scene& scene)
         const real margin = k_box_margin_relative * size;
         for (Box& b : boxes) b = padded(b, margin);
         return Bvh(boxes);
-      }()) {}
+      }()) {
+  // The bounded primitives' data in slot order.
+  slots_.reserve(bvh_.order().size());
+  for (std::uint32_t id : bvh_.order()) {
+    const std::uint32_t p = bounded_ids_[id];
+    const TriangleMesh* mesh =
+        std::get_if<TriangleMesh>(&scene.objects[primitives_[p].object].shape);
+    slots_.push_back({p, mesh, mesh ? mesh->triangles[primitives_[p].triangle] : Triangle{}});
+  }
+}
 
 HitResult BvhSearch::hit_of(std::size_t primitive, const Ray& ray, const Interval& interval) const {
-  const Primitive& p = primitives_[primitive];
-  const SceneObject& object = scene_.objects[p.object];
-  if (const TriangleMesh* mesh = std::get_if<TriangleMesh>(&object.shape))
-    return intersect(ray, *mesh, p.triangle, interval);
-  return intersect(ray, object, interval);
+  return intersect(ray, scene_.objects[primitives_[primitive].object], interval);
 }
 
 bool BvhSearch::is_hit(std::size_t primitive, const Ray& ray, const Interval& interval) const {
-  const Primitive& p = primitives_[primitive];
-  const SceneObject& object = scene_.objects[p.object];
-  if (const TriangleMesh* mesh = std::get_if<TriangleMesh>(&object.shape))
-    return intersect(ray, mesh->triangles[p.triangle], interval).has_value();
-  return rt::is_hit(ray, object, interval);
+  return rt::is_hit(ray, scene_.objects[primitives_[primitive].object], interval);
+}
+
+// A mesh triangle is tested from its copy in the slot (the same numbers as the mesh's own),
+// and its normal taken from the mesh's corner normals only for a hit.
+HitResult BvhSearch::slot_hit(const Slot& slot, const Ray& ray, const Interval& interval) const {
+  if (slot.mesh)
+    return with_corner_normals(intersect(ray, slot.triangle, interval), *slot.mesh,
+                               primitives_[slot.primitive].triangle);
+  return hit_of(slot.primitive, ray, interval);
 }
 
 std::optional<NearestHit> BvhSearch::nearest(const Ray& ray, const Interval& interval) const {
-  // The unbounded objects first, then the BVH up to their nearest hit; each search keeps the
-  // smaller id on a tie, and so does their union below (ids are the primitives' numbers,
-  // in the order of the file).
-  NearestSoFar<Hit> planes;
-  for (std::uint32_t p : unbounded_) planes.offer(hit_of(p, ray, planes.narrowed(interval)), p);
+  // The unbounded objects first, then the BVH up to their nearest hit. Both offer their hits
+  // under the primitive's number, in the order of the file, so a tie goes to the smaller
+  // object id (and, within a mesh, to the smaller triangle index) as in the list.
+  NearestSoFar<Hit> search;
+  for (std::uint32_t p : unbounded_) search.offer(hit_of(p, ray, search.narrowed(interval)), p);
   NearestSoFar<Hit> bounded;
-  bvh_.nearest(ray, planes.narrowed(interval), bounded, [&](std::size_t i, const Interval& within) {
-    return hit_of(bounded_ids_[i], ray, within);
-  });
-  if (bounded.best()) planes.offer(bounded.best()->hit, bounded_ids_[bounded.best()->id]);
-  if (!planes.best()) return std::nullopt;
-  return NearestHit{planes.best()->hit, primitives_[planes.best()->id].object};
+  bvh_.nearest(ray, search.narrowed(interval), bounded,
+               [&](std::size_t slot, const Interval& within) {
+                 return slot_hit(slots_[slot], ray, within);
+               });
+  if (bounded.best()) search.offer(bounded.best()->hit, bounded_ids_[bounded.best()->id]);
+  if (!search.best()) return std::nullopt;
+  return NearestHit{search.best()->hit, primitives_[search.best()->id].object};
 }
 
 std::optional<std::size_t> BvhSearch::first_blocker(const Ray& ray, const Interval& interval,
@@ -90,8 +101,10 @@ std::optional<std::size_t> BvhSearch::first_blocker(const Ray& ray, const Interv
     if (primitives_[p].object != skip && is_hit(p, ray, interval)) return primitives_[p].object;
   const std::optional<std::size_t> found =
       bvh_.first_blocker(ray, interval, [&](std::size_t i, const Interval& within) {
-        const std::uint32_t p = bounded_ids_[i];
-        return primitives_[p].object != skip && is_hit(p, ray, within);
+        const Slot& slot = slots_[i];
+        if (primitives_[slot.primitive].object == skip) return false;
+        return slot.mesh ? intersect(ray, slot.triangle, within).has_value()
+                         : is_hit(slot.primitive, ray, within);
       });
   if (!found) return std::nullopt;
   return primitives_[bounded_ids_[*found]].object;

@@ -34,14 +34,24 @@ class BvhSearch final : public SceneSearch {
     std::uint32_t object;    // its id in the scene
     std::uint32_t triangle;  // for a mesh, which of its triangles; else 0
   };
+  // What a ray needs of a BVH primitive, kept in the BVH's slot order so that a leaf's
+  // primitives lie side by side: its number (primitives_), and for a mesh triangle a copy of
+  // its corners and its mesh (nullptr for any other object).
+  struct Slot {
+    std::uint32_t primitive;
+    const TriangleMesh* mesh;
+    Triangle triangle;
+  };
   HitResult hit_of(std::size_t primitive, const Ray& ray, const Interval& interval) const;
   bool is_hit(std::size_t primitive, const Ray& ray, const Interval& interval) const;
+  HitResult slot_hit(const Slot& slot, const Ray& ray, const Interval& interval) const;
 
   const Scene& scene_;
   std::vector<Primitive> primitives_;       // in the order of the file
   std::vector<std::uint32_t> unbounded_;    // the primitives outside the BVH (planes)
   std::vector<std::uint32_t> bounded_ids_;  // BVH primitive i is primitives_[bounded_ids_[i]]
   Bvh bvh_;
+  std::vector<Slot> slots_;  // BVH slot i
 };
 
 }  // namespace rt

@@ -153,8 +153,8 @@ TEST_CASE("the BVH holds every primitive once, in boxes that nest, nodes in dept
       const Ray ray{centre(boxes[i]), vec3(0, 0, 0)};
       std::vector<std::size_t> found;
       NearestSoFar<Hit> none;
-      bvh.nearest(ray, Interval::closed(0, 0), none, [&](std::size_t id, const Interval&) {
-        found.push_back(id);
+      bvh.nearest(ray, Interval::closed(0, 0), none, [&](std::size_t slot, const Interval&) {
+        found.push_back(bvh.order()[slot]);
         return HitResult{};
       });
       for (std::size_t id : found) ++seen[id];

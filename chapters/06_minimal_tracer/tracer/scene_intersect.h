@@ -23,13 +23,11 @@ inline bool clearly_misses(const Ray& ray, const Sphere& sphere, const Interval&
 
 }  // namespace scene_detail
 
-// Triangle i of the mesh: chapter 05's intersection, and for a mesh with corner normals the
-// hit's normal blended from them by its barycentric weights (chapter 05's weights' first use),
-// turned to the side of the triangle's own normal so that front_face and the side a secondary
-// ray leaves to stay the triangle's.
-inline HitResult intersect(const Ray& ray, const TriangleMesh& mesh, std::size_t i,
-                           const Interval& interval) {
-  HitResult hit = intersect(ray, mesh.triangles[i], interval);
+// A hit on triangle i of the mesh, with the normal a mesh with corner normals gives it: theirs,
+// blended by the hit's barycentric weights (chapter 05's weights' first use), turned to the
+// side of the triangle's own normal so that front_face and the side a secondary ray leaves
+// to stay the triangle's.
+inline HitResult with_corner_normals(HitResult hit, const TriangleMesh& mesh, std::size_t i) {
   if (hit && !mesh.normals.empty()) {
     const std::array<vec3, 3>& n = mesh.normals[i];
     const vec3& w = hit->barycentric;
@@ -41,6 +39,12 @@ inline HitResult intersect(const Ray& ray, const TriangleMesh& mesh, std::size_t
     }
   }
   return hit;
+}
+
+// Triangle i of the mesh: chapter 05's intersection, with the mesh's corner normals.
+inline HitResult intersect(const Ray& ray, const TriangleMesh& mesh, std::size_t i,
+                           const Interval& interval) {
+  return with_corner_normals(intersect(ray, mesh.triangles[i], interval), mesh, i);
 }
 
 // The object's intersection, with the contract of rt::intersect (the nearest hit in the
