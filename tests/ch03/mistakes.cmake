@@ -189,7 +189,7 @@ rt_mistake(CHAPTER 03 NAME min_closed_max_open FILE plane.cpp
   REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;"
           "if (!(t >= interval.min && t < interval.max) || !std::isfinite(t)) return std::nullopt;"
   TEST "a ray whose origin lies in the plane hits it at t = 0 only if the interval includes 0"
-  HINT "the interval's lower end 0, open: it excludes t = ")
+  HINT "the interval test t >= min && t < max, whatever the ends")
 rt_mistake(CHAPTER 03 NAME normal_from_direction FILE plane.cpp
   REPLACE "unit_vector_of(n), approach < 0};" "unit_vector_of(dir), approach < 0};"
   TEST "a ray straight down hits the floor below its origin"
@@ -211,3 +211,52 @@ rt_mistake(CHAPTER 03 NAME plane_through_point_squared FILE plane.cpp
   REPLACE "return {normal, dot_accurate(normal, point)};" "return {normal, dot_accurate(point, point)};"
   TEST "a plane through a point contains that point and keeps its normal"
   HINT "your d is p.p, the point with itself")
+# The second audit's mistakes (issue 15), not in the list before.
+rt_mistake(CHAPTER 03 NAME plane_through_args_swapped FILE plane.cpp
+  REPLACE "return {normal, dot_accurate(normal, point)};" "return {point, dot_accurate(normal, point)};"
+  TEST "a plane through a point contains that point and keeps its normal"
+  HINT "your plane's normal is the point p")
+rt_mistake(CHAPTER 03 NAME one_sided_plane FILE plane.cpp
+  REPLACE "if (approach == 0) return std::nullopt;" "if (approach >= 0) return std::nullopt;"
+  TEST "an oblique ray hits a tilted plane away from the origin, whatever the normal's length"
+  HINT "you miss every ray that arrives from behind the plane \\(n.dir > 0\\)")
+rt_mistake(CHAPTER 03 NAME t_in_unit_lengths FILE plane.cpp
+  REPLACE "const real approach = dot_adaptive(n, dir);"
+          "const real approach = dot_adaptive(n, glm::normalize(dir));"
+  TEST "a ray straight down hits the floor below its origin"
+  HINT "your t is \\|dir\\| times the right one, as n.\\(dir / \\|dir\\|\\) in the denominator")
+rt_mistake(CHAPTER 03 NAME in_range_or FILE plane.cpp
+  REPLACE "const bool in_range = largest > k_min_unscaled && largest < k_max_unscaled;"
+          "const bool in_range = largest > k_min_unscaled || largest < k_max_unscaled;"
+  TEST "a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does"
+  HINT "normal used unscaled|used as given, never scaled")
+rt_mistake(CHAPTER 03 NAME point_with_unscaled_dir FILE plane.cpp
+  REPLACE "Hit hit{t, ray.origin + t_solved * dir," "Hit hit{t, ray.origin + t_solved * ray.direction,"
+  TEST "a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does"
+  HINT "your point is o \\+ t' dir \\(t' of the scaled dir' = dir 2\\^-k with dir\\)")
+# Slips the models do not list, named by the fits of the formula, the interval test, front_face
+# and the terms of d (issue 15, round 3).
+rt_mistake(CHAPTER 03 NAME d_term_wrong_component FILE plane.cpp
+  REPLACE "return {normal, dot_accurate(normal, point)};"
+          "return {normal, normal.x * point.x + normal.y * point.y + normal.z * point.y};"
+  TEST "a plane through a point contains that point and keeps its normal"
+  HINT "your d has n.z p.y where n.z p.z belongs")
+rt_mistake(CHAPTER 03 NAME numerator_d_plus_no FILE plane.cpp
+  REPLACE "const real t_solved = -dot_minus_adaptive(n, ray.origin, d) / approach;"
+          "const real t_solved = -dot_minus_adaptive(-n, ray.origin, d) / approach;"
+  TEST "a ray straight down hits the floor below its origin"
+  HINT "what t = \\(d \\+ n.o\\) / \\(n.dir\\) gives")
+rt_mistake(CHAPTER 03 NAME interval_on_minus_t FILE plane.cpp
+  REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;"
+          "if (!interval.contains(-t) || !std::isfinite(t)) return std::nullopt;"
+  TEST "a ray straight down hits the floor below its origin"
+  HINT "what the interval test interval.contains\\(-t\\) gives")
+rt_mistake(CHAPTER 03 NAME front_face_origin_behind FILE plane.cpp
+  REPLACE "unit_vector_of(n), approach < 0};" "unit_vector_of(n), dot_minus_adaptive(n, ray.origin, d) < 0};"
+  TEST "a ray straight down hits the floor below its origin"
+  HINT "your front_face is what n.o - d < 0, the origin behind the plane gives")
+rt_mistake(CHAPTER 03 NAME direction_scaled_wrong_way FILE plane.cpp
+  REPLACE "const int k = direction_in_range ? 0 : std::ilogb(steep);"
+          "const int k = direction_in_range ? 0 : -std::ilogb(steep);"
+  TEST "a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does"
+  HINT "a direction scaled the wrong way, dir' = dir 2\\^\\+k")

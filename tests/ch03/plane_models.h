@@ -52,31 +52,41 @@ struct Scene {
 enum class Slip {
   none,  // the contract, as the reference solution computes it
   // The steps of t = (d - n.o) / (n.dir).
-  unguarded_division,       // no n.dir == 0 test, and the rejection test t < min || t > max
-  sign,                     // t = (n.o - d) / (n.dir)
-  plus_d_convention,        // t = -(n.o + d) / (n.dir), the convention n.x + d = 0
-  distance_forgotten,       // t = -n.o / (n.dir)
-  denominator_with_origin,  // n.o where n.dir belongs
-  o_and_dir_swapped,        // t = (d - n.dir) / (n.o)
-  quotient_inverted,        // t = (n.dir) / (d - n.o)
-  plain_denominator,        // n.dir as glm::dot
-  plain_numerator,          // d - glm::dot(n, o)
-  rounded_numerator,        // dot_accurate(n, o) - d: n.o rounded before d is subtracted
-  t_in_float,               // t rounded to float
-  epsilon_parallel,         // |n.dir| below some epsilon taken for parallel
-  epsilon_parallel_unit,    // the same with n.dir / (|n| |dir|)
-  origin_in_plane_refused,  // n.o - d == 0 taken for "no hit" (t = 0 refused)
-  zero_distance_refused,    // d = 0 taken for a degenerate plane
-  direction_normalized,     // t in lengths of dir / |dir|
-  normal_normalized_alone,  // n / |n| with d as given: another plane
+  unguarded_division,             // no n.dir == 0 test, and the rejection test t < min || t > max
+  sign,                           // t = (n.o - d) / (n.dir)
+  plus_d_convention,              // t = -(n.o + d) / (n.dir), the convention n.x + d = 0
+  distance_forgotten,             // t = -n.o / (n.dir)
+  denominator_with_origin,        // n.o where n.dir belongs
+  o_and_dir_swapped,              // t = (d - n.dir) / (n.o)
+  numerator_with_direction,       // t = (d - n.dir) / (n.dir)
+  quotient_inverted,              // t = (n.dir) / (d - n.o)
+  plain_denominator,              // n.dir as glm::dot
+  plain_numerator,                // d - glm::dot(n, o)
+  rounded_numerator,              // dot_accurate(n, o) - d: n.o rounded before d is subtracted
+  t_in_float,                     // t rounded to float
+  epsilon_parallel,               // |n.dir| below some epsilon taken for parallel
+  epsilon_parallel_unit,          // the same with n.dir / (|n| |dir|)
+  origin_in_plane_refused,        // n.o - d == 0 taken for "no hit" (t = 0 refused)
+  zero_distance_refused,          // d = 0 taken for a degenerate plane
+  direction_normalized,           // t in lengths of dir / |dir|
+  normal_normalized_alone,        // n / |n| with d as given: another plane
+  dir_normalized_in_denominator,  // n.(dir / |dir|) divided by: t and t' |dir| times too large
+  back_faces_culled,              // n.dir >= 0 taken for a miss: one-sided
   // The scaling of section (d).
-  normal_scaled_wrong_way,    // n 2^+e instead of 2^-e
-  distance_not_scaled,        // n scaled, d as given
-  distance_scaled_wrong_way,  // n 2^-e, d 2^+e
-  direction_not_scaled,       // n.dir in plain double for a tiny or huge dir
-  t_unscaled_wrong_way,       // t = t' 2^+k
-  t_not_unscaled,             // t = t'
-  interval_on_scaled_t,       // interval.contains(t') instead of t
+  normal_scaling_skipped,       // n and d used as given, whatever their size
+  tiny_normal_not_scaled,       // only a huge n is scaled (the test largest > 1e-100 left out)
+  huge_normal_not_scaled,       // only a tiny n is scaled (the test largest < 1e100 left out)
+  numerator_unscaled_normal,    // n.o - d with the n as given and the scaled d
+  denominator_unscaled_normal,  // n.dir with the n as given
+  denominator_unscaled_dir,     // n.dir with the dir as given, t = t' 2^-k still
+  direction_scaled_wrong_way,   // dir' = dir 2^+k, t = t' 2^+k: consistent, but under/overflows
+  normal_scaled_wrong_way,      // n 2^+e instead of 2^-e
+  distance_not_scaled,          // n scaled, d as given
+  distance_scaled_wrong_way,    // n 2^-e, d 2^+e
+  direction_not_scaled,         // n.dir in plain double for a tiny or huge dir
+  t_unscaled_wrong_way,         // t = t' 2^+k
+  t_not_unscaled,               // t = t'
+  interval_on_scaled_t,         // interval.contains(t') instead of t
   // The interval.
   abs_t,             // the interval tested with |t|
   interval_ignored,  // only t > 0 tested
@@ -84,6 +94,8 @@ enum class Slip {
   open_ends,         // t > min && t < max, whatever the ends
   closed_ends,       // t >= min && t <= max, whatever the ends
   max_ignored,       // only the lower end tested
+  min_end_for_both,  // the upper end open or closed as min_end says
+  max_end_for_both,  // the lower end open or closed as max_end says
   infinite_t_accepted,
   // The point.
   point_origin_forgotten,   // t dir
@@ -91,6 +103,7 @@ enum class Slip {
   point_t_with_scaled_dir,  // o + t dir': t and dir' at different scales
   point_scaled_t_with_dir,  // o + t' dir
   point_along_normal,       // o + t n
+  point_along_unit_dir,     // o + t dir / |dir|
   // The normal.
   raw_normal,             // n as given
   scaled_normal,          // n 2^e, scaled but not unit
@@ -100,10 +113,13 @@ enum class Slip {
   normal_towards_ray,     // flipped to face the ray
   normal_reversed,        // -n / |n|
   normal_from_direction,  // dir / |dir|
+  normal_over_n_dot_n,    // n / (n.n) = n / |n|^2
   // front_face.
   front_face_inverted,     // n.dir > 0
   front_face_origin_side,  // n.o > d: the origin on the front side
   front_face_always_true,
+  front_face_t_positive,  // t > 0
+  front_face_plain_dot,   // glm::dot(n, dir) < 0, on n and dir as given: underflows to 0
 };
 
 // What a model needs beyond the scene: a student's epsilon for "parallel", estimated from the
@@ -149,7 +165,11 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   if (slip == Slip::zero_distance_refused && plane.distance == 0) return std::nullopt;
   const real largest = largest_coordinate(plane.normal);
   if (!(largest > 0)) return std::nullopt;
-  const bool in_range = largest > k_min_unscaled && largest < k_max_unscaled;
+  const bool in_range = slip == Slip::normal_scaling_skipped   ? true
+                        : slip == Slip::tiny_normal_not_scaled ? largest < k_max_unscaled
+                        : slip == Slip::huge_normal_not_scaled
+                            ? largest > k_min_unscaled
+                            : largest > k_min_unscaled && largest < k_max_unscaled;
   const int e = in_range                                ? 0
                 : slip == Slip::normal_scaled_wrong_way ? std::ilogb(largest)
                                                         : -std::ilogb(largest);
@@ -162,13 +182,19 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   if (!(steep > 0)) return std::nullopt;
   const bool direction_in_range =
       slip == Slip::direction_not_scaled || (steep > k_min_unscaled && steep < k_max_unscaled);
-  const int k = direction_in_range ? 0 : std::ilogb(steep);
+  const int k = direction_in_range                         ? 0
+                : slip == Slip::direction_scaled_wrong_way ? -std::ilogb(steep)
+                                                           : std::ilogb(steep);
   const vec3 dir = scale_by_power_of_two(ray.direction, -k);
 
   const bool swapped = slip == Slip::denominator_with_origin || slip == Slip::o_and_dir_swapped;
-  const real approach = slip == Slip::plain_denominator ? glm::dot(n, dir)
-                        : swapped                       ? dot_adaptive(n, ray.origin)
-                                                        : dot_adaptive(n, dir);
+  const real approach =
+      slip == Slip::plain_denominator               ? glm::dot(n, dir)
+      : swapped                                     ? dot_adaptive(n, ray.origin)
+      : slip == Slip::dir_normalized_in_denominator ? dot_adaptive(n, glm::normalize(dir))
+      : slip == Slip::denominator_unscaled_normal   ? dot_adaptive(plane.normal, dir)
+      : slip == Slip::denominator_unscaled_dir      ? dot_adaptive(n, ray.direction)
+                                                    : dot_adaptive(n, dir);
   if (slip == Slip::epsilon_parallel &&
       std::abs(glm::dot(plane.normal, ray.direction)) <= fitted.epsilon)
     return std::nullopt;
@@ -176,14 +202,17 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
       std::abs(dot_accurate(unit_vector_of(plane.normal), unit_vector_of(ray.direction))) <=
           fitted.epsilon_unit)
     return std::nullopt;
-  if (approach == 0) return std::nullopt;
+  if (approach == 0 || (slip == Slip::back_faces_culled && approach >= 0)) return std::nullopt;
   real offset = dot_minus_adaptive(n, ray.origin, d);  // n.o - d
   if (slip == Slip::plain_numerator) offset = glm::dot(n, ray.origin) - d;
   if (slip == Slip::rounded_numerator) offset = dot_accurate(n, ray.origin) - d;
   if (slip == Slip::sign) offset = -offset;
   if (slip == Slip::plus_d_convention) offset = dot_minus_adaptive(n, ray.origin, -d);
   if (slip == Slip::distance_forgotten) offset = dot_adaptive(n, ray.origin);
-  if (slip == Slip::o_and_dir_swapped) offset = dot_minus_adaptive(n, dir, d);
+  if (slip == Slip::o_and_dir_swapped || slip == Slip::numerator_with_direction)
+    offset = dot_minus_adaptive(n, dir, d);
+  if (slip == Slip::numerator_unscaled_normal)
+    offset = dot_minus_adaptive(plane.normal, ray.origin, d);
   if (slip == Slip::quotient_inverted && offset == 0) return std::nullopt;
   if (slip == Slip::origin_in_plane_refused && offset == 0) return std::nullopt;
   real t_solved = slip == Slip::quotient_inverted ? -approach / offset : -offset / approach;
@@ -201,6 +230,11 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   if (slip == Slip::closed_ends) accepted = t >= interval.min && t <= interval.max;
   if (slip == Slip::max_ignored)
     accepted = interval.min_end == End::closed ? t >= interval.min : t > interval.min;
+  if (slip == Slip::min_end_for_both || slip == Slip::max_end_for_both) {
+    const End end = slip == Slip::min_end_for_both ? interval.min_end : interval.max_end;
+    accepted = (end == End::closed ? t >= interval.min : t > interval.min) &&
+               (end == End::closed ? t <= interval.max : t < interval.max);
+  }
   if (!accepted || (!std::isfinite(t) && slip != Slip::infinite_t_accepted)) return std::nullopt;
 
   const vec3 unit = unit_vector_of(n);
@@ -210,6 +244,13 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   if (slip == Slip::point_t_with_scaled_dir) hit.point = ray.origin + t * dir;
   if (slip == Slip::point_scaled_t_with_dir) hit.point = ray.origin + t_solved * ray.direction;
   if (slip == Slip::point_along_normal) hit.point = ray.origin + t * plane.normal;
+  if (slip == Slip::point_along_unit_dir)
+    hit.point = ray.origin + t * unit_vector_of(ray.direction);
+  if (slip == Slip::normal_over_n_dot_n)
+    hit.normal = plane.normal / glm::dot(plane.normal, plane.normal);
+  if (slip == Slip::front_face_t_positive) hit.front_face = t > 0;
+  if (slip == Slip::front_face_plain_dot)
+    hit.front_face = glm::dot(plane.normal, ray.direction) < 0;
   if (slip == Slip::raw_normal) hit.normal = plane.normal;
   if (slip == Slip::scaled_normal) hit.normal = n;
   if (slip == Slip::normal_towards_ray && approach > 0) hit.normal = -unit;
@@ -293,14 +334,29 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "hint: your t is (d - n.dir) / (n.o), o and dir swapped: n.(o + t dir) = d gives "
        "t = (d - n.o) / (n.dir); see " +
            k_sec_insert},
+      {Slip::numerator_with_direction,
+       "hint: your t is (d - n.dir) / (n.dir): the numerator has n.dir where n.o belongs; "
+       "n.(o + t dir) = d gives t = (d - n.o) / (n.dir); see " +
+           k_sec_insert},
       {Slip::quotient_inverted,
        "hint: your t is (n.dir) / (d - n.o), the quotient upside down: n.(o + t dir) = d "
        "gives t = (d - n.o) / (n.dir); see " +
            k_sec_insert},
+      {Slip::back_faces_culled,
+       "hint: you miss every ray that arrives from behind the plane (n.dir > 0), as a "
+       "one-sided test (n.dir >= 0 taken for a miss, back faces culled) does: a plane is hit "
+       "from both sides, only n.dir == 0 is a miss, and front_face = (n.dir < 0) tells the "
+       "side; see " +
+           k_sec_side},
       {Slip::normal_normalized_alone,
        "hint: your t is that of the plane (n / |n|).x = d: you made n unit length but kept d; "
        "(n, d) and (s n, s d) are the same plane, so scale d too (or use n as given for t); "
        "see " +
+           k_sec_lengths},
+      {Slip::dir_normalized_in_denominator,
+       "hint: your t is |dir| times the right one, as n.(dir / |dir|) in the denominator "
+       "gives (your point o + t dir goes as far): t counts lengths of dir as given, "
+       "t = (d - n.o) / (n.dir); see " +
            k_sec_lengths},
       {Slip::direction_normalized,
        "hint: your t is |dir| times the right one: it counts lengths of dir / |dir|, a "
@@ -314,6 +370,40 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "hint: your answers are those of a normal scaled the wrong way, n 2^+e with "
        "e = ilogb(largest |n_i|): a tiny n becomes tinier (0), a huge one infinite. Scale by "
        "2^-e (std::ldexp(x, -std::ilogb(largest))), n and d alike; see " +
+           k_sec_scale},
+      {Slip::tiny_normal_not_scaled,
+       "hint: your answers are those of a tiny normal used unscaled: for largest |n_i| below "
+       "1e-100 the products n.o and n.dir underflow. n and d are scaled by 2^-e when largest "
+       "|n_i| is below 1e-100 or above 1e100 (in range only if above 1e-100 && below 1e100); "
+       "see " +
+           k_sec_scale},
+      {Slip::huge_normal_not_scaled,
+       "hint: your answers are those of a huge normal used unscaled: for largest |n_i| above "
+       "1e100 the products n.o and n.dir overflow. n and d are scaled by 2^-e when largest "
+       "|n_i| is below 1e-100 or above 1e100 (in range only if above 1e-100 && below 1e100); "
+       "see " +
+           k_sec_scale},
+      {Slip::normal_scaling_skipped,
+       "hint: your answers are those of n and d used as given, never scaled: a tiny normal's "
+       "products underflow, a huge one's overflow (an in-range test that is always true, "
+       "|| for &&, does that). Scale n and d by 2^-e outside 1e-100 to 1e100; see " +
+           k_sec_scale},
+      {Slip::numerator_unscaled_normal,
+       "hint: your t is what n.o - d gives with the n as given and the scaled d: with n' = n "
+       "2^-e and d' = d 2^-e use n' in the numerator too, t = -(n'.o - d') / (n'.dir); see " +
+           k_sec_scale},
+      {Slip::denominator_unscaled_normal,
+       "hint: your t is what n.dir with the n as given gives, under the scaled n'.o - d': "
+       "with n' = n 2^-e and d' = d 2^-e use n' in both, t = -(n'.o - d') / (n'.dir); see " +
+           k_sec_scale},
+      {Slip::denominator_unscaled_dir,
+       "hint: your t is what n.dir with the dir as given gives, then t = t' 2^-k as if it "
+       "were n.dir': with dir' = dir 2^-k divide by n.dir', then t = t' 2^-k; see " +
+           k_sec_scale},
+      {Slip::direction_scaled_wrong_way,
+       "hint: your answers are those of a direction scaled the wrong way, dir' = dir 2^+k "
+       "(k = ilogb(largest |dir_i|)): a tiny dir becomes tinier (0), a huge one infinite. "
+       "dir' = dir 2^-k, then t = t' 2^-k; see " +
            k_sec_scale},
       {Slip::distance_not_scaled,
        "hint: your answers are those of n scaled by 2^-e with d left as given: (s n, d) is "
@@ -359,6 +449,14 @@ inline const std::vector<Slipped>& intersect_mistakes() {
       {Slip::max_ignored,
        "hint: you test only the interval's lower end: a t beyond interval.max counts too. Use "
        "interval.contains(t); see " +
+           k_sec_hit},
+      {Slip::min_end_for_both,
+       "hint: you read min_end for both ends: the upper end is open or closed as "
+       "interval.max_end says. Use interval.contains(t); see " +
+           k_sec_hit},
+      {Slip::max_end_for_both,
+       "hint: you read max_end for both ends: the lower end is open or closed as "
+       "interval.min_end says. Use interval.contains(t); see " +
            k_sec_hit},
       {Slip::interval_ignored,
        "hint: your answer ignores the interval's ends, as if only t > 0 were tested: accept t "
@@ -409,6 +507,14 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "hint: your point is o + t n, along the plane's normal: the point is on the ray, "
        "o + t dir; see " +
            k_sec_insert},
+      {Slip::point_along_unit_dir,
+       "hint: your point is o + t dir / |dir|: t counts lengths of dir as given, the point "
+       "is o + t dir; see " +
+           k_sec_lengths},
+      {Slip::normal_over_n_dot_n,
+       "hint: your normal is n / (n.n) = n / |n|^2: the unit normal is n / |n| "
+       "(rt::unit_vector_of); see " +
+           k_sec_lengths},
       {Slip::raw_normal,
        "hint: your normal is the plane's n as given: the hit's normal is the plane's normal "
        "made unit length, n / |n| (rt::unit_vector_of); see " +
@@ -439,6 +545,15 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "origin (t < 0) that is not the side the ray arrives from. front_face = (n.dir < 0); "
        "see " +
            k_sec_side},
+      {Slip::front_face_t_positive,
+       "hint: your front_face is t > 0, the hit in front of the origin: front_face says from "
+       "which side the ray arrives, front_face = (n.dir < 0); see " +
+           k_sec_side},
+      {Slip::front_face_plain_dot,
+       "hint: your front_face is what the plain glm::dot(n, dir) < 0 on n and dir as given "
+       "says: for a tiny n and dir the product underflows to 0 (false). Take the sign of the "
+       "scaled n'.dir' you divide by; see " +
+           k_sec_scale},
       {Slip::front_face_always_true,
        "hint: your front_face is always true: front_face = (n.dir < 0), false when the ray "
        "arrives from behind the plane (n.dir > 0); see " +
@@ -579,10 +694,213 @@ inline std::string power_of_two_hint(real got, real expected, const std::string&
          "n and d by 2^-e) applied the wrong way or not undone";
 }
 
-// When no model gives your answers: how your value relates to the right one, else which
-// output is wrong, with the numbers, and where to read.
+// A case as a check saw it: the scene, your answer, the contract's.
+struct SeenCase {
+  Scene scene;
+  HitResult got, expected;
+};
+
+// The sign of n.dir, exactly (n and dir scaled to about 1 first, so that nothing underflows).
+inline int approach_sign(const Scene& s) {
+  const real n_size = largest_coordinate(s.plane.normal);
+  const real dir_size = largest_coordinate(s.ray.direction);
+  if (!(n_size > 0) || !(dir_size > 0) || !std::isfinite(n_size) || !std::isfinite(dir_size))
+    return 0;
+  const real a = dot_accurate(scale_by_power_of_two(s.plane.normal, -std::ilogb(n_size)),
+                              scale_by_power_of_two(s.ray.direction, -std::ilogb(dir_size)));
+  return a > 0 ? 1 : a < 0 ? -1 : 0;
+}
+
+// A kind of case a slip may single out: a failing set that is exactly the cases of one kind
+// says where the slip is ("you miss exactly the rays from behind"), without guessing which.
+struct CaseKind {
+  std::string name;  // after "the hits ...": "from behind the plane (n.dir > 0)"
+  std::string look;  // what to look at, true whatever the slip
+  std::string section;
+  std::function<bool(const SeenCase&)> has;
+};
+
+inline const std::vector<CaseKind>& case_kinds() {
+  const auto size_of = [](const vec3& v) { return largest_coordinate(v); };
+  const auto tiny = [=](const vec3& v) { return size_of(v) <= k_min_unscaled; };
+  const auto huge = [=](const vec3& v) { return size_of(v) >= k_max_unscaled; };
+  const auto expected_t = [](const SeenCase& c, auto&& has) {
+    return c.expected && has(c.expected->t, c.scene.interval);
+  };
+  static const std::vector<CaseKind> kinds = {
+      {"from behind the plane (n.dir > 0)",
+       "a plane is hit from both sides; only n.dir == 0 is a miss, front_face tells the side",
+       k_sec_side, [](const SeenCase& c) { return approach_sign(c.scene) > 0; }},
+      {"from the front (n.dir < 0)", "front_face = (n.dir < 0)", k_sec_side,
+       [](const SeenCase& c) { return approach_sign(c.scene) < 0; }},
+      {"on a tiny normal (largest |n_i| below 1e-100)",
+       "the step that scales n and d (and every use of the scaled n')", k_sec_scale,
+       [=](const SeenCase& c) { return tiny(c.scene.plane.normal); }},
+      {"on a huge normal (largest |n_i| above 1e100)",
+       "the step that scales n and d (and every use of the scaled n')", k_sec_scale,
+       [=](const SeenCase& c) { return huge(c.scene.plane.normal); }},
+      {"on a normal to scale (largest |n_i| below 1e-100 or above 1e100)",
+       "the step that scales n and d (and every use of the scaled n')", k_sec_scale,
+       [=](const SeenCase& c) { return tiny(c.scene.plane.normal) || huge(c.scene.plane.normal); }},
+      {"with a tiny direction (largest |dir_i| below 1e-100)",
+       "the step that scales dir (dir' = dir 2^-k) and t back (t = t' 2^-k)", k_sec_scale,
+       [=](const SeenCase& c) { return tiny(c.scene.ray.direction); }},
+      {"with a huge direction (largest |dir_i| above 1e100)",
+       "the step that scales dir (dir' = dir 2^-k) and t back (t = t' 2^-k)", k_sec_scale,
+       [=](const SeenCase& c) { return huge(c.scene.ray.direction); }},
+      {"with a direction to scale (largest |dir_i| below 1e-100 or above 1e100)",
+       "the step that scales dir (dir' = dir 2^-k) and t back (t = t' 2^-k)", k_sec_scale,
+       [=](const SeenCase& c) {
+         return tiny(c.scene.ray.direction) || huge(c.scene.ray.direction);
+       }},
+      {"where n.dir in plain double underflows (|n| |dir| below 1e-290)",
+       "n.dir on the scaled n' and dir'", k_sec_scale,
+       [=](const SeenCase& c) {
+         const real a = size_of(c.scene.plane.normal), b = size_of(c.scene.ray.direction);
+         return a > 0 && b > 0 && std::ilogb(a) + std::ilogb(b) < -963;
+       }},
+      {"at t < 0 (behind the origin)", "t < 0 counts where the interval includes it", k_sec_side,
+       [=](const SeenCase& c) {
+         return expected_t(c, [](real t, const Interval&) { return t < 0; });
+       }},
+      {"at t = 0 (the origin in the plane)", "t = 0 counts where the interval includes 0",
+       k_sec_side,
+       [=](const SeenCase& c) {
+         return expected_t(c, [](real t, const Interval&) { return t == 0; });
+       }},
+      {"at a closed end of the interval", "a closed end includes its t (interval.contains)",
+       k_sec_hit,
+       [=](const SeenCase& c) {
+         return expected_t(c, [](real t, const Interval& i) {
+           return (t == i.min && i.min_end == End::closed) ||
+                  (t == i.max && i.max_end == End::closed);
+         });
+       }},
+      {"in a bounded interval (max < inf)", "the upper end, as interval.max_end says", k_sec_hit,
+       [](const SeenCase& c) { return c.scene.interval.max < k_infinity; }},
+      {"on a plane through the world origin (d = 0)", "d = 0 is a plane like any other", k_sec_hit,
+       [](const SeenCase& c) { return c.scene.plane.distance == 0; }},
+      {"on a normal that is not unit length (|n| != 1)", "every place |n| enters (n / |n|)",
+       k_sec_lengths,
+       [](const SeenCase& c) { return std::abs(glm::length(c.scene.plane.normal) - 1) > 1e-12; }},
+      {"with a direction that is not unit length (|dir| != 1)",
+       "every place |dir| enters: t counts lengths of dir as given", k_sec_lengths,
+       [](const SeenCase& c) { return std::abs(glm::length(c.scene.ray.direction) - 1) > 1e-12; }},
+  };
+  return kinds;
+}
+
+// Which cases output o is wrong in, among those where it can be: "you miss exactly the hits
+// from behind the plane (n.dir > 0), 9 of 21 hits; every other hit is right". Empty when the
+// wrong ones are not exactly one kind (or every case of their population is wrong).
+struct Characterised {
+  std::string text, section;
+  bool exact = false;  // exactly the cases of that kind, not only among them
+};
+inline Characterised characterise(const std::vector<SeenCase>& all, Output o, bool expected_hit,
+                                  real tolerance) {
+  std::vector<const SeenCase*> population;
+  std::vector<bool> wrong;
+  for (const SeenCase& c : all) {
+    if (o == Output::hit_or_miss) {
+      if (c.expected.has_value() != expected_hit) continue;
+      population.push_back(&c);
+      wrong.push_back(c.got.has_value() != c.expected.has_value());
+    } else {
+      if (!c.got || !c.expected) continue;
+      population.push_back(&c);
+      wrong.push_back(!(apart(c.got, c.expected, c.scene.ray, o) <= tolerance));
+    }
+  }
+  const auto count = [](const std::vector<bool>& v) {
+    return int(std::count(v.begin(), v.end(), true));
+  };
+  const int failing = count(wrong);
+  if (failing == 0 || failing == int(population.size())) return {};
+  for (const CaseKind& kind : case_kinds()) {
+    bool exact = true;
+    for (std::size_t i = 0; i < population.size() && exact; ++i)
+      exact = kind.has(*population[i]) == wrong[i];
+    if (!exact) continue;
+    const std::string of =
+        " (" + std::to_string(failing) + " of " + std::to_string(population.size());
+    std::string text;
+    if (o == Output::hit_or_miss && expected_hit)
+      text = "you miss exactly the hits " + kind.name + of + " hits); every other hit is right";
+    else if (o == Output::hit_or_miss)
+      text = "you return a hit exactly for the misses " + kind.name + of +
+             " misses); every other miss is right";
+    else
+      text = "your " + std::string(output_name(o)) + " is wrong exactly for the hits " + kind.name +
+             of + " hits), right for every other";
+    return {text + ". Look at " + kind.look, kind.section, true};
+  }
+  // Not exactly one kind: the smallest kind that holds every wrong case, if it is not all.
+  const CaseKind* smallest = nullptr;
+  int smallest_size = int(population.size());
+  for (const CaseKind& kind : case_kinds()) {
+    if (kind.name.find("not unit length") != std::string::npos) continue;  // most cases are
+    int size = 0;
+    bool holds = true;
+    for (std::size_t i = 0; i < population.size() && holds; ++i) {
+      const bool has = kind.has(*population[i]);
+      size += has;
+      holds = has || !wrong[i];
+    }
+    if (holds && size < smallest_size) smallest = &kind, smallest_size = size;
+  }
+  // Most of that kind must be wrong: a few wrong cases are in many kinds by chance.
+  if (!smallest || 2 * failing < smallest_size) return {};
+  const std::string of =
+      " (" + std::to_string(failing) + " of the " + std::to_string(smallest_size) + " such fail";
+  std::string text;
+  if (o == Output::hit_or_miss && expected_hit)
+    text = "every hit you miss is one " + smallest->name + of + "; every other hit is right)";
+  else if (o == Output::hit_or_miss)
+    text = "every miss you call a hit is one " + smallest->name + of + ")";
+  else
+    text = "every hit with a wrong " + std::string(output_name(o)) + " is one " + smallest->name +
+           of + "; every other is right)";
+  return {text + ". Look at " + smallest->look, smallest->section};
+}
+
+// Where your point is: on the ray at another s (o + s dir), along the normal, on the plane but
+// off the ray, or on neither.
+inline std::string point_relation(const Scene& s, const Hit& got, const Hit& expected) {
+  const vec3& o = s.ray.origin;
+  const vec3& dir = s.ray.direction;
+  const vec3 off = got.point - o;
+  const real size = std::max({largest_coordinate(got.point), largest_coordinate(o), real(1e-300)});
+  constexpr real k_on = 1e-9;  // on a line or the plane, to far more than the check's tolerance
+  const auto along = [&](const vec3& v, real& k) {
+    if (!(glm::dot(v, v) > 0) || !is_finite(v)) return false;
+    k = glm::dot(off, v) / glm::dot(v, v);
+    return is_finite(off - k * v) && largest_coordinate(off - k * v) <= k_on * size;
+  };
+  real k = 0;
+  if (along(dir, k)) {
+    const std::string relation = rt::test::looks_like(
+        k, got.t, "s", {{"|dir|", glm::length(dir)}, {"|n|", glm::length(s.plane.normal)}});
+    return "your point is o + s dir with s = " + num(k) + ", not s = t = " + num(got.t) +
+           (relation.empty() ? "" : " (" + relation + ")");
+  }
+  if (along(s.plane.normal, k))
+    return "your point is o + s n, along the normal n (s = " + num(k) +
+           "): the point is on the ray, o + t dir";
+  const real n_size = largest_coordinate(s.plane.normal);
+  const vec3 unit = unit_vector_of(s.plane.normal);
+  const real off_plane =
+      n_size > 0 ? dot_accurate(unit, got.point) - dot_accurate(unit, expected.point) : k_infinity;
+  if (std::abs(off_plane) <= k_on * size)
+    return "your point lies on the plane, but not on the ray o + s dir for any s: the point "
+           "is o + t dir";
+  return "your point lies neither on the ray o + s dir nor on the plane: the point is o + t dir";
+}
+
+// When no model gives your answers: which cases are wrong, how your value relates to the
+// right one, else which output is wrong, with the numbers, and where to read.
 inline std::string property_hint(const Scene& s, const HitResult& expected, const HitResult& got,
-                                 Output o) {
+                                 Output o, const std::vector<SeenCase>& all, real tolerance) {
   const Interval& i = s.interval;
   const auto at_end = [&](real t, bool lower) {
     return std::string(lower ? "lower" : "upper") + " end " + num(lower ? i.min : i.max) + ", " +
@@ -590,6 +908,9 @@ inline std::string property_hint(const Scene& s, const HitResult& expected, cons
                                                            : "open: it excludes t = ") +
            num(t);
   };
+  const Characterised kind = characterise(all, o, expected.has_value(), tolerance);
+  if (o == Output::hit_or_miss && !kind.text.empty())
+    return "hint: " + kind.text + "; see " + kind.section;
   if (o == Output::hit_or_miss && expected) {
     std::string why = "this ray meets the plane at t = " + num(expected->t) +
                       ", inside the interval " + interval_text(i) + ": a hit; you return a miss";
@@ -622,29 +943,197 @@ inline std::string property_hint(const Scene& s, const HitResult& expected, cons
              "input is degenerate)";
     return "hint: " + why + "; a hit counts only if interval.contains(t); see " + k_sec_side;
   }
+  const std::vector<rt::test::Quantity> lengths = {{"|dir|", glm::length(s.ray.direction)},
+                                                   {"|n|", glm::length(s.plane.normal)}};
+  // How your value relates to the right one (a factor, float, a sign), when it does.
   std::string relation;
   if (o == Output::t) {
     relation = power_of_two_hint(got->t, expected->t, "t");
-    if (relation.empty()) relation = rt::test::looks_like(got->t, expected->t, "t");
+    if (relation.empty()) relation = rt::test::looks_like(got->t, expected->t, "t", lengths);
+  }
+  if (o == Output::normal)
+    relation = rt::test::looks_like(got->normal, expected->normal, "normal", lengths);
+  // "only your point is wrong (t, normal and front_face are right)", or the kind of case: one
+  // that holds only some of the wrong cases only where nothing better is known.
+  const bool use_kind = !kind.text.empty() && (kind.exact || relation.empty());
+  const std::string which =
+      use_kind ? kind.text + "; " : rt::test::which_wrong(*got, *expected, tolerance) + "; ";
+  const std::string section = use_kind ? kind.section : "";
+  if (o == Output::t) {
     if (relation.empty())
       relation = "your t = " + num(got->t) +
                  " does not solve n.(o + t dir) = d; the right t = " + num(expected->t);
-    return "hint: " + relation + "; see " + k_sec_insert;
+    return "hint: " + which + relation + "; see " + (section.empty() ? k_sec_insert : section);
   }
   if (o == Output::point) {
-    relation = rt::test::looks_like(got->point, expected->point, "point");
-    if (relation.empty()) relation = "your point is not o + t dir with your t = " + num(got->t);
-    return "hint: " + relation + "; see " + k_sec_lengths;
+    // Where dir is along n, o + s dir and o + s n are the same line: explain another case.
+    const auto along_normal = [](const Scene& c) {
+      const vec3 a = unit_vector_of(c.ray.direction), b = unit_vector_of(c.plane.normal);
+      return largest_coordinate(glm::cross(a, b)) <= 1e-12;
+    };
+    const SeenCase* shown = nullptr;
+    if (along_normal(s))
+      for (const SeenCase& c : all)
+        if (c.got && c.expected && !along_normal(c.scene) &&
+            !(apart(c.got, c.expected, c.scene.ray, Output::point) <= tolerance)) {
+          shown = &c;
+          break;
+        }
+    relation = shown ? "where dir is not along n (o " + str(shown->scene.ray.origin) + ", dir " +
+                           str(shown->scene.ray.direction) + "), " +
+                           point_relation(shown->scene, *shown->got, *shown->expected)
+                     : point_relation(s, *got, *expected);
+    return "hint: " + which + relation + "; see " + (section.empty() ? k_sec_lengths : section);
   }
   if (o == Output::normal) {
-    relation = rt::test::looks_like(got->normal, expected->normal, "normal");
     if (relation.empty())
       relation = "your normal is not the plane's unit normal n / |n| = " + str(expected->normal);
-    return "hint: " + relation + "; see " + k_sec_hit;
+    return "hint: " + which + relation + "; see " + (section.empty() ? k_sec_hit : section);
   }
-  return std::string("hint: your front_face is ") + (got->front_face ? "true" : "false") +
-         " where n.dir = " + num(glm::dot(s.plane.normal, s.ray.direction)) +
-         ": front_face = (n.dir < 0); see " + k_sec_side;
+  return "hint: " + which + "your front_face is " + (got->front_face ? "true" : "false") +
+         " where n.dir " + (approach_sign(s) < 0 ? "< 0" : "> 0") +
+         ": front_face = (n.dir < 0); see " + (section.empty() ? k_sec_side : section);
+}
+
+// Where no model explains your answers: the page's formula with one of its parts replaced,
+// fitted to every regular case (normal and direction in range, n.dir != 0): your hits and
+// misses, your t, your front_face. Only what reproduces all of them is named.
+struct Regular {
+  const SeenCase* c;
+  real A, B, d, oo, od, dd, nn, n_len, dir_len, t;  // n.o, n.dir, d, o.o, o.dir, ...
+};
+inline std::vector<Regular> regular_cases(const std::vector<SeenCase>& all) {
+  std::vector<Regular> out;
+  for (const SeenCase& c : all) {
+    const Ray& r = c.scene.ray;
+    const Plane& p = c.scene.plane;
+    const real a = largest_coordinate(p.normal), b = largest_coordinate(r.direction);
+    if (!is_finite(r.origin) || !std::isfinite(p.distance) || !(a > 1e-100 && a < 1e100) ||
+        !(b > 1e-100 && b < 1e100) || largest_coordinate(r.origin) > 1e150)
+      continue;
+    const auto exact = reference_plane_t(r, p);
+    if (!exact) continue;
+    out.push_back({&c, dot_accurate(p.normal, r.origin), dot_accurate(p.normal, r.direction),
+                   p.distance, dot_accurate(r.origin, r.origin),
+                   dot_accurate(r.origin, r.direction), dot_accurate(r.direction, r.direction),
+                   dot_accurate(p.normal, p.normal), glm::length(p.normal),
+                   glm::length(r.direction), real(*exact)});
+  }
+  return out;
+}
+
+inline bool same_t(real got, real fitted) {
+  constexpr real k_fit = 1e-9;  // the fitted formula and your code round differently
+  return got == fitted ||
+         std::abs(got - fitted) <= k_fit * std::max(std::abs(fitted), real(1e-300));
+}
+
+// Your hits, misses and t are those of t = formula (with the interval test as it should be),
+// or your hits and misses those of another interval test on the right t.
+inline std::string fit_t_hint(const std::vector<SeenCase>& all) {
+  const std::vector<Regular> cases = regular_cases(all);
+  struct Formula {
+    std::string text;
+    std::function<real(const Regular&)> t;
+  };
+  std::vector<Formula> formulas;
+  const std::vector<std::pair<std::string, std::function<real(const Regular&)>>> tops = {
+      {"d - n.o", [](const Regular& r) { return r.d - r.A; }},
+      {"d + n.o", [](const Regular& r) { return r.d + r.A; }},
+      {"n.o - d", [](const Regular& r) { return r.A - r.d; }},
+      {"-(n.o + d)", [](const Regular& r) { return -(r.A + r.d); }},
+      {"d", [](const Regular& r) { return r.d; }},
+      {"-n.o", [](const Regular& r) { return -r.A; }},
+      {"n.o", [](const Regular& r) { return r.A; }},
+      {"d - n.dir", [](const Regular& r) { return r.d - r.B; }},
+      {"d - o.o", [](const Regular& r) { return r.d - r.oo; }},
+      {"d - o.dir", [](const Regular& r) { return r.d - r.od; }},
+      {"d |n| - n.o", [](const Regular& r) { return r.d * r.n_len - r.A; }},
+      {"d / |n| - n.o", [](const Regular& r) { return r.d / r.n_len - r.A; }}};
+  const std::vector<std::pair<std::string, std::function<real(const Regular&)>>> bottoms = {
+      {"n.dir", [](const Regular& r) { return r.B; }},
+      {"n.o", [](const Regular& r) { return r.A; }},
+      {"dir.dir", [](const Regular& r) { return r.dd; }},
+      {"n.n", [](const Regular& r) { return r.nn; }},
+      {"o.dir", [](const Regular& r) { return r.od; }},
+      {"|n.dir|", [](const Regular& r) { return std::abs(r.B); }},
+      {"|n| |dir|", [](const Regular& r) { return r.n_len * r.dir_len; }},
+      {"n.dir / |dir|", [](const Regular& r) { return r.B / r.dir_len; }},
+      {"n.dir / |n|", [](const Regular& r) { return r.B / r.n_len; }},
+      {"n.dir |dir|", [](const Regular& r) { return r.B * r.dir_len; }},
+      {"n.dir |n|", [](const Regular& r) { return r.B * r.n_len; }}};
+  for (const auto& [top_text, top] : tops)
+    for (const auto& [bottom_text, bottom] : bottoms) {
+      if (top_text == "d - n.o" && bottom_text == "n.dir") continue;  // the right one
+      const auto f = top, g = bottom;
+      formulas.push_back({"(" + top_text + ") / (" + bottom_text + ")",
+                          [f, g](const Regular& r) { return f(r) / g(r); }});
+    }
+  formulas.push_back({"(n.dir) / (d - n.o)", [](const Regular& r) { return r.B / (r.d - r.A); }});
+  formulas.push_back(
+      {"|(d - n.o) / (n.dir)|", [](const Regular& r) { return std::abs((r.d - r.A) / r.B); }});
+  const auto fits = [&](const std::function<real(const Regular&)>& t,
+                        const std::function<bool(const Interval&, real)>& accepts) {
+    bool some_wrong = false;
+    for (const Regular& r : cases) {
+      const real tf = t(r);
+      const bool hit = std::isfinite(tf) && accepts(r.c->scene.interval, tf);
+      if (hit != r.c->got.has_value()) return false;
+      if (hit && !same_t(r.c->got->t, tf)) return false;
+      some_wrong = some_wrong || r.c->got.has_value() != r.c->expected.has_value() ||
+                   (hit && r.c->expected && !same_t(r.c->expected->t, tf));
+    }
+    return some_wrong;
+  };
+  const auto contains = [](const Interval& i, real t) { return i.contains(t); };
+  for (const Formula& f : formulas)
+    if (fits(f.t, contains))
+      return "hint: your hits, misses and t are what t = " + f.text +
+             " gives: n.(o + t dir) = d gives t = (d - n.o) / (n.dir); see " + k_sec_insert;
+  const std::vector<std::pair<std::string, std::function<bool(const Interval&, real)>>> tests = {
+      {"interval.contains(-t)", [](const Interval& i, real t) { return i.contains(-t); }},
+      {"t > min && t <= max, whatever the ends",
+       [](const Interval& i, real t) { return t > i.min && t <= i.max; }},
+      {"t >= min && t < max, whatever the ends",
+       [](const Interval& i, real t) { return t >= i.min && t < i.max; }},
+      {"only the upper end (t <= max or t < max)",
+       [](const Interval& i, real t) { return i.max_end == End::closed ? t <= i.max : t < i.max; }},
+      {"t != 0 and t > min", [](const Interval& i, real t) { return t != 0 && t > i.min; }}};
+  for (const auto& [text, accepts] : tests)
+    if (fits([](const Regular& r) { return r.t; }, accepts))
+      return "hint: your t is right, but your hits and misses are what the interval test " + text +
+             " gives: accept t only if interval.contains(t) (open ends exclude, closed ends "
+             "include); see " +
+             k_sec_hit;
+  return "";
+}
+
+inline std::string fit_front_face_hint(const std::vector<SeenCase>& all) {
+  const std::vector<Regular> cases = regular_cases(all);
+  const std::vector<std::pair<std::string, std::function<bool(const Regular&)>>> rules = {
+      {"n.o - d < 0, the origin behind the plane", [](const Regular& r) { return r.A < r.d; }},
+      {"n.o - d > 0, the origin in front of the plane", [](const Regular& r) { return r.A > r.d; }},
+      {"t < 0", [](const Regular& r) { return r.t < 0; }},
+      {"t > 0", [](const Regular& r) { return r.t > 0; }},
+      {"d < 0", [](const Regular& r) { return r.d < 0; }},
+      {"d > 0", [](const Regular& r) { return r.d > 0; }},
+      {"n.o < 0", [](const Regular& r) { return r.A < 0; }},
+      {"n.o > 0", [](const Regular& r) { return r.A > 0; }},
+      {"o.dir < 0", [](const Regular& r) { return r.od < 0; }},
+      {"n.dir > 0", [](const Regular& r) { return r.B > 0; }}};
+  for (const auto& [text, rule] : rules) {
+    bool some_wrong = false, all_same = true;
+    for (const Regular& r : cases) {
+      if (!r.c->got || !r.c->expected) continue;
+      if (rule(r) != r.c->got->front_face) all_same = false;
+      some_wrong = some_wrong || r.c->got->front_face != r.c->expected->front_face;
+    }
+    if (all_same && some_wrong)
+      return "hint: your front_face is what " + text +
+             " gives: front_face says from which side the ray arrives, (n.dir < 0); see " +
+             k_sec_side;
+  }
+  return "";
 }
 
 // The first output of got that differs from expected beyond the tolerance.
@@ -687,21 +1176,16 @@ class SceneCheck {
   }
 
  private:
-  struct Seen {
-    Scene scene;
-    HitResult got, expected;
-  };
-
   std::string hint() const {
-    const Seen& worst = seen_[worst_];
+    const SeenCase& worst = seen_[worst_];
     const Output wrong =
         first_wrong(worst.got, worst.expected, worst.scene.ray, tolerance_).value_or(Output::t);
-    std::vector<Seen> all = seen_;
+    std::vector<SeenCase> all = seen_;
     for (const Scene& p : probes())
       all.push_back({p, intersect(p.ray, p.plane, p.interval), expected_answer(p)});
     // A student's epsilon: the largest |n.dir| among the rays missed that meet the plane.
     Fitted fitted;
-    for (const Seen& c : all)
+    for (const SeenCase& c : all)
       if (c.expected && !c.got) {
         fitted.epsilon = std::max(fitted.epsilon,
                                   std::abs(glm::dot(c.scene.plane.normal, c.scene.ray.direction)));
@@ -714,7 +1198,7 @@ class SceneCheck {
       const HitResult mine = model(m.slip, worst.scene, fitted);
       if (apart(mine, worst.expected, worst.scene.ray, wrong) <= tolerance_) return false;
       // ... and gives your answers everywhere: hit or miss, t, the point, and that output.
-      for (const Seen& c : all) {
+      for (const SeenCase& c : all) {
         const HitResult answer = model(m.slip, c.scene, fitted);
         for (Output o : {Output::hit_or_miss, Output::t, Output::point, wrong})
           if (!reproduces(c.got, answer, c.expected, c.scene.ray, tolerance_, o)) return false;
@@ -723,12 +1207,17 @@ class SceneCheck {
     };
     for (const Slipped& m : intersect_mistakes())
       if (explains(m)) return m.hint;
-    return property_hint(worst.scene, worst.expected, worst.got, wrong);
+    const std::string fitted_hint = wrong == Output::hit_or_miss || wrong == Output::t
+                                        ? fit_t_hint(all)
+                                    : wrong == Output::front_face ? fit_front_face_hint(all)
+                                                                  : "";
+    if (!fitted_hint.empty()) return fitted_hint;
+    return property_hint(worst.scene, worst.expected, worst.got, wrong, all, tolerance_);
   }
 
   rt::test::Failures failures_;
   real tolerance_;
-  std::vector<Seen> seen_;
+  std::vector<SeenCase> seen_;
   std::size_t worst_ = 0;
 };
 

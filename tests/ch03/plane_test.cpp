@@ -102,13 +102,67 @@ TEST_CASE("a plane through a point contains that point and keeps its normal", "[
             "hint: your d is n.p / |n|, the distance of the plane from the origin: that is |d| "
             "only for a unit "
             "n; with n as given, d = n.p; see " +
+                k_page + "two-ways-to-write-a-plane"},
+           {"the point as the normal",
+            [&] {
+              return Plane{g.point, d};
+            },
+            "hint: your plane's normal is the point p: plane_through(point, normal) takes p "
+            "first; the plane keeps n as given, with d = n.p; see " +
+                k_page + "exercise-1-from-a-point-and-a-normal"},
+           {"a unit normal with the d of n",
+            [&] {
+              return Plane{unit, d};
+            },
+            "hint: your normal is n / |n| but your d is n.p for n as given: (n / |n|, n.p) is "
+            "another plane; keep n as given, d = n.p; see " +
+                k_page + "exercise-1-from-a-point-and-a-normal"},
+           {"d = n.p / (n.n)",
+            [&] {
+              return Plane{g.normal, d / glm::dot(g.normal, g.normal)};
+            },
+            "hint: your d is n.p / (n.n) = n.p / |n|^2: d = n.p, not divided; see " + k_page +
+                "two-ways-to-write-a-plane"},
+           {"d = |p|",
+            [&] {
+              return Plane{g.normal, glm::length(g.point)};
+            },
+            "hint: your d is |p|, the point's distance from the origin: d = n.p, the normal "
+            "with the point; see " +
                 k_page + "two-ways-to-write-a-plane"}},
           "");
-      std::string relation =
-          got.normal == g.normal ? "" : rt::test::looks_like(got.normal, g.normal, "normal");
-      if (relation.empty()) relation = rt::test::looks_like(got.distance, d, "d");
+      // A slip in one term of n.x p.x + n.y p.y + n.z p.z: the wrong component of p, or the
+      // term left out.
+      std::string term_slip;
+      if (hint.empty() && got.normal == g.normal) {
+        const char* axis = "xyz";
+        for (int i = 0; i < 3 && term_slip.empty(); ++i)
+          for (int j = -1; j < 3 && term_slip.empty(); ++j) {
+            if (j == i) continue;
+            real slipped = 0;
+            for (int m = 0; m < 3; ++m)
+              slipped += m != i ? g.normal[m] * g.point[m] : j < 0 ? 0 : g.normal[m] * g.point[j];
+            if (std::abs(slipped - d) <= 1e-9 * terms ||
+                std::abs(slipped - got.distance) > 1e-12 * terms)
+              continue;
+            const std::string term = std::string("n.") + axis[i] + " p." + axis[i];
+            term_slip = j < 0 ? "hint: your d leaves out the term " + term +
+                                    ": d = n.p = n.x p.x + n.y p.y + n.z p.z; see "
+                              : "hint: your d has n." + std::string(1, axis[i]) + " p." + axis[j] +
+                                    " where " + term +
+                                    " belongs: d = n.p = n.x p.x + n.y p.y + n.z p.z; see ";
+            term_slip += k_page + "exercise-1-from-a-point-and-a-normal";
+          }
+      }
+      const std::vector<rt::test::Quantity> lengths = {{"|n|", glm::length(g.normal)},
+                                                       {"|p|", glm::length(g.point)}};
+      std::string relation = got.normal == g.normal
+                                 ? ""
+                                 : rt::test::looks_like(got.normal, g.normal, "normal", lengths);
+      if (relation.empty()) relation = rt::test::looks_like(got.distance, d, "d", lengths);
       const std::string why =
-          !hint.empty() ? hint
+          !hint.empty()        ? hint
+          : !term_slip.empty() ? term_slip
           : !relation.empty()
               ? "hint: " + relation + "; d = n.p with n as given; see " + k_page +
                     "exercise-1-from-a-point-and-a-normal"
@@ -128,7 +182,7 @@ TEST_CASE("a plane through a point contains that point and keeps its normal", "[
 TEST_CASE("a ray straight down hits the floor below its origin", "[exercise][ch03]") {
   SceneCheck check("a ray straight down hits the floor y = -1 at t = its height + 1", k_regular);
   check.check({{2, 3, -1}, {0, -1, 0}}, k_floor);
-  check.check({{-0.5, 0.25, 4}, {0, -2, 0}}, k_floor);
+  check.check({{-0.5, 0.25, 4}, {0, -1.7, 0}}, k_floor);  // |dir| = 1.7, not 2 or 1/2
   expect_all(check);
 }
 
@@ -415,6 +469,8 @@ TEST_CASE(
   // exactly: the scene by 2^m, the normal by 2^j, the direction by 2^k. The same ray then
   // hits the same plane at t 2^(m - k), with the same unit normal and side. Hits are also
   // asked for in bounded intervals around t, with closed and open ends, which t decides.
+  // k = +-400 scales the direction where n.dir' neither under- nor overflows even when dir'
+  // is scaled the wrong way (2^+k): that tells a wrong-way scaling from a dir used unscaled.
   Random rng(0x03e10);
   struct UnitCase {
     Ray ray;
@@ -436,7 +492,7 @@ TEST_CASE(
   SceneCheck check("the same hit at another scale, scaled", k_tolerance);
   for (const int m : {-400, -100, 0, 100, 400})
     for (const int j : {-1000, -330, 0, 330, 1000})
-      for (const int k : {-1000, -830, -330, 0, 330}) {
+      for (const int k : {-1000, -830, -400, -330, 0, 330, 400}) {
         // t = t' 2^(m - k) and the distance d 2^(m + j) must stay normal doubles.
         if (std::abs(m - k) > 1000 || std::abs(m + j) > 1000) continue;
         for (const UnitCase& unit : unit_cases) {
