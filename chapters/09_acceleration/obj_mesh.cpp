@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <string_view>
 
+#include "rt/basis.h"
 #include "rt/error.h"
 #include "rt/file.h"
 
@@ -150,6 +151,18 @@ class ObjChecker {
   std::size_t vertices_ = 0, normals_ = 0, texture_ = 0;
 };
 
+// The unit normal of a triangle, from its edges scaled by a power of two first (exact), so
+// that neither a huge triangle's cross product overflows nor a tiny one's underflows; NaN for
+// a triangle without an area.
+vec3 own_normal(const Triangle& t) {
+  const vec3 edge_b = t.b - t.a, edge_c = t.c - t.a;
+  const real size = std::max(largest_coordinate(edge_b), largest_coordinate(edge_c));
+  if (!(size > 0) || !std::isfinite(size)) return vec3(std::nan(""));
+  const int e = std::ilogb(size);
+  return unit_vector_of(
+      glm::cross(scale_by_power_of_two(edge_b, -e), scale_by_power_of_two(edge_c, -e)));
+}
+
 vec3 vertex(const tinyobj::attrib_t& attrib, int index) {
   const std::size_t i = 3 * std::size_t(index);
   return {attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
@@ -180,8 +193,8 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
                        vertex(attrib, corners[f + 1].vertex_index),
                        vertex(attrib, corners[f + 2].vertex_index)};
       // A triangle without an area can never be hit: left out (models have some).
-      const vec3 own = glm::cross(t.b - t.a, t.c - t.a);
-      if (!(glm::length(own) > 0)) continue;
+      const vec3 own = own_normal(t);
+      if (!is_finite(own)) continue;
       if (mesh.triangles.size() == max_triangles)
         throw invalid_input(name + ": more than " + std::to_string(max_triangles) +
                             " triangles; expected at most that many in the scene");
@@ -190,10 +203,10 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
       bool has_normals = true;
       for (std::size_t k = 0; k < 3; ++k) {
         has_normals = has_normals && corners[f + k].normal_index >= 0;
-        if (has_normals) n[k] = glm::normalize(normal(attrib, corners[f + k].normal_index));
+        if (has_normals) n[k] = unit_vector_of(normal(attrib, corners[f + k].normal_index));
       }
       any_normals = any_normals || has_normals;
-      if (!has_normals) n = {glm::normalize(own), glm::normalize(own), glm::normalize(own)};
+      if (!has_normals) n = {own, own, own};
       mesh.normals.push_back(n);
     }
   }
@@ -218,8 +231,14 @@ struct Transform {
     return c * p + s * glm::cross(axis, p) + (1 - c) * glm::dot(axis, p) * axis;
   }
   vec3 point(const vec3& p) const { return rotated(p * scale) + translate; }
-  // Normals transform by the inverse transpose: 1 / scale, then the same rotation.
-  vec3 normal(const vec3& n) const { return glm::normalize(rotated(n / scale)); }
+  // Normals transform by the inverse transpose: 1 / scale, then the same rotation. Only the
+  // direction matters, so 1 / scale is taken relative to its smallest (factors <= 1: no
+  // overflow for any scale); `fallback` (the triangle's own) where that underflows to 0.
+  vec3 normal(const vec3& n, const vec3& fallback) const {
+    const real smallest = std::min({scale.x, scale.y, scale.z});
+    const vec3 turned = unit_vector_of(rotated(n * (smallest / scale)));
+    return is_finite(turned) ? turned : fallback;
+  }
 };
 
 Transform read_transform(const SceneReader& m) {
@@ -260,12 +279,17 @@ TriangleMesh read_obj_mesh(const SceneReader& m, std::size_t max_triangles) {
         m.fail(path + ": triangle " + std::to_string(i + 1) + " is moved to " +
                number_text(largest_coordinate(p)) +
                " from the origin; expected coordinates within +-" + number_text(k_max_coordinate));
+    const vec3 own = own_normal(moved);
+    if (!is_finite(own)) continue;  // no area left after a tiny scale: never hit
     mesh.triangles.push_back(moved);
-    if (!obj.normals.empty())
-      mesh.normals.push_back({transform.normal(obj.normals[i][0]),
-                              transform.normal(obj.normals[i][1]),
-                              transform.normal(obj.normals[i][2])});
+    if (!obj.normals.empty()) {
+      mesh.normals.push_back({transform.normal(obj.normals[i][0], own),
+                              transform.normal(obj.normals[i][1], own),
+                              transform.normal(obj.normals[i][2], own)});
+    }
   }
+  if (mesh.triangles.empty())
+    m.fail(path + ": no triangle keeps an area at this scale; expected a larger scale");
   mesh.bound = bounding_sphere(mesh.triangles);
   return mesh;
 }

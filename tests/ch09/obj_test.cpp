@@ -181,3 +181,25 @@ TEST_CASE("a scene's OBJ mesh with a bad path or transform gets one line", "[ch0
   CHECK_THROWS_WITH(scene_with(R"(, "scale": 1e150, "translate": [1e150, 0, 0])"),
                     test::contains("expected coordinates within"));
 }
+
+TEST_CASE("a huge or tiny triangle's flat normal is a unit vector (its cross product is scaled)",
+          "[ch09]") {
+  // Found by the fuzzer: corners of 3e103 make |(b - a) x (c - a)|^2 overflow.
+  for (const char* text : {"v 3e103 1 -1\nv -2 8.8e103 -1\nv -1 -1 1\nf 1 2 3\n",
+                           "v 0 0 0\nv 1e-160 0 0\nv 0 1e-160 0\nf 1 2 3\n"}) {
+    const ObjMesh mesh = parse_obj(text, "scaled.obj", 10);
+    REQUIRE(mesh.triangles.size() == 1);
+    const Triangle& t = mesh.triangles[0];
+    const HitResult hit = intersect(Ray{(t.a + t.b + t.c) / real(3) + vec3(0, 0, 1), {0, 0, -1}}, t,
+                                    Interval::in_front());
+    CHECK(mesh.normals.empty());
+    if (hit) CHECK(std::abs(glm::length(hit->normal) - 1) < 1e-15);
+  }
+  const ObjMesh with_normals = parse_obj(
+      "v 3e103 1 -1\nv -2 8.8e103 -1\nv -1 -1 1\nvn 1e300 0 0\nvn 0 1 0\n"
+      "f 1//1 2//2 3\nf 1//1 2//2 3//2\n",
+      "scaled.obj", 10);
+  REQUIRE(with_normals.normals.size() == 2);
+  for (const auto& corners : with_normals.normals)
+    for (const vec3& n : corners) CHECK(std::abs(glm::length(n) - 1) < 1e-15);
+}
