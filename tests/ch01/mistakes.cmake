@@ -160,3 +160,47 @@ rt_mistake(CHAPTER 01 NAME forward_eye_forgotten FILE rays.cpp
   REPLACE "glm::normalize(spec.look_at - spec.eye)" "glm::normalize(spec.look_at)"
   TEST "forward is the unit vector from the eye towards look_at"
   HINT "your forward is normalize.look_at., the eye left out")
+
+# --- issue 15: the second audit's mistakes (/work/audit2/mistakes.tsv) ---
+rt_mistake(CHAPTER 01 NAME o_and_d_swapped FILE rays.cpp
+  REPLACE "return ray.origin + t * ray.direction;" "return ray.direction + t * ray.origin;"
+  TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"
+  HINT "your point is t o . d = d . t o, origin and direction swapped")
+rt_mistake(CHAPTER 01 NAME pi_as_3_14159 FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(spec.vertical_fov_degrees * real(3.14159) / 180 / 2)"
+  TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
+  HINT "a constant written with too few digits .3.14159 for pi.")
+rt_mistake(CHAPTER 01 NAME size_swapped_in_frame FILE rays.cpp
+  REPLACE "frame.width = spec.width;\n  frame.height = spec.height;" "frame.width = spec.height;\n  frame.height = spec.width;"
+  TEST "the frame keeps the eye and the image size"
+  HINT "your frame's width and height are swapped")
+rt_mistake(CHAPTER 01 NAME origin_on_image_plane FILE rays.cpp
+  REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye + through, glm::normalize(through)};"
+  TEST "every primary ray starts at the eye and has a unit direction"
+  HINT "not at camera.eye")
+rt_mistake(CHAPTER 01 NAME v_factor_two_forgotten FILE rays.cpp
+  REPLACE "const real v = 1 - 2 * (real(y) + real(0.5)) / real(camera.height);" "const real v = 1 - (real(y) + real(0.5)) / real(camera.height);"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "your v is 1 - .y . 0.5. / height, the factor 2 missing")
+
+# --- issue 15: slips of the kinds no list had (a term as a point, an unset field, int, axes) ---
+rt_mistake(CHAPTER 01 NAME point_two_points FILE rays.cpp
+  REPLACE "return ray.origin + t * ray.direction;" "return ray.origin + t * (ray.direction - ray.origin);"
+  TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"
+  HINT "as if d were a second point on the ray")
+rt_mistake(CHAPTER 01 NAME right_from_frame_up FILE rays.cpp
+  REPLACE "glm::cross(frame.forward, spec.up)" "glm::cross(frame.forward, frame.up)"
+  TEST "right is forward x up, normalized: perpendicular to the view and to the given up, to the image's right"
+  HINT "your right is NaN, normalize of forward x .0, 0, 0.")
+rt_mistake(CHAPTER 01 NAME u_int_division FILE rays.cpp
+  REPLACE "const real u = 2 * (real(x) + real(0.5)) / real(camera.width) - 1;" "const real u = (2 * x + 1) / camera.width - 1;"
+  TEST "the left column looks left and the right column looks right"
+  HINT "your u is .2 x . 1. / width - 1 divided in int")
+rt_mistake(CHAPTER 01 NAME right_up_swapped FILE rays.cpp
+  REPLACE "(u * camera.half_width) * camera.right" "(u * camera.half_width) * camera.up" "(v * camera.half_height) * camera.up" "(v * camera.half_height) * camera.right"
+  TEST "the top row looks up and the bottom row looks down"
+  HINT "right and up' swapped")
+rt_mistake(CHAPTER 01 NAME eye_subtracted FILE rays.cpp
+  REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye, glm::normalize(through - camera.eye)};"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "the eye subtracted")

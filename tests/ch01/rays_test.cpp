@@ -70,11 +70,17 @@ enum class Slip {
   point_minus,
   point_t_on_origin,
   point_o_d_swapped,
+  point_t_times_sum,
+  point_two_points,
+  point_abs_t,
+  point_t_ignored,
   // camera_frame
   forward_not_normalized,
   forward_reversed,
   forward_eye_forgotten,
+  forward_plus,
   left_handed,
+  right_from_zero_up,
   right_not_normalized,
   up_not_orthogonalized,
   up_as_given,
@@ -83,10 +89,14 @@ enum class Slip {
   full_fov_as_half,
   tan_halved,
   h_atan,
+  h_sine,
+  h_cotangent,
   aspect_ignored,
   aspect_inverted,
   aspect_integer_division,
   w_without_h,
+  w_tan_of_scaled_angle,
+  size_swapped,
   // primary_ray
   pixel_corner,
   y_not_flipped,
@@ -102,16 +112,31 @@ enum class Slip {
   u_over_height,
   y_flip_off_by_one,
   w_h_swapped,
+  u_factor_two_missing,
+  v_factor_two_missing,
+  u_int_division,
+  v_int_division,
+  forward_left_out,
+  right_up_swapped,
+  eye_subtracted,
 };
 
-const std::initializer_list<Slip> k_point_slips = {
-    Slip::point_direction_normalized, Slip::point_t_clamped,
-    Slip::point_origin_forgotten,     Slip::point_minus,
-    Slip::point_t_on_origin,          Slip::point_o_d_swapped};
+const std::initializer_list<Slip> k_point_slips = {Slip::point_direction_normalized,
+                                                   Slip::point_t_clamped,
+                                                   Slip::point_origin_forgotten,
+                                                   Slip::point_minus,
+                                                   Slip::point_t_on_origin,
+                                                   Slip::point_o_d_swapped,
+                                                   Slip::point_t_times_sum,
+                                                   Slip::point_two_points,
+                                                   Slip::point_abs_t,
+                                                   Slip::point_t_ignored};
 const std::initializer_list<Slip> k_frame_slips = {Slip::forward_not_normalized,
                                                    Slip::forward_reversed,
                                                    Slip::forward_eye_forgotten,
+                                                   Slip::forward_plus,
                                                    Slip::left_handed,
+                                                   Slip::right_from_zero_up,
                                                    Slip::right_not_normalized,
                                                    Slip::up_not_orthogonalized,
                                                    Slip::up_as_given,
@@ -120,16 +145,22 @@ const std::initializer_list<Slip> k_frame_slips = {Slip::forward_not_normalized,
                                                    Slip::full_fov_as_half,
                                                    Slip::tan_halved,
                                                    Slip::h_atan,
+                                                   Slip::h_sine,
+                                                   Slip::h_cotangent,
                                                    Slip::aspect_ignored,
                                                    Slip::aspect_inverted,
                                                    Slip::aspect_integer_division,
-                                                   Slip::w_without_h};
+                                                   Slip::w_without_h,
+                                                   Slip::w_tan_of_scaled_angle,
+                                                   Slip::size_swapped};
 const std::initializer_list<Slip> k_ray_slips = {
-    Slip::pixel_corner,       Slip::y_not_flipped,  Slip::x_flipped,
-    Slip::half_sizes_ignored, Slip::eye_added,      Slip::direction_not_normalized,
-    Slip::origin_not_eye,     Slip::edges_to_edges, Slip::u_edges_to_edges,
-    Slip::v_edges_to_edges,   Slip::v_over_width,   Slip::u_over_height,
-    Slip::y_flip_off_by_one,  Slip::w_h_swapped};
+    Slip::pixel_corner,         Slip::y_not_flipped,    Slip::x_flipped,
+    Slip::half_sizes_ignored,   Slip::eye_added,        Slip::direction_not_normalized,
+    Slip::origin_not_eye,       Slip::edges_to_edges,   Slip::u_edges_to_edges,
+    Slip::v_edges_to_edges,     Slip::v_over_width,     Slip::u_over_height,
+    Slip::y_flip_off_by_one,    Slip::w_h_swapped,      Slip::u_factor_two_missing,
+    Slip::v_factor_two_missing, Slip::u_int_division,   Slip::v_int_division,
+    Slip::forward_left_out,     Slip::right_up_swapped, Slip::eye_subtracted};
 std::vector<Slip> all_camera_slips() {
   std::vector<Slip> slips(k_frame_slips);
   slips.insert(slips.end(), k_ray_slips.begin(), k_ray_slips.end());
@@ -154,6 +185,40 @@ const char* name_of(Slip s) {
       return "d + t o";
     case Slip::forward_eye_forgotten:
       return "forward = normalize(look_at)";
+    case Slip::point_t_times_sum:
+      return "t (o + d)";
+    case Slip::point_two_points:
+      return "o + t (d - o)";
+    case Slip::point_abs_t:
+      return "o + |t| d";
+    case Slip::point_t_ignored:
+      return "o + d";
+    case Slip::forward_plus:
+      return "forward = normalize(look_at + eye)";
+    case Slip::right_from_zero_up:
+      return "right = normalize(forward x (0, 0, 0))";
+    case Slip::h_sine:
+      return "h = sin(fov / 2)";
+    case Slip::h_cotangent:
+      return "h = 1 / tan(fov / 2)";
+    case Slip::w_tan_of_scaled_angle:
+      return "w = tan(fov / 2 * width / height)";
+    case Slip::size_swapped:
+      return "width and height swapped";
+    case Slip::u_factor_two_missing:
+      return "u = (x + 0.5) / width - 1";
+    case Slip::v_factor_two_missing:
+      return "v = 1 - (y + 0.5) / height";
+    case Slip::u_int_division:
+      return "u = (2 x + 1) / width - 1 in int";
+    case Slip::v_int_division:
+      return "v = 1 - (2 y + 1) / height in int";
+    case Slip::forward_left_out:
+      return "u w right + v h up', forward left out";
+    case Slip::right_up_swapped:
+      return "u w up' + v h right";
+    case Slip::eye_subtracted:
+      return "normalize(through - eye)";
     case Slip::h_atan:
       return "h = atan(fov / 2)";
     case Slip::tan_halved:
@@ -241,11 +306,78 @@ std::string hint_of(Slip s) {
       return "hint: your point is o - t d, the step taken backwards: r(t) = o + t d; see "
              "docs/01_rays.md#the-ray-equation";
     case Slip::point_t_on_origin:
-      return "hint: your point is t o + d, t on the origin: r(t) = o + t d, t scales the "
-             "direction; see docs/01_rays.md#the-ray-equation";
+      return "hint: your point is t o + d = d + t o, origin and direction swapped (t on the "
+             "origin): r(t) = o + t d, t scales the direction; see "
+             "docs/01_rays.md#the-ray-equation";
     case Slip::point_o_d_swapped:
       return "hint: your point is d + t o, origin and direction swapped: r(t) = o + t d; see "
              "docs/01_rays.md#the-ray-equation";
+    case Slip::point_t_times_sum:
+      return "hint: your point is t (o + d), t on the origin too: r(t) = o + t d, only the "
+             "direction is scaled by t; see docs/01_rays.md#the-ray-equation";
+    case Slip::point_two_points:
+      return "hint: your point is o + t (d - o), as if d were a second point on the ray: d is "
+             "the direction itself, r(t) = o + t d; see docs/01_rays.md#the-ray-equation";
+    case Slip::point_abs_t:
+      return "hint: your point is o + |t| d, t taken without its sign: a negative t is a point "
+             "behind o, r(t) = o + t d for any t; see docs/01_rays.md#the-ray-equation";
+    case Slip::point_t_ignored:
+      return "hint: your point is o + d whatever t, t left out: r(t) = o + t d; see "
+             "docs/01_rays.md#the-ray-equation";
+    case Slip::forward_plus:
+      return "hint: your forward is normalize(look_at + eye), a sign: the vector from the eye "
+             "to look_at is the difference, forward = normalize(look_at - eye)" +
+             frame;
+    case Slip::right_from_zero_up:
+      return "hint: your right is NaN, normalize of forward x (0, 0, 0): cross forward with the "
+             "camera's given up (spec.up), not the frame's up', which is not computed yet; right "
+             "= normalize(forward x up)" +
+             frame;
+    case Slip::h_sine:
+      return "hint: your h is sin(fov / 2): the image plane at distance 1 is tan(fov / 2) high "
+             "above forward, h = half_height = tan(radians(fov) / 2)" +
+             frame;
+    case Slip::h_cotangent:
+      return "hint: your h is 1 / tan(fov / 2) (the focal length for a height of 2): at "
+             "distance 1 the image plane reaches h = half_height = tan(radians(fov) / 2)" +
+             frame;
+    case Slip::w_tan_of_scaled_angle:
+      return "hint: your w is tan(fov / 2 * width / height), the angle scaled: scale the "
+             "image plane's size, not the angle, w = half_width = h * width / height" +
+             frame;
+    case Slip::size_swapped:
+      return "hint: your frame's width and height are swapped (width = camera height, height = "
+             "camera width): copy width into width and height into height" +
+             std::string("; see docs/01_rays.md#exercise-2-the-cameras-frame");
+    case Slip::u_factor_two_missing:
+      return "hint: your u is (x + 0.5) / width - 1, the factor 2 missing, so u only reaches "
+             "[-1, 0]: u = 2 (x + 0.5) / width - 1 maps the columns onto [-1, 1]" +
+             rays;
+    case Slip::v_factor_two_missing:
+      return "hint: your v is 1 - (y + 0.5) / height, the factor 2 missing, so v only reaches "
+             "[0, 1]: v = 1 - 2 (y + 0.5) / height maps the rows onto [1, -1]" +
+             rays;
+    case Slip::u_int_division:
+      return "hint: your u is (2 x + 1) / width - 1 divided in int, so it is a whole number: "
+             "divide in real, u = 2 (x + 0.5) / width - 1 with real(x), real(width)" +
+             rays;
+    case Slip::v_int_division:
+      return "hint: your v is 1 - (2 y + 1) / height divided in int, so it is a whole number: "
+             "divide in real, v = 1 - 2 (y + 0.5) / height with real(y), real(height)" +
+             rays;
+    case Slip::forward_left_out:
+      return "hint: your direction is normalize(u w right + v h up'), forward left out (NaN at "
+             "the centre, where u = v = 0): direction = normalize(forward + u w right + v h up')" +
+             rays;
+    case Slip::right_up_swapped:
+      return "hint: your ray goes through forward + u w up' + v h right, right and up' swapped: "
+             "u goes along right, v along up'" +
+             rays;
+    case Slip::eye_subtracted:
+      return "hint: your direction is normalize(forward + u w right + v h up' - eye), the eye "
+             "subtracted: forward + u w right + v h up' is already a direction (the image-plane "
+             "point minus the eye)" +
+             rays;
     case Slip::forward_eye_forgotten:
       return "hint: your forward is normalize(look_at), the eye left out: forward = "
              "normalize(look_at - eye), from the eye towards look_at" +
@@ -395,6 +527,14 @@ vec3 model_point(const Ray& ray, real t, Slip s) {
       return t * ray.origin + ray.direction;
     case Slip::point_o_d_swapped:
       return ray.direction + t * ray.origin;
+    case Slip::point_t_times_sum:
+      return t * (ray.origin + ray.direction);
+    case Slip::point_two_points:
+      return ray.origin + t * (ray.direction - ray.origin);
+    case Slip::point_abs_t:
+      return ray.origin + std::abs(t) * ray.direction;
+    case Slip::point_t_ignored:
+      return ray.origin + ray.direction;
     default:
       return ray.origin + t * ray.direction;
   }
@@ -404,11 +544,14 @@ vec3 model_point(const Ray& ray, real t, Slip s) {
 CameraFrame model_frame(const CameraSpec& spec, Slip s) {
   CameraFrame f;
   f.eye = spec.eye;
-  f.forward = s == Slip::forward_eye_forgotten ? spec.look_at : spec.look_at - spec.eye;
+  f.forward = s == Slip::forward_eye_forgotten ? spec.look_at
+              : s == Slip::forward_plus        ? spec.look_at + spec.eye
+                                               : spec.look_at - spec.eye;
   if (s == Slip::forward_reversed) f.forward = -f.forward;
   if (s != Slip::forward_not_normalized) f.forward = glm::normalize(f.forward);
   f.right =
       s == Slip::left_handed ? glm::cross(spec.up, f.forward) : glm::cross(f.forward, spec.up);
+  if (s == Slip::right_from_zero_up) f.right = glm::cross(f.forward, vec3(0));
   if (s != Slip::right_not_normalized) f.right = glm::normalize(f.right);
   f.up = s == Slip::up_not_orthogonalized ? glm::normalize(spec.up)
          : s == Slip::up_as_given         ? spec.up
@@ -419,15 +562,18 @@ CameraFrame model_frame(const CameraSpec& spec, Slip s) {
                   : s == Slip::full_fov_as_half ? std::tan(fov)
                   : s == Slip::tan_halved       ? std::tan(fov) / 2
                   : s == Slip::h_atan           ? std::atan(fov / 2)
+                  : s == Slip::h_sine           ? std::sin(fov / 2)
+                  : s == Slip::h_cotangent      ? 1 / std::tan(fov / 2)
                                                 : std::tan(fov / 2);
-  f.half_width = s == Slip::aspect_ignored    ? f.half_height
-                 : s == Slip::aspect_inverted ? f.half_height * real(spec.height) / real(spec.width)
-                 : s == Slip::aspect_integer_division
-                     ? f.half_height * real(spec.width / spec.height)
-                 : s == Slip::w_without_h ? real(spec.width) / real(spec.height)
-                                          : f.half_height * real(spec.width) / real(spec.height);
-  f.width = spec.width;
-  f.height = spec.height;
+  f.half_width =
+      s == Slip::aspect_ignored            ? f.half_height
+      : s == Slip::aspect_inverted         ? f.half_height * real(spec.height) / real(spec.width)
+      : s == Slip::aspect_integer_division ? f.half_height * real(spec.width / spec.height)
+      : s == Slip::w_without_h             ? real(spec.width) / real(spec.height)
+      : s == Slip::w_tan_of_scaled_angle ? std::tan(fov / 2 * real(spec.width) / real(spec.height))
+                                         : f.half_height * real(spec.width) / real(spec.height);
+  f.width = s == Slip::size_swapped ? spec.height : spec.width;
+  f.height = s == Slip::size_swapped ? spec.width : spec.height;
   return f;
 }
 
@@ -447,17 +593,32 @@ Ray model_ray(const CameraFrame& c, int x, int y, Slip s) {
   if (s == Slip::edges_to_edges || s == Slip::v_edges_to_edges)
     v = 1 - 2 * real(y) / real(c.height - 1);
   if (s == Slip::y_flip_off_by_one) v = 2 * (real(c.height - y) + real(0.5)) / down - 1;
+  if (s == Slip::u_factor_two_missing) u = px / across - 1;
+  if (s == Slip::v_factor_two_missing) v = 1 - py / down;
+  if (s == Slip::u_int_division) u = real((2 * x + 1) / c.width) - 1;
+  if (s == Slip::v_int_division) v = 1 - real((2 * y + 1) / c.height);
   real w = s == Slip::half_sizes_ignored ? 1 : c.half_width;
   real h = s == Slip::half_sizes_ignored ? 1 : c.half_height;
   if (s == Slip::w_h_swapped) std::swap(w, h);
-  vec3 through = c.forward + (u * w) * c.right + (v * h) * c.up;
+  vec3 through = s == Slip::forward_left_out   ? (u * w) * c.right + (v * h) * c.up
+                 : s == Slip::right_up_swapped ? c.forward + (u * w) * c.up + (v * h) * c.right
+                                               : c.forward + (u * w) * c.right + (v * h) * c.up;
   if (s == Slip::eye_added) through += c.eye;
+  if (s == Slip::eye_subtracted) through -= c.eye;
   if (s != Slip::direction_not_normalized) through = glm::normalize(through);
   return {s == Slip::origin_not_eye ? vec3(0, 0, 0) : c.eye, through};
 }
 
-bool reproduces(const vec3& model, const vec3& got) { return close(got, model, k_model_tolerance); }
-bool reproduces(real model, real got) { return close(got, model, k_model_tolerance); }
+// NaN reproduces NaN: a model of a 0/0 (normalize of a zero vector) explains a NaN answer.
+bool reproduces(const vec3& model, const vec3& got) {
+  if (!is_finite(model) || !is_finite(got)) return !is_finite(model) && !is_finite(got);
+  return close(got, model, k_model_tolerance);
+}
+bool reproduces(real model, real got) {
+  if (!std::isfinite(model) || !std::isfinite(got))
+    return !std::isfinite(model) && !std::isfinite(got);
+  return close(got, model, k_model_tolerance);
+}
 bool reproduces(const Ray& model, const Ray& got) {
   return reproduces(model.origin, got.origin) && reproduces(model.direction, got.direction);
 }
@@ -471,20 +632,28 @@ bool reproduces(const CameraFrame& m, const CameraFrame& g) {
 // The hint of the first suspect whose model gives `got` on every case of the test (all cases,
 // not only the failing ones: two mistakes that agree on one case rarely agree on all of
 // them), or `otherwise`. model(i, slip) is what code with that slip answers on case i.
+// A model that gives the right answers on every case of the test (a clamp of t where every t
+// is positive) explains nothing there, however close to your answers it comes: it is skipped.
 template <class Answer>
 std::string diagnosis(const std::vector<Answer>& got, const std::vector<Slip>& suspects,
                       const std::function<Answer(std::size_t, Slip)>& model,
                       const std::string& otherwise) {
   std::vector<test::Mistake<std::vector<Answer>>> mistakes;
+  const auto same_as_right = [&](Slip s) {
+    for (std::size_t i = 0; i < got.size(); ++i)
+      if (!reproduces(model(i, Slip::none), model(i, s))) return false;
+    return true;
+  };
   for (const Slip s : suspects)
-    mistakes.push_back({name_of(s),
-                        [&, s] {
-                          std::vector<Answer> answers;
-                          for (std::size_t i = 0; i < got.size(); ++i)
-                            answers.push_back(model(i, s));
-                          return answers;
-                        },
-                        hint_of(s)});
+    if (!same_as_right(s))
+      mistakes.push_back({name_of(s),
+                          [&, s] {
+                            std::vector<Answer> answers;
+                            for (std::size_t i = 0; i < got.size(); ++i)
+                              answers.push_back(model(i, s));
+                            return answers;
+                          },
+                          hint_of(s)});
   return test::diagnose<std::vector<Answer>>(
       [&](const std::vector<Answer>& answers) {
         for (std::size_t i = 0; i < got.size(); ++i)
@@ -588,6 +757,12 @@ std::string ray_shape(const std::vector<PixelCase>& cases, const std::vector<Ray
   // Which coordinate is wrong on every failing case, and by how many pixels.
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const PixelCase& c = cases[i];
+    if (!is_finite(got[i].direction))
+      return "hint: at pixel (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
+             ") your direction is " + str(got[i].direction) +
+             ": a normalize of (0, 0, 0) or a division by 0; forward + u w right + v h up' is "
+             "never zero (forward is unit and perpendicular to right and up')" +
+             see;
     if (!(glm::dot(got[i].direction, reference_frame(c.spec).forward) > 0))
       return "hint: at pixel (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
              ") your direction " + str(got[i].direction) +
@@ -599,6 +774,14 @@ std::string ray_shape(const std::vector<PixelCase>& cases, const std::vector<Ray
     const real v = 1 - 2 * (real(c.y) + real(0.5)) / real(c.spec.height);
     const bool u_ok = close(g.u, u, k_model_tolerance), v_ok = close(g.v, v, k_model_tolerance);
     if (u_ok && v_ok) continue;
+    // A whole-number u or v where the right one is not: divided in int.
+    const auto whole = [](real got_value, real right, const char* name) -> std::string {
+      if (std::abs(got_value - std::round(got_value)) > k_model_tolerance ||
+          std::abs(right - std::round(right)) <= k_model_tolerance)
+        return "";
+      return std::string("; your ") + name + " is a whole number (" + num(std::round(got_value)) +
+             "): a division in int, where real(...) / real(...) was meant";
+    };
     const std::string pixel = "at pixel (" + std::to_string(c.x) + ", " + std::to_string(c.y) +
                               ") of " + std::to_string(c.spec.width) + " x " +
                               std::to_string(c.spec.height) + " your ray passes ";
@@ -621,18 +804,19 @@ std::string ray_shape(const std::vector<PixelCase>& cases, const std::vector<Ray
       const std::string relation = test::looks_like(g.u, u, "u");
       return "hint: " + pixel + "u = " + num(g.u) + ", the centre of column " + num(column) +
              off(column, c.x, "column") + "; v is right. u = 2 (x + 0.5) / width - 1 = " + num(u) +
-             (relation.empty() ? "" : "; " + relation) + see;
+             (relation.empty() ? "" : "; " + relation) + whole(g.u, u, "u") + see;
     }
     if (u_ok && !v_ok) {
       const real row = (1 - g.v) * real(c.spec.height) / 2 - real(0.5);
       const std::string relation = test::looks_like(g.v, v, "v");
       return "hint: " + pixel + "v = " + num(g.v) + ", the centre of row " + num(row) +
              off(row, c.y, "row") + "; u is right. v = 1 - 2 (y + 0.5) / height = " + num(v) +
-             (relation.empty() ? "" : "; " + relation) + see;
+             (relation.empty() ? "" : "; " + relation) + whole(g.v, v, "v") + see;
     }
     return "hint: " + pixel + "(u, v) = (" + num(g.u) + ", " + num(g.v) +
            "), the pixel's centre is at u = 2 (x + 0.5) / width - 1 = " + num(u) +
-           ", v = 1 - 2 (y + 0.5) / height = " + num(v) + see;
+           ", v = 1 - 2 (y + 0.5) / height = " + num(v) + whole(g.u, u, "u") + whole(g.v, v, "v") +
+           see;
   }
   for (std::size_t i = 0; i < cases.size(); ++i)
     if (std::abs(glm::length(got[i].direction) - 1) > k_unit_tolerance)
@@ -689,16 +873,39 @@ std::string with_relation(const std::string& relation, const std::string& otherw
          (otherwise.rfind(tag, 0) == 0 ? otherwise.substr(tag.size()) : otherwise);
 }
 
+// A wrong point written as a o + b d (least squares in the plane of o and d, which are not
+// parallel in the tests): how often it counts the origin and how far it steps along d, against
+// a = 1 and b = t. Empty when the point is not in that plane.
+std::string as_combination(const PointCase& c, const vec3& got) {
+  const vec3 o = c.ray.origin, d = c.ray.direction;
+  const real oo = glm::dot(o, o), od = glm::dot(o, d), dd = glm::dot(d, d);
+  const real det = oo * dd - od * od;
+  if (!(det > 1e-6 * oo * dd) || !is_finite(got)) return "";
+  const real a = (dd * glm::dot(o, got) - od * glm::dot(d, got)) / det;
+  const real b = (oo * glm::dot(d, got) - od * glm::dot(o, got)) / det;
+  if (!close(a * o + b * d, got, k_model_tolerance)) return "";
+  std::string says = "your point is a o + b d with a = " + num(a) + ", b = " + num(b) +
+                     ", where r(t) = o + t d has a = 1, b = t = " + num(c.t);
+  const bool a_right = close(a, 1, k_model_tolerance), b_right = close(b, c.t, k_model_tolerance);
+  if (a_right && !b_right) says += ": the origin is right, your step along d is not t d";
+  if (!a_right && b_right)
+    says += ": the step t d is right, your origin counts " + num(a) + " times";
+  return says;
+}
+
 // How the worst wrong point relates to the right one: its step from the origin, got - o,
 // against t d; empty when no relation applies.
 std::string point_shape(const std::vector<PointCase>& cases, const std::vector<vec3>& got,
                         std::size_t worst) {
   if (worst >= cases.size()) return "";
   const PointCase& c = cases[worst];
+  // t and |d| first: a step t or |d| times too long is not "a normalize missing".
   std::string relation =
-      test::looks_like(got[worst] - c.ray.origin, c.t * c.ray.direction, "step got - o");
+      test::looks_like(got[worst] - c.ray.origin, c.t * c.ray.direction, "step got - o",
+                       {{"t", c.t}, {"|d|", glm::length(c.ray.direction)}});
   if (relation.empty())
     relation = test::looks_like(got[worst], c.ray.origin + c.t * c.ray.direction, "point");
+  if (relation.empty()) relation = as_combination(c, got[worst]);
   return relation.empty() ? "" : "at t = " + num(c.t) + " " + relation;
 }
 
@@ -748,8 +955,9 @@ TEST_CASE(
 }
 
 TEST_CASE("a negative t is a point behind the ray's origin, on the same line", "[exercise][ch01]") {
-  check_points("point_at(ray, t) = o + t d for t < 0",
-               {{k_ray_a, -2}, {k_ray_a, -0.375}, {k_ray_b, -10.5}});
+  // One positive t too, so that o + |t| d and o - t d differ.
+  check_points("point_at(ray, t) = o + t d for t < 0 (and one t > 0)",
+               {{k_ray_a, -2}, {k_ray_a, -0.375}, {k_ray_b, -10.5}, {k_ray_b, 1.75}});
 }
 
 // --- Exercise 2: the camera's frame ---------------------------------------------------------
@@ -759,8 +967,10 @@ namespace {
 // Checks one output of camera_frame on the general cameras: one message, with the hint of
 // the mistake that gives your whole frame.
 template <class Get>
-void check_frame_field(const std::string& property, const std::string& formula, Get field,
-                       const std::string& otherwise) {
+void check_frame_field(
+    const std::string& property, const std::string& formula, Get field,
+    const std::string& otherwise,
+    const std::function<std::string(const CameraSpec&, const CameraFrame&)>& shape = nullptr) {
   const std::vector<CameraSpec> specs = general_cameras();
   std::vector<CameraFrame> got;
   for (const CameraSpec& s : specs) got.push_back(camera_frame(s));
@@ -774,6 +984,7 @@ void check_frame_field(const std::string& property, const std::string& formula, 
         test::relative_distance(answer, expected) > worst_distance) {
       worst_distance = test::relative_distance(answer, expected);
       relation = test::looks_like(answer, expected, formula);
+      if (relation.empty() && shape) relation = shape(specs[i], got[i]);
     }
     failures.record(close(answer, expected, k_same_tolerance),
                     test::relative_distance(answer, expected), [&] {
@@ -791,13 +1002,93 @@ void check_frame_field(const std::string& property, const std::string& formula, 
   });
 }
 
+// What a wrong forward is made of: the camera's points combined another way, or else how far
+// it turns from the right one.
+std::string forward_shape(const CameraSpec& s, const CameraFrame& f) {
+  const struct {
+    const char* name;
+    vec3 v;
+  } candidates[] = {{"look_at - eye", s.look_at - s.eye},
+                    {"eye - look_at", s.eye - s.look_at},
+                    {"look_at + eye", s.look_at + s.eye},
+                    {"look_at", s.look_at},
+                    {"eye", s.eye},
+                    {"up", s.up}};
+  for (const auto& c : candidates) {
+    if (c.v == vec3(0)) continue;
+    if (close(f.forward, glm::normalize(c.v), k_model_tolerance))
+      return "your forward is normalize(" + std::string(c.name) + ")";
+    if (close(f.forward, c.v, k_model_tolerance))
+      return "your forward is " + std::string(c.name) + ", not normalized";
+  }
+  const vec3 expected = glm::normalize(s.look_at - s.eye);
+  if (!is_finite(f.forward)) return "";
+  return "your forward " + str(f.forward) + " has length " + num(glm::length(f.forward)) +
+         " and turns " + num(degrees(angle_between(f.forward, expected))) +
+         " degrees from normalize(look_at - eye) " + str(expected);
+}
+
+// A wrong h as the tangent of some angle, against the half field of view.
+std::string h_shape(const CameraSpec& s, const CameraFrame& f) {
+  if (!std::isfinite(f.half_height)) return "";
+  return "your h (" + num(f.half_height) + ") is tan(" + num(degrees(std::atan(f.half_height))) +
+         " degrees), where h = tan(fov / 2) is tan(" + num(s.vertical_fov_degrees / 2) +
+         " degrees) = " + num(std::tan(radians(s.vertical_fov_degrees) / 2));
+}
+
+// A wrong w against your own h: is the ratio w / h the aspect ratio width / height?
+std::string w_shape(const CameraSpec& s, const CameraFrame& f) {
+  if (!(f.half_height != 0) || !std::isfinite(f.half_width)) return "";
+  const real aspect = real(s.width) / real(s.height), ratio = f.half_width / f.half_height;
+  if (close(ratio, aspect, k_model_tolerance))
+    return "your w is your h times width / height, but your h is wrong: see the test of h";
+  return "your w / h is " + num(ratio) + " for " + std::to_string(s.width) + " x " +
+         std::to_string(s.height) +
+         ", where w = h * width / height makes it width / height = " + num(aspect);
+}
+
+// Which of the copied fields are wrong, and what they are instead (another field of the
+// camera, or never set), on the first camera where any is wrong.
+std::string copied_fields(const std::vector<CameraSpec>& specs,
+                          const std::vector<CameraFrame>& got) {
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const CameraSpec& s = specs[i];
+    const CameraFrame& f = got[i];
+    std::vector<std::string> wrong;
+    if (f.eye != s.eye)
+      wrong.push_back("your eye " + str(f.eye) +
+                      (f.eye == s.look_at ? " is the camera's look_at"
+                       : f.eye == s.up    ? " is the camera's up"
+                       : f.eye == vec3(0) ? " is (0, 0, 0), never set"
+                                          : " is not the camera's eye " + str(s.eye)));
+    const auto size = [&](const char* name, int value, int right, int other, const char* is) {
+      if (value != right)
+        wrong.push_back(std::string("your ") + name + " " + std::to_string(value) +
+                        (value == other ? std::string(" is the camera's ") + is
+                                        : " is not the camera's " + std::to_string(right)));
+    };
+    size("width", f.width, s.width, s.height, "height");
+    size("height", f.height, s.height, s.width, "width");
+    if (wrong.empty()) continue;
+    std::string says = "hint: ";
+    for (std::size_t k = 0; k < wrong.size(); ++k) says += (k ? ", " : "") + wrong[k];
+    const bool only_these = wrong.size() < 3;
+    return says + (only_these ? " (the other copied fields are right)" : "") +
+           ": copy eye, width and height from the camera into the frame, each into its own "
+           "field; see docs/01_rays.md#exercise-2-the-cameras-frame";
+  }
+  return "hint: copy eye, width and height from the camera into the frame; see "
+         "docs/01_rays.md#exercise-2-the-cameras-frame";
+}
+
 }  // namespace
 
 TEST_CASE("forward is the unit vector from the eye towards look_at", "[exercise][ch01]") {
   check_frame_field(
       "forward = normalize(look_at - eye)", "forward",
       [](const CameraFrame& f) { return f.forward; },
-      "hint: forward = normalize(look_at - eye); see docs/01_rays.md#building-the-cameras-frame");
+      "hint: forward = normalize(look_at - eye); see docs/01_rays.md#building-the-cameras-frame",
+      forward_shape);
 }
 
 TEST_CASE(
@@ -823,7 +1114,8 @@ TEST_CASE("the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and
   check_frame_field(
       "half_height h = tan(fov / 2)", "h", [](const CameraFrame& f) { return f.half_height; },
       "hint: h = half_height = tan(fov / 2), with fov converted from degrees to radians; see "
-      "docs/01_rays.md#building-the-cameras-frame");
+      "docs/01_rays.md#building-the-cameras-frame",
+      h_shape);
 }
 
 TEST_CASE(
@@ -833,24 +1125,28 @@ TEST_CASE(
   check_frame_field(
       "half_width w = h * width / height", "w", [](const CameraFrame& f) { return f.half_width; },
       "hint: w = half_width = h * width / height (square pixels), in real arithmetic; see "
-      "docs/01_rays.md#building-the-cameras-frame");
+      "docs/01_rays.md#building-the-cameras-frame",
+      w_shape);
 }
 
 TEST_CASE("the frame keeps the eye and the image size", "[exercise][ch01]") {
   const std::vector<CameraSpec> specs = general_cameras();
+  std::vector<CameraFrame> got;
+  for (const CameraSpec& s : specs) got.push_back(camera_frame(s));
   test::Failures failures("the frame's eye, width and height are the camera's");
-  for (const CameraSpec& s : specs) {
-    const CameraFrame f = camera_frame(s);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    const CameraSpec& s = specs[i];
+    const CameraFrame& f = got[i];
     const bool ok = f.eye == s.eye && f.width == s.width && f.height == s.height;
     failures.record(ok, 1, [&] {
       return "  " + describe(s) + "\n  got eye " + str(f.eye) + ", " + std::to_string(f.width) +
              " x " + std::to_string(f.height);
     });
   }
-  expect_none(failures, [] {
-    return std::string(
-        "hint: copy eye, width and height from the camera into the frame; see "
-        "docs/01_rays.md#exercise-2-the-cameras-frame");
+  expect_none(failures, [&] {
+    return diagnosis<CameraFrame>(
+        got, std::vector<Slip>(k_frame_slips),
+        [&](std::size_t i, Slip s) { return model_frame(specs[i], s); }, copied_fields(specs, got));
   });
 }
 

@@ -91,3 +91,48 @@ rt_mistake(CHAPTER 06 NAME reflected_transmitted_swapped FILE shading.cpp
   REPLACE "surface.ks * reflected + surface.kt * transmitted" "surface.ks * transmitted + surface.kt * reflected"
   TEST "${ch06_shade}"
   HINT "reflected and transmitted swapped")
+
+# --- issue 15: the second audit's mistakes (/work/audit2/mistakes.tsv) ---------------------------
+rt_mistake(CHAPTER 06 NAME reflect_negated FILE shading.cpp
+  REPLACE "${ch06_reflect_line}" "return (2 * glm::dot(d, n)) * n - d;"
+  TEST "${ch06_reflect}"
+  HINT "your r is 2 .d.n. n - d, the mirror direction turned round")
+rt_mistake(CHAPTER 06 NAME refract_eta_not_squared FILE shading.cpp
+  REPLACE "1 - eta * eta * (1 - c * c)" "1 - eta * (1 - c * c)"
+  TEST "${ch06_snell}"
+  HINT "your root is sqrt.1 - eta .1 - c")
+rt_mistake(CHAPTER 06 NAME refract_c_without_eta FILE shading.cpp
+  REPLACE "return (eta * c - std::sqrt(cos_out_squared)) * n + eta * d;" "return (c - std::sqrt(cos_out_squared)) * n + eta * d;"
+  TEST "${ch06_snell}"
+  HINT "your t is eta d . .c - sqrt")
+rt_mistake(CHAPTER 06 NAME ks_replaced_by_kd FILE shading.cpp
+  REPLACE "surface.ks * reflected" "surface.kd * reflected"
+  TEST "${ch06_shade}"
+  HINT "your mirror term is kd CS, kd where ks belongs")
+rt_mistake(CHAPTER 06 NAME kl_without_colour FILE shading.cpp
+  REPLACE "return surface.kl * s +" "return radiance(surface.kl) +"
+  TEST "${ch06_shade}"
+  HINT "your luminous term is kl on every channel")
+
+# --- issue 15: slips of kinds no list had (operands swapped, a step left out, a test inverted,
+# --- an optional read unchecked, the wrong end of the shadow ray) -------------------------------
+rt_mistake(CHAPTER 06 NAME reflect_d_n_swapped FILE shading.cpp
+  REPLACE "${ch06_reflect_line}" "return n - (2 * glm::dot(d, n)) * d;"
+  TEST "${ch06_reflect}"
+  HINT "your r is n - 2 .d.n. d, d and n swapped")
+rt_mistake(CHAPTER 06 NAME refract_sqrt_forgotten FILE shading.cpp
+  REPLACE "return (eta * c - std::sqrt(cos_out_squared)) * n + eta * d;" "return (eta * c - cos_out_squared) * n + eta * d;"
+  TEST "${ch06_snell}"
+  HINT "the sqrt left out")
+rt_mistake(CHAPTER 06 NAME tir_test_inverted FILE shading.cpp
+  REPLACE "if (!(cos_out_squared > 0)) return std::nullopt;" "if (cos_out_squared > 0) return std::nullopt;"
+  TEST "${ch06_snell}"
+  HINT "the test of total internal reflection is the wrong way round")
+rt_mistake(CHAPTER 06 NAME lit_reads_empty_hit FILE shading.cpp
+  REPLACE "return hit && *hit == light;" "return hit.value() == light;"
+  TEST "${ch06_lit}"
+  HINT "your lit reads the value of first_hit's answer when it is std::nullopt")
+rt_mistake(CHAPTER 06 NAME shadow_ray_starts_at_light FILE shading.cpp
+  REPLACE "first_hit({point, glm::normalize(light_centre - point)})" "first_hit({light_centre, glm::normalize(light_centre - point)})"
+  TEST "${ch06_shadow_ray}"
+  HINT "your shadow ray starts at light_centre .its direction is right.")

@@ -4,6 +4,7 @@
 // A failing check runs every model that could explain it on the same cases as your code; the
 // first model that gives your answers on ALL of them names your mistake (its hint). The models
 // are the formulas of docs/06_minimal_tracer.md with one slip each, in plain double.
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <optional>
@@ -27,6 +28,10 @@ enum class Slip {
   reflect_n_forgotten,  // d - 2 (d.n): glm subtracts the scalar from every component
   reflect_normalized,   // normalize(d - 2 (d.n) n)
   reflect_abs,          // d + 2 |d.n| n: n assumed to face against d
+  reflect_dot_dd,       // d - 2 (d.d) n: the wrong vector in the dot product
+  reflect_d_n_swapped,  // n - 2 (d.n) d
+  reflect_along_d,      // d - 2 (d.n) d: the normal part taken along d
+  reflect_unit_d_dot,   // d - 2 (normalize(d).n) n
   // refract
   eta_inverted,          // 1 / eta, n2 / n1
   cos_sign,              // c = d.n instead of -d.n
@@ -38,6 +43,13 @@ enum class Slip {
   tir_returns_nan,       // no check: the root of a negative number, NaN
   tir_returns_mirror,    // reflect(d, n) under total internal reflection
   tir_returns_zero,      // (0, 0, 0) under total internal reflection, as glm::refract returns
+  tir_inverted,          // std::nullopt when 1 - eta^2 (1 - c^2) > 0, the test the wrong way
+  root_c_not_squared,    // 1 - eta^2 (1 - c) under the root
+  root_plus,             // 1 + eta^2 (1 - c^2) under the root
+  root_of_sin_squared,   // eta^2 (1 - c^2) under the root: sin^2(theta2), the 1 - left out
+  root_not_taken,        // (eta c - (1 - eta^2 (1 - c^2))) n: the sqrt left out
+  eta_d_missing,         // ... n + d: the eta of eta d lost
+  d_sign,                // ... n - eta d
   // lit
   shadow_not_unit,       // {point, light_centre - point}
   shadow_reversed,       // {point, normalize(point - light_centre)}
@@ -46,6 +58,9 @@ enum class Slip {
   lit_when_nothing_hit,  // !hit || *hit == light
   lit_when_any_hit,      // hit.has_value()
   lit_inverted,          // !(hit && *hit == light)
+  lit_not_light,         // hit && *hit != light
+  lit_only_nothing,      // !hit
+  shadow_at_light,       // {light_centre, normalize(light_centre - point)}
   // shade
   kl_missing,      // no kl S
   kl_untinted,     // kl instead of kl S
@@ -58,6 +73,12 @@ enum class Slip {
   kt_tinted,       // kt S CT
   cs_ct_swapped,   // ks CT + kt CS
   kt_with_ks,      // ks CT instead of kt CT
+  ks_as_kd,        // kd CS instead of ks CS
+  kt_as_kd,        // kd CT instead of kt CT
+  kd_as_ks,        // ks S incoming instead of kd S incoming
+  kl_as_kd,        // kd S instead of kl S
+  kl_lit,          // kl S incoming instead of kl S
+  kd_s_squared,    // kd S S incoming
 };
 
 inline std::string hint_of(Slip s) {
@@ -213,6 +234,89 @@ inline std::string hint_of(Slip s) {
       return "hint: your C has ks CT + kt CS, reflected and transmitted swapped: CS = "
              "`reflected` goes with ks, CT = `transmitted` with kt; " +
              shading;
+    case Slip::reflect_dot_dd:
+      return "hint: your r is d - 2 (d.d) n, d.d where d.n belongs: the normal part of d is "
+             "(d.n) n, r = d - 2 (d.n) n; " +
+             reflection;
+    case Slip::reflect_d_n_swapped:
+      return "hint: your r is n - 2 (d.n) d, d and n swapped: the part of d along n turns "
+             "round, r = d - 2 (d.n) n; " +
+             reflection;
+    case Slip::reflect_along_d:
+      return "hint: your r is d - 2 (d.n) d, the normal part taken along d: it is along n, "
+             "r = d - 2 (d.n) n; " +
+             reflection;
+    case Slip::reflect_unit_d_dot:
+      return "hint: your r is d - 2 (normalize(d).n) n, d normalized in the dot product only: for "
+             "|d| != 1 the normal part is (d.n) n with d as it is, r = d - 2 (d.n) n; " +
+             reflection;
+    case Slip::tir_inverted:
+      return "hint: your refract returns std::nullopt where 1 - eta^2 (1 - c^2) > 0 (and NaN "
+             "beyond the critical angle): the test of total internal reflection is the wrong way "
+             "round, std::nullopt only when 1 - eta^2 (1 - c^2) < 0; " +
+             refraction;
+    case Slip::root_c_not_squared:
+      return "hint: your root is sqrt(1 - eta^2 (1 - c)), c not squared: sin^2(theta1) = 1 - c^2, "
+             "so cos(theta2) = sqrt(1 - eta^2 (1 - c^2)); " +
+             refraction;
+    case Slip::root_plus:
+      return "hint: your root is sqrt(1 + eta^2 (1 - c^2)), a sign: cos^2(theta2) = 1 - "
+             "sin^2(theta2) = 1 - eta^2 (1 - c^2); " +
+             refraction;
+    case Slip::root_of_sin_squared:
+      return "hint: your root is sqrt(eta^2 (1 - c^2)) = sin(theta2), the 1 - left out: "
+             "cos(theta2) = sqrt(1 - eta^2 (1 - c^2)); " +
+             refraction;
+    case Slip::root_not_taken:
+      return "hint: your t is eta d + (eta c - (1 - eta^2 (1 - c^2))) n, the sqrt left out: "
+             "(1 - eta^2 (1 - c^2)) is cos^2(theta2), t = eta d + (eta c - sqrt(1 - eta^2 (1 - "
+             "c^2))) n; " +
+             refraction;
+    case Slip::eta_d_missing:
+      return "hint: your t is d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n, the eta of eta d lost: "
+             "the part along the surface scales by eta, t = eta d + (eta c - sqrt(...)) n; " +
+             refraction;
+    case Slip::d_sign:
+      return "hint: your t is -eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n, a sign: t = eta d + "
+             "(eta c - sqrt(1 - eta^2 (1 - c^2))) n; " +
+             refraction;
+    case Slip::lit_not_light:
+      return "hint: you count a hit of another object as lit and the light itself as a shadow "
+             "(!= for ==): lit is true only when first_hit answers the index `light`; " +
+             shadow;
+    case Slip::lit_only_nothing:
+      return "hint: you count only a ray that hits nothing as lit: the ray is aimed at the light, "
+             "so it hits the light when nothing is in the way; lit is true when first_hit answers "
+             "the index `light`; " +
+             shadow;
+    case Slip::shadow_at_light:
+      return "hint: your shadow ray starts at light_centre (its direction is right): it starts at "
+             "the point, {point, normalize(light_centre - point)}; " +
+             shadow;
+    case Slip::ks_as_kd:
+      return "hint: your mirror term is kd CS, kd where ks belongs: each term has its own "
+             "coefficient, C = kd S incoming + ks CS + kt CT + kl S; " +
+             shading;
+    case Slip::kt_as_kd:
+      return "hint: your glass term is kd CT, kd where kt belongs: each term has its own "
+             "coefficient, C = kd S incoming + ks CS + kt CT + kl S; " +
+             shading;
+    case Slip::kd_as_ks:
+      return "hint: your diffuse term is ks S incoming, ks where kd belongs: each term has its "
+             "own coefficient, C = kd S incoming + ks CS + kt CT + kl S; " +
+             shading;
+    case Slip::kl_as_kd:
+      return "hint: your luminous term is kd S, kd where kl belongs: each term has its own "
+             "coefficient, C = kd S incoming + ks CS + kt CT + kl S; " +
+             shading;
+    case Slip::kl_lit:
+      return "hint: your luminous term is kl S incoming: a light shines by itself, whatever "
+             "arrives at it, kl S; C = kd S incoming + ks CS + kt CT + kl S; " +
+             shading;
+    case Slip::kd_s_squared:
+      return "hint: your diffuse term is kd S S incoming, S twice: kd S incoming; C = kd S "
+             "incoming + ks CS + kt CT + kl S; " +
+             shading;
     case Slip::kt_with_ks:
       return "hint: your glass term is ks CT: its coefficient is kt (transmitted), "
              "C = kd S incoming + ks CS + kt CT + kl S; " +
@@ -237,13 +341,23 @@ inline vec3 model_reflect(const vec3& d, const vec3& n, Slip s) {
       return glm::normalize(d - (2 * dn) * n);
     case Slip::reflect_abs:
       return d + (2 * std::abs(dn)) * n;
+    case Slip::reflect_dot_dd:
+      return d - (2 * glm::dot(d, d)) * n;
+    case Slip::reflect_d_n_swapped:
+      return n - (2 * dn) * d;
+    case Slip::reflect_along_d:
+      return d - (2 * dn) * d;
+    case Slip::reflect_unit_d_dot:
+      return d - (2 * glm::dot(glm::normalize(d), n)) * n;
     default:
       return d - (2 * dn) * n;
   }
 }
 inline const std::vector<Slip> k_reflect_slips = {
-    Slip::reflect_sign,        Slip::reflect_half,       Slip::reflect_reversed,
-    Slip::reflect_n_forgotten, Slip::reflect_normalized, Slip::reflect_abs};
+    Slip::reflect_sign,        Slip::reflect_half,        Slip::reflect_reversed,
+    Slip::reflect_n_forgotten, Slip::reflect_normalized,  Slip::reflect_abs,
+    Slip::reflect_dot_dd,      Slip::reflect_d_n_swapped, Slip::reflect_along_d,
+    Slip::reflect_unit_d_dot};
 
 // --- Exercise 2 ------------------------------------------------------------------------------
 inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta, Slip s) {
@@ -253,6 +367,13 @@ inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta,
   real k = 1 - eta * eta * sin_in_squared;
   if (s == Slip::root_of_cos) k = 1 - eta * eta * c * c;
   if (s == Slip::root_eta_not_squared) k = 1 - eta * sin_in_squared;
+  if (s == Slip::root_c_not_squared) k = 1 - eta * eta * (1 - c);
+  if (s == Slip::root_plus) k = 1 + eta * eta * sin_in_squared;
+  if (s == Slip::root_of_sin_squared) k = eta * eta * sin_in_squared;
+  if (s == Slip::tir_inverted) {
+    if (k > 0) return std::nullopt;
+    return (eta * c - std::sqrt(k)) * n + eta * d;  // the root of a negative number: NaN
+  }
   if (!(k > 0)) {
     if (s == Slip::tir_returns_d) return d;
     if (s == Slip::tir_returns_mirror) return d - (2 * glm::dot(d, n)) * n;
@@ -262,13 +383,28 @@ inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta,
   const real root = std::sqrt(k);
   if (s == Slip::root_sign) return (eta * c + root) * n + eta * d;
   if (s == Slip::eta_c_missing) return (c - root) * n + eta * d;
+  if (s == Slip::root_not_taken) return (eta * c - k) * n + eta * d;
+  if (s == Slip::eta_d_missing) return (eta * c - root) * n + d;
+  if (s == Slip::d_sign) return (eta * c - root) * n - eta * d;
   return (eta * c - root) * n + eta * d;
 }
-inline const std::vector<Slip> k_refract_slips = {
-    Slip::eta_inverted,   Slip::cos_sign,           Slip::root_sign,
-    Slip::eta_c_missing,  Slip::root_of_cos,        Slip::root_eta_not_squared,
-    Slip::tir_returns_d,  Slip::tir_returns_mirror, Slip::tir_returns_zero,
-    Slip::tir_returns_nan};
+inline const std::vector<Slip> k_refract_slips = {Slip::eta_inverted,
+                                                  Slip::cos_sign,
+                                                  Slip::root_sign,
+                                                  Slip::eta_c_missing,
+                                                  Slip::root_of_cos,
+                                                  Slip::root_eta_not_squared,
+                                                  Slip::tir_returns_d,
+                                                  Slip::tir_returns_mirror,
+                                                  Slip::tir_returns_zero,
+                                                  Slip::tir_returns_nan,
+                                                  Slip::tir_inverted,
+                                                  Slip::root_c_not_squared,
+                                                  Slip::root_plus,
+                                                  Slip::root_of_sin_squared,
+                                                  Slip::root_not_taken,
+                                                  Slip::eta_d_missing,
+                                                  Slip::d_sign};
 
 // --- Exercise 3 ------------------------------------------------------------------------------
 inline bool model_lit(const vec3& point, const vec3& centre, std::size_t light,
@@ -278,18 +414,22 @@ inline bool model_lit(const vec3& point, const vec3& centre, std::size_t light,
   if (s == Slip::shadow_reversed) ray.direction = glm::normalize(point - centre);
   if (s == Slip::shadow_from_origin) ray.direction = glm::normalize(centre);
   if (s == Slip::shadow_from_light) ray = {centre, glm::normalize(point - centre)};
+  if (s == Slip::shadow_at_light) ray.origin = centre;
   const std::optional<std::size_t> hit = first_hit(ray);
   if (s == Slip::lit_when_nothing_hit) return !hit || *hit == light;
   if (s == Slip::lit_when_any_hit) return hit.has_value();
   if (s == Slip::lit_inverted) return !(hit && *hit == light);
+  if (s == Slip::lit_not_light) return hit && *hit != light;
+  if (s == Slip::lit_only_nothing) return !hit;
   return hit && *hit == light;
 }
 // The answer's logic first: a model of the ray alone reproduces a wrong answer only where the
 // ray changes it, and from inside the light (shadow_from_light) every ray hits the light.
-inline const std::vector<Slip> k_lit_slips = {Slip::lit_inverted,     Slip::lit_when_nothing_hit,
-                                              Slip::lit_when_any_hit, Slip::shadow_not_unit,
-                                              Slip::shadow_reversed,  Slip::shadow_from_origin,
-                                              Slip::shadow_from_light};
+inline const std::vector<Slip> k_lit_slips = {Slip::lit_inverted,      Slip::lit_when_nothing_hit,
+                                              Slip::lit_when_any_hit,  Slip::lit_not_light,
+                                              Slip::lit_only_nothing,  Slip::shadow_not_unit,
+                                              Slip::shadow_reversed,   Slip::shadow_from_origin,
+                                              Slip::shadow_from_light, Slip::shadow_at_light};
 
 // --- Exercise 4 ------------------------------------------------------------------------------
 inline radiance model_shade(const Surface& surface, const radiance& incoming,
@@ -334,15 +474,35 @@ inline radiance model_shade(const Surface& surface, const radiance& incoming,
     case Slip::kt_with_ks:
       glass = surface.ks * transmitted;
       break;
+    case Slip::ks_as_kd:
+      specular = surface.kd * reflected;
+      break;
+    case Slip::kt_as_kd:
+      glass = surface.kd * transmitted;
+      break;
+    case Slip::kd_as_ks:
+      diffuse = surface.ks * (incoming * colour);
+      break;
+    case Slip::kl_as_kd:
+      luminous = surface.kd * colour;
+      break;
+    case Slip::kl_lit:
+      luminous = surface.kl * (incoming * colour);
+      break;
+    case Slip::kd_s_squared:
+      diffuse = surface.kd * (incoming * colour * colour);
+      break;
     default:
       break;
   }
   return luminous + diffuse + specular + glass;
 }
 inline const std::vector<Slip> k_shade_slips = {
-    Slip::kl_missing, Slip::kl_untinted,   Slip::kd_untinted, Slip::kd_no_incoming,
-    Slip::kd_added,   Slip::ks_missing,    Slip::kt_missing,  Slip::ks_tinted,
-    Slip::kt_tinted,  Slip::cs_ct_swapped, Slip::kt_with_ks};
+    Slip::kl_missing,  Slip::kl_untinted,   Slip::kd_untinted, Slip::kd_no_incoming,
+    Slip::kd_added,    Slip::ks_missing,    Slip::kt_missing,  Slip::ks_tinted,
+    Slip::kt_tinted,   Slip::cs_ct_swapped, Slip::kt_with_ks,  Slip::ks_as_kd,
+    Slip::kt_as_kd,    Slip::kd_as_ks,      Slip::kl_as_kd,    Slip::kl_lit,
+    Slip::kd_s_squared};
 
 // --- Diagnosis -------------------------------------------------------------------------------
 // The hint of the first slip for which `reproduces(slip)` holds (it gives your answers on all
@@ -369,6 +529,154 @@ inline bool same(const vec3& a, const vec3& b) {
 inline bool same(const std::optional<vec3>& a, const std::optional<vec3>& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || same(*a, *b);
+}
+
+// --- What a wrong answer is made of, when no model reproduces it ----------------------------
+// (a could be shared: a vector written in a basis of the inputs, and a linear fit of named terms)
+
+// v = a x + b y in the plane of x and y (least squares); nullopt when x and y are (nearly)
+// parallel or v leaves their plane.
+struct InPlane {
+  real a, b;
+};
+inline std::optional<InPlane> in_plane(const vec3& v, const vec3& x, const vec3& y) {
+  const real xx = glm::dot(x, x), xy = glm::dot(x, y), yy = glm::dot(y, y);
+  const real det = xx * yy - xy * xy;
+  if (!(det > 1e-6 * xx * yy) || std::isnan(v.x + v.y + v.z)) return std::nullopt;
+  const InPlane p{(yy * glm::dot(x, v) - xy * glm::dot(y, v)) / det,
+                  (xx * glm::dot(y, v) - xy * glm::dot(x, v)) / det};
+  if (rt::test::relative_distance(p.a * x + p.b * y, v) > k_model_tolerance) return std::nullopt;
+  return p;
+}
+inline bool near_value(real a, real b) {
+  return std::abs(a - b) <= k_model_tolerance * std::max(real(1), std::abs(b));
+}
+
+// A wrong r = a d + b n against a = 1, b = -2 (d.n): which part is wrong, and b in units of d.n.
+inline std::string reflect_shape(const vec3& d, const vec3& n, const vec3& got) {
+  const real dn = glm::dot(d, n);
+  const std::optional<InPlane> p = in_plane(got, d, n);
+  if (!p)
+    return "your r is not in the plane of d and n (r.(d x n) = " +
+           num(glm::dot(got, glm::cross(d, n))) + "): r = d - 2 (d.n) n is a sum of d and n; ";
+  std::string says = "your r = a d + b n with a = " + num(p->a) + ", b = " + num(p->b) + " = " +
+                     num(p->b / dn) + " (d.n), where r = d - 2 (d.n) n has a = 1, b = -2 (d.n)";
+  if (near_value(p->a, 1))
+    says += ": the part along d is right, the part along n is not";
+  else if (near_value(p->b, -2 * dn))
+    says += ": the part along n is right, the part along d is not";
+  return says + "; ";
+}
+
+// A wrong t = a d + b n against a = eta, b = eta c - cos(theta2): which part is wrong, and the
+// cos(theta2) your b implies.
+inline std::string refract_shape(const vec3& d, const vec3& n, real eta,
+                                 const std::optional<vec3>& got) {
+  const real c = -glm::dot(d, n), k = 1 - eta * eta * (1 - c * c);
+  if (!got)
+    return k > 0 ? "you return std::nullopt where 1 - eta^2 (1 - c^2) = " + num(k) +
+                       " > 0: there is a refracted ray; "
+                 : "";
+  const std::optional<InPlane> p = in_plane(*got, d, n);
+  if (!p) return "";
+  std::string says = "your t = a d + b n with a = " + num(p->a) + ", b = " + num(p->b) +
+                     ", where t has a = eta = " + num(eta) +
+                     ", b = eta c - cos(theta2) = " + num(eta * c - std::sqrt(k));
+  if (near_value(p->a, eta))
+    says += ": the part along d is right; your b means cos(theta2) = eta c - b = " +
+            num(eta * c - p->b) + " where sqrt(1 - eta^2 (1 - c^2)) = " + num(std::sqrt(k));
+  else if (near_value(p->b, eta * c - std::sqrt(k)))
+    says += ": the part along n is right, the part along d is not";
+  return says + "; ";
+}
+
+// A colour C fitted, over many cases and the three channels, as a sum of named terms
+// (coefficient times product of colours): what your C is made of against the formula's terms.
+struct ShadeInputs {
+  Surface surface;
+  radiance incoming, cs, ct;
+};
+inline std::string shade_terms(const std::vector<ShadeInputs>& in,
+                               const std::vector<radiance>& got) {
+  struct Factor {
+    const char* name;
+    std::function<real(const ShadeInputs&)> k;
+  };
+  struct Colour {
+    const char* name;
+    std::function<radiance(const ShadeInputs&)> c;
+  };
+  const std::vector<Factor> ks = {{"", [](const ShadeInputs&) { return real(1); }},
+                                  {"kd", [](const ShadeInputs& i) { return i.surface.kd; }},
+                                  {"ks", [](const ShadeInputs& i) { return i.surface.ks; }},
+                                  {"kt", [](const ShadeInputs& i) { return i.surface.kt; }},
+                                  {"kl", [](const ShadeInputs& i) { return i.surface.kl; }}};
+  const std::vector<Colour> cs = {
+      {"1", [](const ShadeInputs&) { return radiance(1); }},
+      {"S", [](const ShadeInputs& i) { return i.surface.colour; }},
+      {"incoming", [](const ShadeInputs& i) { return i.incoming; }},
+      {"CS", [](const ShadeInputs& i) { return i.cs; }},
+      {"CT", [](const ShadeInputs& i) { return i.ct; }},
+      {"S incoming", [](const ShadeInputs& i) { return i.surface.colour * i.incoming; }},
+      {"S CS", [](const ShadeInputs& i) { return i.surface.colour * i.cs; }},
+      {"S CT", [](const ShadeInputs& i) { return i.surface.colour * i.ct; }},
+      {"S S incoming",
+       [](const ShadeInputs& i) { return i.surface.colour * i.surface.colour * i.incoming; }}};
+  std::vector<std::string> names;
+  std::vector<std::vector<real>> columns;  // one per term: its value on every case and channel
+  for (const Factor& k : ks)
+    for (const Colour& c : cs) {
+      names.push_back(std::string(k.name) + (k.name[0] && c.name[0] != '1' ? " " : "") +
+                      (c.name[0] == '1' && k.name[0] ? "" : c.name));
+      std::vector<real> column;
+      for (const ShadeInputs& i : in)
+        for (int ch = 0; ch < 3; ++ch) column.push_back(k.k(i) * c.c(i)[ch]);
+      columns.push_back(column);
+    }
+  const std::size_t m = columns.size(), rows = in.size() * 3;
+  if (rows < 2 * m) return "";
+  // Normal equations, solved by Gaussian elimination with partial pivoting.
+  std::vector<std::vector<real>> a(m, std::vector<real>(m + 1, 0));
+  for (std::size_t p = 0; p < m; ++p) {
+    for (std::size_t q = 0; q < m; ++q)
+      for (std::size_t r = 0; r < rows; ++r) a[p][q] += columns[p][r] * columns[q][r];
+    for (std::size_t r = 0; r < rows; ++r) a[p][m] += columns[p][r] * got[r / 3][int(r % 3)];
+  }
+  for (std::size_t p = 0; p < m; ++p) {
+    std::size_t best = p;
+    for (std::size_t q = p + 1; q < m; ++q)
+      if (std::abs(a[q][p]) > std::abs(a[best][p])) best = q;
+    std::swap(a[p], a[best]);
+    if (!(std::abs(a[p][p]) > 1e-12)) return "";
+    for (std::size_t q = 0; q < m; ++q)
+      if (q != p) {
+        const real f = a[q][p] / a[p][p];
+        for (std::size_t r = p; r <= m; ++r) a[q][r] -= f * a[p][r];
+      }
+  }
+  std::vector<real> coefficient(m);
+  for (std::size_t p = 0; p < m; ++p) coefficient[p] = a[p][m] / a[p][p];
+  for (std::size_t r = 0; r < rows; ++r) {
+    real fitted = 0;
+    for (std::size_t p = 0; p < m; ++p) fitted += coefficient[p] * columns[p][r];
+    if (!near_value(fitted, got[r / 3][int(r % 3)])) return "";  // not a sum of these terms
+  }
+  const std::vector<std::string> formula = {"kd S incoming", "ks CS", "kt CT", "kl S"};
+  std::string yours, missing, extra;
+  for (std::size_t p = 0; p < m; ++p) {
+    const real k = std::abs(coefficient[p]) < 1e-7 ? 0 : coefficient[p];
+    const bool in_formula = std::find(formula.begin(), formula.end(), names[p]) != formula.end();
+    if (k != 0) {
+      const std::string term = (near_value(k, 1) ? "" : num(k) + " ") + names[p];
+      yours += (yours.empty() ? "" : " + ") + term;
+      if (!in_formula || !near_value(k, 1)) extra += (extra.empty() ? "" : ", ") + term;
+    }
+    if (in_formula && !near_value(k, 1) && k == 0)
+      missing += (missing.empty() ? "" : ", ") + names[p];
+  }
+  return "your C is " + (yours.empty() ? std::string("0") : yours) + " on every case" +
+         (missing.empty() ? "" : "; missing: " + missing) +
+         (extra.empty() ? "" : "; not in the formula: " + extra) + "; ";
 }
 
 inline std::string show(const std::optional<vec3>& t) {

@@ -30,6 +30,13 @@ using rt::test::str;
 
 namespace {
 
+// A fallback "hint: ..." led by what the answer is made of (empty when nothing is known).
+std::string led_by(const std::string& shape, const std::string& otherwise) {
+  const std::string tag = "hint: ";
+  if (shape.empty() || otherwise.rfind(tag, 0) != 0) return otherwise;
+  return tag + shape + otherwise.substr(tag.size());
+}
+
 // --- Tolerances ----------------------------------------------------------------------------
 // Every value here is of unit size, and a right answer differs from the test's own formula by
 // a few ulps (about 1e-16) whatever its order of operations; 1e-13 leaves room for that, and
@@ -102,7 +109,8 @@ void check_reflections(const std::vector<ReflectCase>& cases, const std::string&
              "), n = " + str(c.n) + "\n  expected r = " + str(r) +
              " (r.n = -d.n = " + num(glm::dot(r, c.n)) + ")\n  got      r = " + str(c.got) +
              " (r.n = " + num(glm::dot(c.got, c.n)) + ", |r| = " + num(glm::length(c.got)) + ")\n" +
-             explain(ch06_test::k_reflect_slips, reproduces, otherwise);
+             explain(ch06_test::k_reflect_slips, reproduces,
+                     led_by(ch06_test::reflect_shape(c.d, c.n, c.got), otherwise));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -216,10 +224,11 @@ TEST_CASE(
       return refract_call(c.d, c.n, c.eta) + "  expected t = " + show(t) +
              "\n  got      t = " + show(c.got) + "\n" + snell_of(c.got, c.d, c.n, c.eta) +
              explain(ch06_test::k_refract_slips, reproduces,
-                     "hint: with c = -d.n, t = eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n: the "
-                     "part along the surface scales by eta = n1 / n2 (Snell), the part along -n "
-                     "is cos(theta2), so |t| = 1; see "
-                     "docs/06_minimal_tracer.md#exercise-2-refraction");
+                     led_by(ch06_test::refract_shape(c.d, c.n, c.eta, c.got),
+                            "hint: with c = -d.n, t = eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) "
+                            "n: the part along the surface scales by eta = n1 / n2 (Snell), the "
+                            "part along -n is cos(theta2), so |t| = 1; see "
+                            "docs/06_minimal_tracer.md#exercise-2-refraction"));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -266,10 +275,12 @@ TEST_CASE(
              "\n  expected " + (t ? "t = " + show(t) : std::string("std::nullopt")) +
              "\n  got      " + (c.got ? "t = " + show(c.got) : std::string("std::nullopt")) + "\n" +
              explain(ch06_test::k_refract_slips, reproduces,
-                     "hint: total internal reflection exactly when 1 - eta^2 (1 - c^2) < 0, "
-                     "eta sin(theta1) > 1: then std::nullopt; a ray 1e-6 rad before the critical "
-                     "angle still refracts, and into a denser medium (eta < 1) every ray does; "
-                     "see docs/06_minimal_tracer.md#exercise-2-refraction");
+                     led_by(ch06_test::refract_shape(c.d, c.n, c.eta, c.got),
+                            "hint: total internal reflection exactly when 1 - eta^2 (1 - c^2) < "
+                            "0, eta sin(theta1) > 1: then std::nullopt; a ray 1e-6 rad before "
+                            "the critical angle still refracts, and into a denser medium (eta < "
+                            "1) every ray does; see "
+                            "docs/06_minimal_tracer.md#exercise-2-refraction"));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -361,10 +372,18 @@ TEST_CASE(
                          ? "hint: the shadow ray heads for the light's centre with unit length, "
                            "normalize(light_centre - point); see "
                            "docs/06_minimal_tracer.md#exercise-3-the-shadow-test"
-                         : "hint: the shadow ray starts at the point itself, {point, "
-                           "normalize(light_centre - point)} (the tracers' tolerance keeps it "
-                           "off the surface); see "
-                           "docs/06_minimal_tracer.md#exercise-3-the-shadow-test");
+                         : "hint: your shadow ray starts at " +
+                               (got[i]->origin == c.centre  ? std::string("light_centre")
+                                : got[i]->origin == vec3(0) ? std::string("(0, 0, 0)")
+                                                            : str(got[i]->origin)) +
+                               ", not at the point" +
+                               (test::relative_distance(got[i]->direction, expected) <=
+                                        k_value_tolerance
+                                    ? " (its direction is right)"
+                                    : "") +
+                               ": it starts at the point itself, {point, normalize(light_centre "
+                               "- point)} (the tracers' tolerance keeps it off the surface); see "
+                               "docs/06_minimal_tracer.md#exercise-3-the-shadow-test");
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -393,7 +412,20 @@ TEST_CASE(
                : ch06_test::model_lit(c.place.point, c.place.centre, c.place.light, answers, s);
   };
   std::vector<bool> got;
-  for (const Case& c : cases) got.push_back(run(c, Slip::none));
+  for (const Case& c : cases) {
+    try {
+      got.push_back(run(c, Slip::none));
+    } catch (const std::bad_optional_access&) {  // every other exception passes through
+      RT_EXPECT(false, [&] {
+        return lit_call(c.place) + "  first_hit answers " + show(c.answer) +
+               "\n  got      std::bad_optional_access thrown\n"
+               "hint: your lit reads the value of first_hit's answer when it is std::nullopt "
+               "(the ray hit nothing): *hit or hit.value() only after testing hit, lit = hit && "
+               "*hit == light; see docs/06_minimal_tracer.md#exercise-3-the-shadow-test";
+      });
+      return;
+    }
+  }
   const auto reproduces = [&](Slip s) {
     for (std::size_t i = 0; i < cases.size(); ++i)
       if (run(cases[i], s) != got[i]) return false;
@@ -533,6 +565,17 @@ std::string shade_call(const ShadeCase& c) {
          "\n";
 }
 
+// What your C is made of, fitted over all the cases (empty when too few or not a sum of terms).
+std::string shade_shape(const std::vector<ShadeCase>& cases) {
+  std::vector<ch06_test::ShadeInputs> in;
+  std::vector<radiance> got;
+  for (const ShadeCase& c : cases) {
+    in.push_back({c.surface, c.incoming, c.cs, c.ct});
+    got.push_back(c.got);
+  }
+  return ch06_test::shade_terms(in, got);
+}
+
 std::function<bool(Slip)> reproduces_shading(const std::vector<ShadeCase>& cases) {
   return [&cases](Slip s) {
     for (const ShadeCase& c : cases)
@@ -563,6 +606,7 @@ TEST_CASE(
     cases.push_back(shade_case(surface, colour(0, 2), colour(0, 1.5), colour(0, 1.5)));
   }
   const auto reproduces = reproduces_shading(cases);
+  const std::string made_of = shade_shape(cases);
   Failures failures("C = kd S incoming + ks CS + kt CT + kl S");
   for (const ShadeCase& c : cases) {
     const radiance expected = expected_shade(c.surface, c.incoming, c.cs, c.ct);
@@ -571,9 +615,10 @@ TEST_CASE(
       return shade_call(c) + "  expected C = " + str(expected) + "\n  got      C = " + str(c.got) +
              "\n" +
              explain(ch06_test::k_shade_slips, reproduces,
-                     "hint: C = kd S incoming + ks CS + kt CT + kl S, S = surface.colour, each "
-                     "product of two colours per channel (glm's * of two vectors); see "
-                     "docs/06_minimal_tracer.md#exercise-4-the-shading-formula");
+                     led_by(made_of,
+                            "hint: C = kd S incoming + ks CS + kt CT + kl S, S = surface.colour, "
+                            "each product of two colours per channel (glm's * of two vectors); "
+                            "see docs/06_minimal_tracer.md#exercise-4-the-shading-formula"));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
