@@ -200,7 +200,8 @@ TEST_CASE("the BVH's slab test never refuses a box that a ray touches, at any sc
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
-TEST_CASE("with the BVH the course's scenes render bit for bit as with the list", "[ch09]") {
+TEST_CASE("with the BVH the course's scenes render bit for bit as with the list",
+          "[exercise][ch09]") {
   std::vector<std::string> files = {std::string(RT_CH06_SCENE_DIR) + "/contest/test1.h"};
   for (const char* dir : {RT_CH06_SCENE_DIR, RT_CH07_SCENE_DIR, RT_CH09_SCENE_DIR})
     for (const auto& entry : std::filesystem::directory_iterator(dir))
@@ -218,7 +219,8 @@ TEST_CASE("with the BVH the course's scenes render bit for bit as with the list"
   }
 }
 
-TEST_CASE("with the BVH 200 seeded random scenes render bit for bit as with the list", "[ch09]") {
+TEST_CASE("with the BVH 200 seeded random scenes render bit for bit as with the list",
+          "[exercise][ch09]") {
   Random random(20261218);
   int differing = 0;
   std::string first;
@@ -235,7 +237,7 @@ TEST_CASE("with the BVH 200 seeded random scenes render bit for bit as with the 
 }
 
 TEST_CASE("a tie between two objects goes to the smaller id, with the BVH as with the list",
-          "[ch09]") {
+          "[exercise][ch09]") {
   // Two triangles sharing an edge, the ray through the edge; the same sphere twice.
   const std::string text = R"({ "camera": { "eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0],
     "fov": 30, "width": 31, "height": 31 }, "materials": {
@@ -266,7 +268,7 @@ TEST_CASE("a tie between two objects goes to the smaller id, with the BVH as wit
 }
 
 TEST_CASE("a shadow ray through the BVH is blocked exactly when the list finds a blocker",
-          "[ch09]") {
+          "[exercise][ch09]") {
   Random random(77);
   for (int k = 0; k < 20; ++k) {
     const Scene scene = parse_json_scene(random_scene(random), "random", more_primitive_kinds());

@@ -95,7 +95,7 @@ TEST_CASE("a mesh is scaled, then rotated, then translated; its normals stay uni
 }
 
 TEST_CASE("a smooth mesh's normal at a hit is its corners' normals blended by the weights",
-          "[ch09]") {
+          "[exercise][ch09]") {
   const ObjMesh ring = read_model("ring.obj");
   REQUIRE_FALSE(ring.normals.empty());
   const TriangleMesh mesh{ring.triangles, bounding_sphere(ring.triangles), ring.normals};
@@ -183,7 +183,7 @@ TEST_CASE("a scene's OBJ mesh with a bad path or transform gets one line", "[ch0
 }
 
 TEST_CASE("a huge or tiny triangle's flat normal is a unit vector (its cross product is scaled)",
-          "[ch09]") {
+          "[exercise][ch09]") {
   // Found by the fuzzer: corners of 3e103 make |(b - a) x (c - a)|^2 overflow.
   for (const char* text : {"v 3e103 1 -1\nv -2 8.8e103 -1\nv -1 -1 1\nf 1 2 3\n",
                            "v 0 0 0\nv 1e-160 0 0\nv 0 1e-160 0\nf 1 2 3\n"}) {
