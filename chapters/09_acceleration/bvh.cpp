@@ -9,43 +9,6 @@
 
 namespace rt {
 
-BvhRay::BvhRay(const Ray& ray) : origin(ray.origin) {
-  for (int i = 0; i < 3; ++i) {
-    parallel[i] = ray.direction[i] == 0;
-    inverse[i] = 1 / ray.direction[i];
-  }
-}
-
-namespace {
-
-// Each end of a slab span is (b - o) * (1 / d): three roundings, each at most eps / 2 relative,
-// so it is within gamma(3) |t| of the exact value; gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2))
-// (Higham; pbrt's gamma). Moving both ends outward by twice that covers both of their errors.
-constexpr real k_half_eps = k_epsilon / 2;
-constexpr real k_span_slack = 2 * (3 * k_half_eps) / (1 - 3 * k_half_eps);
-
-}  // namespace
-
-bool may_enter(const BvhRay& ray, const Box& box, real t_min, real t_max) {
-  real t_enter = t_min, t_exit = t_max;
-  for (int i = 0; i < 3; ++i) {
-    const real o = ray.origin[i];
-    if (ray.parallel[i]) {
-      if (o < box.lo[i] || o > box.hi[i]) return false;
-      continue;
-    }
-    real t_near = (box.lo[i] - o) * ray.inverse[i];
-    real t_far = (box.hi[i] - o) * ray.inverse[i];
-    if (t_near > t_far) std::swap(t_near, t_far);
-    t_near -= k_span_slack * std::abs(t_near);
-    t_far += k_span_slack * std::abs(t_far);
-    // Written so that a NaN (an infinite box or origin) keeps the box: never skip on NaN.
-    if (!(t_near <= t_enter)) t_enter = t_near;
-    if (!(t_far >= t_exit)) t_exit = t_far;
-  }
-  return !(t_enter > t_exit);
-}
-
 namespace {
 
 // A primitive while the tree is built: its box, the box's centre (what the bins sort by) and

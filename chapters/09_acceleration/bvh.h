@@ -13,6 +13,7 @@
 //  - Traversal: front to back (the child on the side the ray comes from first, by the sign of
 //    its direction along the split axis), with an explicit stack; a node is skipped only when
 //    the rounding-safe slab test says the ray misses its box within the interval left.
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -51,16 +52,48 @@ struct BvhStats {
 
 // The ray with its inverse direction, computed once per ray for every node it visits.
 struct BvhRay {
-  explicit BvhRay(const Ray& ray);
+  explicit BvhRay(const Ray& ray) : origin(ray.origin) {
+    for (int i = 0; i < 3; ++i) {
+      parallel[i] = ray.direction[i] == 0;
+      negative[i] = ray.direction[i] < 0;
+      inverse[i] = 1 / ray.direction[i];
+    }
+  }
   vec3 origin, inverse;
   bool parallel[3];  // the direction's component is +0 or -0
+  bool negative[3];  // it is below 0: the ray enters the slab at hi and leaves at lo
 };
+
+// Each end of a slab span is (b - o) * (1 / d): three roundings, each at most eps / 2 relative,
+// so it is within gamma(3) |t| of the exact value; gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2))
+// (Higham; pbrt's gamma). Moving both ends outward by twice that covers both of their errors.
+inline constexpr real k_bvh_span_slack = 2 * (3 * (k_epsilon / 2)) / (1 - 3 * (k_epsilon / 2));
 
 // True when the ray may be inside the box for some t in [t_min, t_max] (both ends closed):
 // the slab test of chapter 09, with each end moved outward by the bound on its rounding error
-// (2 gamma(3) |t|), so it never refuses a box the ray touches. A component of +0 or -0 is
-// decided by the origin alone (inside the slab, ends included, or not), never by 0 * inf.
-bool may_enter(const BvhRay& ray, const Box& box, real t_min, real t_max);
+// (k_bvh_span_slack |t|), so it never refuses a box the ray touches. A component of +0 or -0
+// is decided by the origin alone (inside the slab, ends included, or not), never by 0 * inf.
+// Inline: a traversal runs it at every node.
+inline bool may_enter(const BvhRay& ray, const Box& box, real t_min, real t_max) {
+  real t_enter = t_min, t_exit = t_max;
+  for (int i = 0; i < 3; ++i) {
+    const real o = ray.origin[i];
+    if (ray.parallel[i]) {
+      if (o < box.lo[i] || o > box.hi[i]) return false;
+      continue;
+    }
+    const real near = ray.negative[i] ? box.hi[i] : box.lo[i];
+    const real far = ray.negative[i] ? box.lo[i] : box.hi[i];
+    real t_near = (near - o) * ray.inverse[i], t_far = (far - o) * ray.inverse[i];
+    t_near -= k_bvh_span_slack * std::abs(t_near);
+    t_far += k_bvh_span_slack * std::abs(t_far);
+    // Written so that a NaN (an infinite inverse of a subnormal component times 0) never
+    // skips the box: a comparison with NaN is false.
+    if (!(t_near <= t_enter)) t_enter = t_near;
+    if (!(t_far >= t_exit)) t_exit = t_far;
+  }
+  return !(t_enter > t_exit);
+}
 
 class Bvh {
  public:
