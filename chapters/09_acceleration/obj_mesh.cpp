@@ -78,6 +78,13 @@ class ObjChecker {
       if (end == std::string::npos) end = text.size();
       ++line_;
       std::string_view line(text.data() + start, end - start);
+      if (!line.empty() && line.back() == '\r') line.remove_suffix(1);  // a CRLF file
+      for (const char c : line)
+        if ((static_cast<unsigned char>(c) < 0x20 && c != '\t') || c == 0x7f)
+          fail("a control character (byte " + std::to_string(static_cast<unsigned char>(c)) +
+               ") in the line; expected text");
+      if (!line.empty() && line.back() == '\\')
+        fail("a line that ends in \\ (a continuation); expected each statement on one line");
       line = line.substr(0, line.find('#'));
       const std::vector<std::string_view> w = words(line);
       if (!w.empty()) each(w);
@@ -149,6 +156,10 @@ class ObjChecker {
   const std::string& name_;
   std::size_t line_ = 0;
   std::size_t vertices_ = 0, normals_ = 0, texture_ = 0;
+
+ public:
+  std::size_t vertices() const { return vertices_; }
+  std::size_t normals() const { return normals_; }
 };
 
 // The unit normal of a triangle, from its edges scaled by a power of two first (exact), so
@@ -184,6 +195,14 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
     throw invalid_input(name + ": " + reader.Error().substr(0, reader.Error().find('\n')) +
                         "; expected a Wavefront OBJ file");
   const tinyobj::attrib_t& attrib = reader.GetAttrib();
+  // The check and tinyobjloader must have read the same file: the same vertices and normals.
+  if (attrib.vertices.size() != 3 * checked.vertices() ||
+      attrib.normals.size() != 3 * checked.normals())
+    throw invalid_input(name + ": read as " + std::to_string(attrib.vertices.size() / 3) +
+                        " vertices and " + std::to_string(attrib.normals.size() / 3) +
+                        " normals where its lines have " + std::to_string(checked.vertices()) +
+                        " and " + std::to_string(checked.normals()) +
+                        "; expected a plain OBJ file (one statement per line)");
   ObjMesh mesh;
   bool any_normals = false;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {

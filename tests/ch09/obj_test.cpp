@@ -203,3 +203,17 @@ TEST_CASE("a huge or tiny triangle's flat normal is a unit vector (its cross pro
   for (const auto& corners : with_normals.normals)
     for (const vec3& n : corners) CHECK(std::abs(glm::length(n) - 1) < 1e-15);
 }
+
+TEST_CASE("a file with CRLF line ends is read; a control character inside a line is refused",
+          "[ch09]") {
+  CHECK(
+      parse_obj("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n", "crlf.obj", 10).triangles.size() ==
+      1);
+  // Found by the fuzzer: a carriage return inside a line, which tinyobjloader reads as a
+  // line end and this reader would not.
+  CHECK_THROWS_WITH(
+      parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn \r\r0 0 1\nf 1//1 2//1 3//1\n", "cr.obj", 10),
+      test::contains("cr.obj:4: a control character (byte 13) in the line"));
+  CHECK_THROWS_WITH(parse_obj("v 0 0 0 \\\n1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "cont.obj", 10),
+                    test::contains("cont.obj:1: a line that ends in \\"));
+}
