@@ -35,17 +35,21 @@ struct Sphere {
 //    p = o + t d is unit only on paper: p carries the rounding error of |o| and |t d|, and
 //    |n| is off 1 by that error / r. Compute n = normalize(f + t d) and the point
 //    center + r n (docs/02_sphere.md, "The normal and front_face").
-//  - A ray tangent to the sphere hits it once.
+//  - A ray tangent to the sphere hits it once, as its near root (front_face = true). That
+//    includes q = 0 (b' = 0 and D' = 0: the origin on the surface to within rounding, the ray
+//    along the tangent plane), where the other root c / q is infinite or NaN: take t2 = t1.
 //  - The whole range of double: the direction may have any length and the sphere any size,
 //    as long as the sum of the absolute coordinates of origin, direction and centre and the
 //    radius stays below k_max_coordinate (a direction 1e-300 long and a radius of 1e-300
 //    are valid; so are a direction 1e140 long and a radius of 1e140). Products such as
 //    |d|^2 r^2 leave double's range long before a coordinate does: scale by powers of two
-//    (docs/02_sphere.md, "(d) The whole range of double").
+//    (docs/02_sphere.md, "(d) The whole range of double"). Only t is scaled back; the point
+//    is c + r n with the world's c and r, and c' near the surface is power_of_point(o, c, r,
+//    -m) = c 4^-m for the scene scaled by 2^-m.
 //  - Degenerate input is a miss, never a NaN: a radius that is not a positive finite number,
 //    NaN or infinite components, a zero direction, coordinates beyond k_max_coordinate, and
 //    a hit whose t is beyond the largest double (1.8e308, a direction far too short for the
-//    distance).
+//    distance), whatever the interval (Interval::closed(0, infinity) contains infinity).
 HitResult intersect(const Ray& ray, const Sphere& sphere, const Interval& interval);
 
 }  // namespace rt

@@ -193,3 +193,55 @@ rt_mistake(CHAPTER 02 NAME near_root_tested_as_far FILE sphere.cpp
   REPLACE "if (interval.contains(to_world(t_near))) {" "if (interval.contains(to_world(t_far))) {"
   TEST "a ray that starts inside the sphere hits the far side from within"
   HINT "lies outside the interval")
+
+# --- Found by the second audit: the roots' special cases, the point, the scaled c --------------
+rt_mistake(CHAPTER 02 NAME q_sign_of_b_dropped FILE sphere.cpp
+  REPLACE "const real q = -(b + std::copysign(std::sqrt(discriminant), b));"
+          "const real q = -(b + std::sqrt(discriminant));"
+  TEST "a ray that starts a hair off the surface hits it at the right tiny distance"
+  HINT "what the cancelling roots give")
+rt_mistake(CHAPTER 02 NAME q_zero_case_skipped FILE sphere.cpp
+  REPLACE "real t_far = q != 0 ? c / q : t_near;" "real t_far = c / q;"
+  TEST "a ray tangent at its own origin on the surface touches it there, entering"
+  HINT "take t_far = t_near when q = 0")
+rt_mistake(CHAPTER 02 NAME normal_faces_ray_inside FILE sphere.cpp
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, entering ? normal : -normal, entering};"
+  TEST "a ray that starts inside the sphere hits the far side from within"
+  HINT "your normal points inward")
+rt_mistake(CHAPTER 02 NAME point_radius_forgotten FILE sphere.cpp
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + normal, normal, entering};"
+  TEST "${ch02_centre}"
+  HINT "your point is c \\+ n: the radius is left out")
+rt_mistake(CHAPTER 02 NAME cancellation_test_absolute FILE sphere.cpp
+  REPLACE "if (!(std::abs(c) > k_cancellation_ratio * f_squared))" "if (!(std::abs(c) > k_cancellation_ratio))"
+  TEST "a ray that starts a hair off the surface hits it at the right tiny distance"
+  HINT "what the plain c")
+rt_mistake(CHAPTER 02 NAME power_of_point_exponent_sign FILE sphere.cpp
+  REPLACE "c = power_of_point(ray.origin, sphere.center, sphere.radius, -p.size_exponent);"
+          "c = power_of_point(ray.origin, sphere.center, sphere.radius, p.size_exponent);"
+  TEST "${ch02_range}"
+  HINT "power_of_point\\(o, c, r, \\+m\\)")
+
+# --- Slips of single steps, named by the localisers (own outputs, both signs, the scaled point) --
+rt_mistake(CHAPTER 02 NAME c_sign FILE sphere.cpp
+  REPLACE "real c = f_squared - r_squared;" "real c = r_squared - f_squared;"
+  TEST "${ch02_centre}"
+  HINT "a sign of c gives: c = r\\^2 - f.f \\(reversed\\), or the other root as -c / q")
+rt_mistake(CHAPTER 02 NAME q_minus_lost FILE sphere.cpp
+  REPLACE "const real q = -(b + std::copysign(std::sqrt(discriminant), b));"
+          "const real q = b + std::copysign(std::sqrt(discriminant), b);"
+  TEST "${ch02_centre}"
+  HINT "or a q that lost its minus")
+rt_mistake(CHAPTER 02 NAME normal_centre_not_subtracted FILE sphere.cpp
+  REPLACE "vec3 normal = glm::normalize(f + t_solved * d);"
+          "vec3 normal = glm::normalize(ray.origin + t_solved * ray.direction);"
+  TEST "${ch02_centre}"
+  HINT "the centre is not subtracted")
+rt_mistake(CHAPTER 02 NAME point_scaled_radius FILE sphere.cpp
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + r * normal, normal, entering};"
+  TEST "${ch02_range}"
+  HINT "your point is c \\+ r' n with the scaled radius")
+rt_mistake(CHAPTER 02 NAME t_finite_check_dropped FILE sphere.cpp
+  REPLACE "if (!std::isfinite(hit.t) || !is_finite(hit.point)" "if (!is_finite(hit.point)"
+  TEST "a hit farther than the largest double is a miss, and a short direction still hits"
+  HINT "your t is infinite")

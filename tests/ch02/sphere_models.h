@@ -28,6 +28,20 @@ using rt::test::show;
 using rt::test::str;
 
 // --- The typical mistakes --------------------------------------------------------------------
+// The probes are well-conditioned: any of the page's orders of operations gives t to some
+// 1e-15, and every slip of t or front_face changes some probe by far more than k_probe_agreement.
+constexpr real k_probe_agreement = 1e-9;
+// How close a regular case must come. t: relative 1e-12 (the formula's rounding is some 1e-15
+// for these well-conditioned cases, room for a careful different order of operations); the
+// point 1e-12 of |c| + r + |o| (its coordinates' size); the normal 1e-12.
+constexpr real k_regular_tolerance = 1e-12;
+// The models' own early out (an origin outside the sphere moving away) is taken only clearly
+// outside: f.f above r^2 by more than its rounding, so a model never misses where the page's
+// code, rounding the other way, goes on to the roots.
+constexpr real k_model_outside_margin = 1e-12;
+// The floor of a relative comparison, so that 0 compares with 0.
+constexpr real k_tiny_size = 1e-300;
+
 enum class Slip {
   none,
   b_halved,             // b' = f.d / 2 (or b = f.d in the textbook form): the factor 2 lost
@@ -66,13 +80,31 @@ enum class Slip {
   c_r_not_squared,         // c = f.f - r
   roots_unsorted,          // t1 = q / a, t2 = c / q as they come: for b' < 0 q / a is the far one
   vieta_inverted,          // the other root as q / c instead of c / q
+  // One step of the root computation slipped (docs/02_sphere.md, "Solving it" and (a), (b)).
+  clear_miss_tangent,       // |l|^2 >= r^2 as the clear miss: a tangent ray (|l| = r) misses
+  l_ratio_inverted,         // l = f - (d.d / f.d) d
+  l_squared_unsquared,      // |l| used as |l|^2: D' = a (r^2 - |l|)
+  discriminant_square,      // D' = a (r - |l|)(r - |l|) = a (r - |l|)^2
+  discriminant_over_a,      // D' = (r - |l|)(r + |l|) / a
+  discriminant_negated,     // D' = a (|l|^2 - r^2), or a c - b'^2
+  c_negated,                // c = r^2 - f.f
+  q_negated,                // q = b' + sign(b') sqrt(D'): the minus of q lost
+  sqrt_forgotten,           // sqrt(D') left out: q = -(b' + sign(b') D')
+  denominator_2a,           // / 2a in the half-b form: t = q / 2a (or (-b' -+ sqrt(D')) / 2a)
+  far_c_over_a,             // the other root as c / a (Vieta's product) instead of c / q
+  far_c_sign,               // the other root as -c / q
+  precedence_2a,            // (-b -+ sqrt(D)) / 2 * a: the / 2a written without brackets
+  front_face_always_false,  // front_face = false for the near root too
 };
 
 // The slips of steps only the stable form has (the clear-miss test, l, Press's q): in the
 // textbook basis their model would be the textbook formula itself.
 inline bool stable_only(Slip slip) {
   return slip == Slip::clear_miss_r || slip == Slip::l_sign || slip == Slip::l_without_a ||
-         slip == Slip::roots_unsorted || slip == Slip::vieta_inverted;
+         slip == Slip::roots_unsorted || slip == Slip::vieta_inverted ||
+         slip == Slip::clear_miss_tangent || slip == Slip::l_ratio_inverted ||
+         slip == Slip::l_squared_unsquared || slip == Slip::discriminant_square ||
+         slip == Slip::far_c_over_a || slip == Slip::far_c_sign;
 }
 
 // Which fixes of the page the basis has: all of them (stable) or none (textbook), or all but
@@ -96,22 +128,35 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
   if (slip == Slip::b_halved) b /= 2;
   if (slip == Slip::b_doubled) b *= 2;
   const real f_squared = glm::dot(f, f);
-  const bool outside = f_squared > (1 + 1e-12) * r * r;
+  const bool outside = f_squared > (1 + k_model_outside_margin) * r * r;
+  // The page's early out (an origin outside moving away from the centre: both roots negative),
+  // which the stable form has: a slip of c or q changes the answers only where it is not taken.
+  const bool early_out_slip = slip == Slip::early_out_reversed || slip == Slip::early_out_inside ||
+                              slip == Slip::early_out_any_interval;
+  if (basis.hearn_baker && !early_out_slip && b > 0 && interval.min >= 0 && outside)
+    return std::nullopt;
   if (slip == Slip::early_out_reversed && b < 0 && interval.min >= 0 && outside)
     return std::nullopt;
   if (slip == Slip::early_out_inside && b > 0 && interval.min >= 0) return std::nullopt;
   if (slip == Slip::early_out_any_interval && b > 0 && outside) return std::nullopt;
   real c = f_squared - (slip == Slip::c_r_not_squared ? r : r * r);
+  if (slip == Slip::c_negated) c = -c;
   if (basis.exact_c && !(std::abs(c) > f_squared / 16) && slip != Slip::f_reversed &&
       slip != Slip::c_r_not_squared)
     c = power_of_point(ray.origin, sphere.center, r);
   real discriminant;
   if (basis.hearn_baker) {
-    const real projection = slip == Slip::l_without_a ? b : b / a;
+    const real projection =
+        slip == Slip::l_without_a ? b : (slip == Slip::l_ratio_inverted ? a / b : b / a);
     const vec3 l_vector = slip == Slip::l_sign ? f + projection * d : f - projection * d;
-    const real l = glm::length(l_vector);
-    if (slip == Slip::clear_miss_r && l * l > (1 + 1e-12) * r) return std::nullopt;
-    discriminant = (r - l) * (r + l);
+    const real l_squared =
+        slip == Slip::l_squared_unsquared ? glm::length(l_vector) : glm::dot(l_vector, l_vector);
+    const real l = std::sqrt(l_squared);
+    if (slip == Slip::clear_miss_r && l * l > (1 + k_model_outside_margin) * r) return std::nullopt;
+    if (slip == Slip::clear_miss_tangent && l_squared >= r * r) return std::nullopt;
+    if (slip != Slip::clear_miss_r && l_squared > (1 + k_model_outside_margin) * r * r)
+      return std::nullopt;
+    discriminant = slip == Slip::discriminant_square ? (r - l) * (r - l) : (r - l) * (r + l);
     if (slip != Slip::discriminant_without_a) discriminant *= a;
     if (slip == Slip::discriminant_times_4) discriminant *= 4;
   } else {
@@ -119,18 +164,28 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
         slip == Slip::discriminant_without_a ? 1 : (slip == Slip::discriminant_times_4 ? 4 : a);
     discriminant = b * b - (slip == Slip::discriminant_times_4 ? ac_factor * a : ac_factor) * c;
   }
+  if (slip == Slip::discriminant_over_a) discriminant /= a * a;
+  if (slip == Slip::discriminant_negated) discriminant = -discriminant;
   if (slip == Slip::strict_discriminant ? !(discriminant > 0) : !(discriminant >= 0))
     return std::nullopt;
+  const real root = slip == Slip::sqrt_forgotten ? discriminant : std::sqrt(discriminant);
   real t1, t2;
   if (basis.press || slip == Slip::press_without_half) {
-    real q = -(b + std::copysign(std::sqrt(discriminant), b));
+    real q = -(b + std::copysign(root, b));
     if (slip == Slip::press_without_half) q *= 2;  // -(2b' + sign sqrt(4 D')) = 2 q
-    t1 = q / a;
+    if (slip == Slip::q_negated) q = -q;
+    t1 = slip == Slip::denominator_2a ? q / (2 * a) : q / a;
     t2 = q != 0 ? (slip == Slip::vieta_inverted ? q / c : c / q) : t1;
+    if (slip == Slip::far_c_over_a) t2 = c / a;
+    if (slip == Slip::far_c_sign) t2 = -t2;
     if (t1 > t2 && slip != Slip::roots_unsorted) std::swap(t1, t2);
   } else {
-    t1 = (-b - std::sqrt(discriminant)) / a;
-    t2 = (-b + std::sqrt(discriminant)) / a;
+    const real sign = slip == Slip::q_negated ? -1 : 1;  // b' - sqrt(D'), the signs turned
+    const real denominator =
+        slip == Slip::denominator_2a ? 2 * a : (slip == Slip::precedence_2a ? 1 / a : a);
+    t1 = sign * (-b - root) / denominator;
+    t2 = sign * (-b + root) / denominator;
+    if (t1 > t2) std::swap(t1, t2);
   }
   if (slip == Slip::far_root_first) std::swap(t1, t2);
   const auto accept = [&](real t, bool near) {
@@ -161,6 +216,7 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
   if (slip == Slip::normal_inward) hit.normal = -n;
   if (slip == Slip::front_face_flipped) hit.front_face = !entering;
   if (slip == Slip::front_face_always_true) hit.front_face = true;
+  if (slip == Slip::front_face_always_false) hit.front_face = false;
   if (slip == Slip::normal_unprojected) {
     hit.point = ray.origin + t * ray.direction;
     hit.normal = (hit.point - sphere.center) / r;
@@ -197,10 +253,15 @@ inline const std::vector<Hinted>& regular_slips() {
        "q = -(b' + sign(b') sqrt(D')), no / 2); see "
        "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-roots-cancel"},
       {Slip::f_reversed,
-       "hint: your answer is what f = c - o gives: f is the vector from the centre to the ray's "
-       "origin, "
-       "f = o - c, and reversing it flips the sign of b (the roots become -t2 and -t1); see "
-       "docs/02_sphere.md#inserting-the-ray"},
+       "hint: your roots are the right ones turned round (-t2 and -t1): what f = c - o gives (f is "
+       "the vector from the centre to the ray's origin, f = o - c; reversed it flips the sign of "
+       "b'), or a q that lost its minus (q = -(b' + sign(b') sqrt(D')); textbook form "
+       "(-b -+ sqrt(D)) / 2a with the minus of -b); see docs/02_sphere.md#inserting-the-ray"},
+      {Slip::q_negated,
+       "hint: your roots are the right ones turned round (-t2 and -t1): what f = c - o gives (f is "
+       "the vector from the centre to the ray's origin, f = o - c; reversed it flips the sign of "
+       "b'), or a q that lost its minus (q = -(b' + sign(b') sqrt(D')); textbook form "
+       "(-b -+ sqrt(D)) / 2a with the minus of -b); see docs/02_sphere.md#inserting-the-ray"},
       {Slip::far_root_first,
        "hint: your t is the far root: take the NEAR root t1 (the smaller) when the interval "
        "contains it, "
@@ -214,9 +275,13 @@ inline const std::vector<Hinted>& regular_slips() {
        "inside the "
        "sphere, so take the far root t2 (front_face = false); see docs/02_sphere.md#solving-it"},
       {Slip::strict_discriminant,
-       "hint: a tangent ray has a discriminant of exactly 0 (D = 0, D' = 0 in the half-b form): "
-       "one double "
-       "root, a hit; test D >= 0, not D > 0; see docs/02_sphere.md#solving-it"},
+       "hint: a tangent ray has a discriminant of exactly 0 (D = 0, D' = 0 in the half-b form) and "
+       "|l| = r: one double root, a hit; test D >= 0, not D > 0, and take a clear miss only for "
+       "|l|^2 > r^2, not for |l|^2 >= r^2; see docs/02_sphere.md#solving-it"},
+      {Slip::clear_miss_tangent,
+       "hint: a tangent ray has a discriminant of exactly 0 (D = 0, D' = 0 in the half-b form) and "
+       "|l| = r: one double root, a hit; test D >= 0, not D > 0, and take a clear miss only for "
+       "|l|^2 > r^2, not for |l|^2 >= r^2; see docs/02_sphere.md#solving-it"},
       {Slip::a_is_one,
        "hint: your t is what a = 1 gives: a = d.d, and the direction need not be unit length; see "
        "docs/02_sphere.md#inserting-the-ray"},
@@ -314,6 +379,54 @@ inline const std::vector<Hinted>& regular_slips() {
        "belongs to the textbook form (b = 2 f.d, t = (-b -+ sqrt(D)) / 2a); the half-b form has "
        "D' = b'^2 - a c = a (r - |l|)(r + |l|) and t = (-b' -+ sqrt(D')) / a; see "
        "docs/02_sphere.md#solving-it"},
+      {Slip::l_ratio_inverted,
+       "hint: your answer is what l = f - (d.d / f.d) d gives (the ratio upside down): l = f - "
+       "(f.d / d.d) d, f minus its projection onto d; see "
+       "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels"},
+      {Slip::l_squared_unsquared,
+       "hint: your answer is what |l| in place of |l|^2 gives (l_squared = length(l), not "
+       "dot(l, l)): the clear miss is |l|^2 > r^2 and D' = a (r - |l|)(r + |l|) = a (r^2 - "
+       "|l|^2); see docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels"},
+      {Slip::discriminant_square,
+       "hint: your answer is what D' = a (r - |l|)(r - |l|) gives: the factors are (r - |l|)(r + "
+       "|l|) = r^2 - |l|^2, a minus and a plus; see "
+       "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels"},
+      {Slip::discriminant_over_a,
+       "hint: your answer is what D' divided by a gives: D' = a (r - |l|)(r + |l|), a = d.d "
+       "times, not / a (half-b form; textbook D = 4 a (r^2 - |l|^2)); see "
+       "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels"},
+      {Slip::discriminant_negated,
+       "hint: your answer is what the sign of D' reversed gives (a (|l|^2 - r^2), or a c - b'^2): "
+       "D' = b'^2 - a c = a (r^2 - |l|^2) >= 0 where the line meets the sphere; see "
+       "docs/02_sphere.md#solving-it"},
+      {Slip::c_negated,
+       "hint: your t is what a sign of c gives: c = r^2 - f.f (reversed), or the other root as -c "
+       "/ "
+       "q; c = f.f - r^2 (positive for an origin outside) and, as t1 t2 = c / a (Vieta), the other "
+       "root is +c / q; see docs/02_sphere.md#inserting-the-ray"},
+      {Slip::sqrt_forgotten,
+       "hint: your t is what D' without its square root gives: the roots are (-b' -+ sqrt(D')) / a "
+       "(half-b form), q = -(b' + sign(b') sqrt(D')); see docs/02_sphere.md#solving-it"},
+      {Slip::denominator_2a,
+       "hint: your t is what / 2a in the half-b form gives: with b' = f.d and D' = b'^2 - a c the "
+       "roots are (-b' -+ sqrt(D')) / a and t1 = q / a; / 2a belongs to the textbook form (b = 2 "
+       "f.d, D = b^2 - 4ac); see docs/02_sphere.md#solving-it"},
+      {Slip::far_c_over_a,
+       "hint: your answer is what c / a for the second root gives: c / a is the PRODUCT t1 t2 "
+       "(Vieta), so with t = q / a the other root is c / q; see "
+       "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-roots-cancel"},
+      {Slip::far_c_sign,
+       "hint: your t is what a sign of c gives: c = r^2 - f.f (reversed), or the other root as -c "
+       "/ "
+       "q; c = f.f - r^2 (positive for an origin outside) and, as t1 t2 = c / a (Vieta), the other "
+       "root is +c / q; see docs/02_sphere.md#inserting-the-ray"},
+      {Slip::precedence_2a,
+       "hint: your t is a^2 times the right one, what (-b -+ sqrt(D)) / 2 * a gives: / 2 * a "
+       "multiplies by a; write / (2 * a); see docs/02_sphere.md#solving-it"},
+      {Slip::front_face_always_false,
+       "hint: your front_face is false where the ray enters (the near root t1, d.n < 0): "
+       "front_face is true for t1 and false only for the far root t2 (d.n > 0); see "
+       "docs/02_sphere.md#the-normal-and-front_face"},
       {Slip::c_r_not_squared,
        "hint: your t is what c = f.f - r gives (r not squared): c = f.f - r^2; see "
        "docs/02_sphere.md#inserting-the-ray"},
@@ -413,32 +526,187 @@ inline const std::vector<Probe>& probes() {
   return all;
 }
 
-// The probes are well-conditioned: any of the page's orders of operations gives t to some
-// 1e-15, and every slip of t or front_face changes some probe by far more than k_probe_agreement.
-constexpr real k_probe_agreement = 1e-9;
 inline bool agrees(const HitResult& a, const HitResult& b) {
   if (a.has_value() != b.has_value()) return false;
   return !a || (std::abs(a->t - b->t) <= k_probe_agreement * std::abs(b->t) &&
                 a->front_face == b->front_face);
 }
 
-// When no model reproduces a wrong t, point or normal: how it relates to the right one (a
-// sign, a factor 2, float precision, a missing normalize, ...), as rt::test::looks_like says.
-inline std::optional<std::string> relation(const HitResult& got, const HitResult& expected,
+// When no model reproduces a wrong t, point or normal: how it relates to the right one. For t
+// first the roots themselves (the other root, a root negated), then rt::test::looks_like with
+// the input's own lengths as the factors it names before a constant (|d|, r, |f|: a = d.d is
+// |d|^2), then a sign, float precision, a missing normalize, ...
+inline std::optional<std::string> relation(const Ray& ray, const Sphere& sphere,
+                                           const HitResult& got, const HitResult& expected,
                                            Output o) {
   if (!got || !expected) return std::nullopt;
   std::string says;
   const char* section = "docs/02_sphere.md#the-normal-and-front_face";
+  const std::vector<rt::test::Quantity> lengths = {
+      {"|d|", glm::length(ray.direction)},
+      {"r", sphere.radius},
+      {"|f|", glm::length(ray.origin - sphere.center)}};
   if (o == Output::t) {
-    says = rt::test::looks_like(got->t, expected->t, "t");
     section = "docs/02_sphere.md#solving-it";
+    const SphereCase roots = reference_case(ray, sphere);
+    const auto is = [&](real v) {
+      return roots.hit &&
+             std::abs(got->t - v) <= k_probe_agreement * std::max(std::abs(v), k_tiny_size);
+    };
+    if (is(-roots.t_near) || is(-roots.t_far))
+      says = "your t is a root with its sign reversed (the roots are t1 = " + num(roots.t_near) +
+             " and t2 = " + num(roots.t_far) +
+             "): a sign in b' = f.d (f = o - c), in q = -(b' + sign(b') sqrt(D')) or in "
+             "-b' -+ sqrt(D')";
+    else if (is(roots.t_far) && expected->t == roots.t_near)
+      says = "your t is the far root t2 = " + num(roots.t_far) +
+             "; the near root t1 = " + num(roots.t_near) + " is in the interval and comes first";
+    else
+      says = rt::test::looks_like(got->t, expected->t, "t", lengths);
   } else if (o == Output::point) {
-    says = rt::test::looks_like(got->point, expected->point, "point p");
+    says = rt::test::looks_like(got->point, expected->point, "point p", lengths);
   } else if (o == Output::normal) {
-    says = rt::test::looks_like(got->normal, expected->normal, "normal n");
+    says = rt::test::looks_like(got->normal, expected->normal, "normal n", lengths);
   }
   if (says.empty()) return std::nullopt;
   return "hint: " + says + "; see " + section;
+}
+
+// A wrong t that no model explains: the code's own two roots, asked for with intervals that
+// hold each (closed(-inf, inf) gives t1, open(t1, inf) then t2), and what they say about the
+// intermediate quantities. Their sum is -2 b' / a in every form and their product c / a; in
+// Press's form the product is c / a whatever q is. Which of the two is right localises the
+// slip: to b' (or a), to D' or q, or to c.
+inline std::optional<std::string> roots_say(const Ray& ray, const Sphere& sphere) {
+  const SphereCase right = reference_case(ray, sphere);
+  if (!right.hit) return std::nullopt;
+  const HitResult first = intersect(ray, sphere, Interval::closed(-k_infinity, k_infinity));
+  const vec3 f = ray.origin - sphere.center, d = ray.direction;
+  const real a = glm::dot(d, d);
+  if (!first) {
+    const vec3 l = f - (glm::dot(f, d) / a) * d;
+    return "hint: whatever the interval, also closed(-inf, inf), your code finds no root, and the "
+           "line meets the sphere (|l| = " +
+           num(glm::length(l)) + " <= r = " + num(sphere.radius) +
+           "): the slip is in the decision, in l = f - (f.d / d.d) d, the clear miss |l|^2 > r^2 "
+           "or D' = a (r - |l|)(r + |l|) >= 0 (b' = f.d, a = d.d), or an early out; see "
+           "docs/02_sphere.md#solving-it";
+  }
+  // A root above and one below the first answer: whichever root the code returns first.
+  const HitResult above = intersect(ray, sphere, Interval::open(first->t, k_infinity));
+  const HitResult below = intersect(ray, sphere, Interval::open(-k_infinity, first->t));
+  const HitResult second = above ? above : below;
+  const real t1 = std::min(first->t, second ? second->t : first->t);
+  const real t2 = std::max(first->t, second ? second->t : first->t);
+  const real close = k_probe_agreement;
+  const auto same = [close](real x, real y) {
+    return std::abs(x - y) <= close * std::max(std::abs(y), real(1e-300));
+  };
+  if (same(t1, right.t_near) && same(t2, right.t_far)) return std::nullopt;
+  const real sum = right.t_near + right.t_far, product = right.t_near * right.t_far;
+  const bool sum_right = same(t1 + t2, sum), product_right = same(t1 * t2, product);
+  std::string says = "your roots are t1 = " + num(t1) + " and t2 = " + num(t2) +
+                     " (the right ones " + num(right.t_near) + " and " + num(right.t_far) + "): ";
+  if (sum_right && !product_right)
+    says += "their sum -2 b' / a = " + num(sum) +
+            " is right, their product c / a = " + num(product) + " is not (yours " + num(t1 * t2) +
+            "): b' = f.d and a = d.d are right; the slip is in c = f.f - r^2 (" +
+            num(glm::dot(f, f) - sphere.radius * sphere.radius) +
+            ") or in D' = a (r - |l|)(r + |l|) " +
+            "(l = f - (f.d / d.d) d), the roots' spread sqrt(D') / a";
+  else if (product_right && !sum_right)
+    says += "their product c / a = " + num(product) +
+            " is right, their sum -2 b' / a = " + num(sum) + " is not (yours " + num(t1 + t2) +
+            "): c and a are right; in Press's form the slip is in q = -(b' + sign(b') sqrt(D')) "
+            "(b' = f.d, D' = a (r - |l|)(r + |l|), l = f - (f.d / d.d) d, a sign or the square "
+            "root)";
+  else if (second && (same(t1, right.t_near) || same(t2, right.t_far)))
+    says += std::string("one root is right (") + (same(t1, right.t_near) ? "t1" : "t2") +
+            "), the other is not: in Press's form one root is q / a and the other c / q, so c = "
+            "f.f - r^2 (" +
+            num(glm::dot(f, f) - sphere.radius * sphere.radius) +
+            " here) or the step c / q (t1 t2 = c / a) is wrong; in the textbook form one sign of "
+            "(-b' -+ sqrt(D')) / a";
+  else if (!second)
+    says +=
+        "whatever the interval, your code returns only the one, and the line meets the "
+        "sphere twice";
+  else
+    says += "both their sum -2 b' / a = " + num(sum) + " (yours " + num(t1 + t2) +
+            ") and their product c / a = " + num(product) + " (yours " + num(t1 * t2) +
+            ") are wrong: a = d.d = " + num(a) + " and b' = f.d = " + num(glm::dot(f, d)) +
+            " are in both, c = f.f - r^2 in the product";
+  return "hint: " + says + "; see docs/02_sphere.md#solving-it";
+}
+
+// A wrong point or normal next to a right t: the output computed from the code's own t and
+// normal with one slip (the radius left out, a sign, the origin for the centre, ...). Each
+// names the slip from the numbers, whatever came before it in the code.
+inline std::optional<std::string> own_output_slip(const Ray& ray, const Sphere& sphere,
+                                                  const Hit& got, Output wrong) {
+  Output o = wrong;
+  const vec3 f = ray.origin - sphere.center;
+  const vec3 n = got.normal;
+  const real r = sphere.radius;
+  const auto near = [](const vec3& a, const vec3& b) {
+    return glm::length(a - b) <= k_probe_agreement * std::max(glm::length(b), k_tiny_size);
+  };
+  const std::string see = "; see docs/02_sphere.md#the-normal-and-front_face";
+  // A point c + r n that is right for the code's own normal: the normal is what is wrong.
+  if (o == Output::point && near(got.point, sphere.center + r * n)) o = Output::normal;
+  if (o == Output::point) {
+    if (near(got.point, sphere.center + n))
+      return "hint: your point is c + n: the radius is left out; the point is c + r n (n the "
+             "unit normal), r from the centre" +
+             see;
+    if (near(got.point, sphere.center - r * n))
+      return "hint: your point is c - r n: a sign; the point is c + r n with the outward n" + see;
+    if (near(got.point, ray.origin + r * n))
+      return "hint: your point is o + r n, from the ray's origin: the point is c + r n, from the "
+             "sphere's centre c" +
+             see;
+    if (near(got.point, sphere.center + r * glm::normalize(f)))
+      return "hint: your point is c + r f / |f|, the surface point towards the ray's origin, not "
+             "the hit: n = normalize(f + t d), the point c + r n" +
+             see;
+    if (near(got.point, ray.origin + got.t * ray.direction))
+      return "hint: your point is o + t d, as rounded: off the surface by the rounding of |o| and "
+             "|t d|; the point is c + r n with n = normalize(f + t d)" +
+             see;
+  }
+  if (o == Output::normal) {
+    const vec3 g = f + got.t * ray.direction;
+    const vec3 p = ray.origin + got.t * ray.direction;
+    if (near(n, glm::normalize(f - got.t * ray.direction)))
+      return "hint: your normal is normalize(f - t d): a sign; it is normalize(f + t d), f + t d = "
+             "p - c" +
+             see;
+    if (near(n, glm::normalize(p)) && !near(p, g))
+      return "hint: your normal is normalize(o + t d) = normalize(p): the centre is not "
+             "subtracted; n = normalize(f + t d) = (p - c) / r with f = o - c" +
+             see;
+    if (near(n, glm::normalize(ray.direction)) || near(n, -glm::normalize(ray.direction)))
+      return "hint: your normal is along the ray's direction d: the normal is that of the "
+             "sphere at the point, n = normalize(f + t d) = (p - c) / r" +
+             see;
+    if (near(n, glm::normalize(f)) && !near(glm::normalize(f), glm::normalize(g)))
+      return "hint: your normal is normalize(f) = (o - c) / |f|, at the ray's origin: take it at "
+             "the hit, n = normalize(f + t d)" +
+             see;
+    if (near(n, g / r) && !near(g / r, glm::normalize(g)))
+      return "hint: your normal is (f + t d) / r, the unscaled r over a scaled f + t d (or the "
+             "other way round): n = normalize(f + t d)" +
+             see;
+  }
+  return std::nullopt;
+}
+
+// "only your point is wrong (t, normal and front_face are right)": when no model and no relation
+// says more, which outputs are wrong.
+inline std::string which_outputs_wrong(const HitResult& got, const HitResult& expected) {
+  if (!got || !expected) return "";
+  const std::string which = rt::test::which_wrong(*got, *expected, k_regular_tolerance);
+  return which.empty() ? "" : which + "; ";
 }
 
 // The hint for a wrong answer in output `o`: the first typical mistake that reproduces it, in
@@ -463,7 +731,7 @@ inline std::string diagnose_regular(const Ray& ray, const Sphere& sphere, const 
   const auto changes_t = [](Slip slip) {
     return slip != Slip::normal_unnormalized && slip != Slip::normal_inward &&
            slip != Slip::normal_unprojected && slip != Slip::front_face_flipped &&
-           slip != Slip::front_face_always_true;
+           slip != Slip::front_face_always_true && slip != Slip::front_face_always_false;
   };
   std::vector<rt::test::Mistake<HitResult>> mistakes;
   for (const Hinted& h : regular_slips())
@@ -476,12 +744,31 @@ inline std::string diagnose_regular(const Ray& ray, const Sphere& sphere, const 
   const std::string named = rt::test::diagnose<HitResult>(
       [&](const HitResult& m) { return reproduces(m, got, expected, o); }, mistakes, "");
   if (!named.empty() || otherwise.empty()) return named;
+  if (got && expected && (o == Output::point || o == Output::normal))
+    if (const auto own = own_output_slip(ray, sphere, *got, o)) return *own;
   if (got && !interval.contains(got->t))
     return "hint: your t = " + num(got->t) +
            " lies outside the interval: a root counts only if interval.contains(t), and the "
            "test before taking a root must be about that root (t1, then t2); see "
            "docs/02_sphere.md#the-exercise";
-  return relation(got, expected, o).value_or(otherwise);
+  const std::string which = "hint: " + which_outputs_wrong(got, expected);
+  // For t: the code's own roots first when they are not the right pair (then a far root or a
+  // factor is a consequence, not the slip), with a factor the t itself shows.
+  const std::optional<std::string> roots = o == Output::t || (o == Output::hit_or_miss && expected)
+                                               ? roots_say(ray, sphere)
+                                               : std::nullopt;
+  if (roots) {
+    const std::string factor =
+        got && expected && o == Output::t
+            ? rt::test::looks_like(got->t, expected->t, "t",
+                                   {{"|d|", glm::length(ray.direction)}, {"r", sphere.radius}})
+            : "";
+    return which + (factor.empty() ? "" : factor + "; ") + roots->substr(6);
+  }
+  if (const auto related = relation(ray, sphere, got, expected, o))
+    return which + related->substr(6);
+  if (otherwise.rfind("hint: ", 0) != 0) return otherwise;
+  return which + otherwise.substr(6);
 }
 
 // --- The right answer, and one case examined --------------------------------------------------
@@ -496,11 +783,6 @@ inline HitResult expected_hit(const Ray& ray, const Sphere& sphere, const Interv
   const vec3 n = glm::normalize(ray.origin - sphere.center + t * ray.direction);
   return Hit{t, sphere.center + sphere.radius * n, n, near};
 }
-
-// How close a regular case must come. t: relative 1e-12 (the formula's rounding is some 1e-15
-// for these well-conditioned cases, room for a careful different order of operations); the
-// point 1e-12 of |c| + r + |o| (its coordinates' size); the normal 1e-12.
-constexpr real k_regular_tolerance = 1e-12;
 
 struct Failure {
   real badness;
@@ -594,6 +876,100 @@ inline std::string diagnose_hard(const Ray& ray, const Sphere& sphere, const Int
        {"the plain c", with({true, true, false}), k_hint_plain_c},
        {"the textbook formula", with(k_textbook), k_hint_textbook}},
       otherwise);
+}
+
+// --- The whole range of double: the scaling's own slips -------------------------------------
+// The page's scaled solve (docs/02_sphere.md, "(d) The whole range of double"): f' = f 2^-m,
+// r' = r 2^-m, d' = d 2^-k with 2^m the size of max(|f|, r) and 2^k that of d; the stable
+// formula on them, c' near the surface by power_of_point(o, c, r, -m) = c 4^-m; t = t' 2^(m -
+// k); the normal normalize(f' + t' d'), the point c + r n. Each slip is one of these steps.
+enum class ScaleSlip {
+  none,
+  t_not_scaled_back,    // t = t'
+  t_exponent_reversed,  // t = t' 2^(k - m)
+  c_unscaled,           // c' = power_of_point(o, c, r): the world's c, 4^m times c'
+  c_exponent_sign,      // c' = power_of_point(o, c, r, +m): 4^(2m) times c'
+  r_by_k,               // r' = r 2^-k, the direction's exponent
+  d_by_m,               // d' = d 2^-m, the scene's exponent (t = t' 2^(m - k) kept)
+  point_scaled_r,       // the point c + r' n with the scaled r'
+};
+
+inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interval& interval,
+                              ScaleSlip slip) {
+  const vec3 f = ray.origin - sphere.center;
+  if (!(largest_coordinate(ray.direction) > 0) || !(sphere.radius > 0)) return std::nullopt;
+  const int m = std::ilogb(std::max(largest_coordinate(f), sphere.radius));
+  const int k = std::ilogb(largest_coordinate(ray.direction));
+  const vec3 fs = scale_by_power_of_two(f, -m);
+  const vec3 d = scale_by_power_of_two(ray.direction, slip == ScaleSlip::d_by_m ? -m : -k);
+  const real r = std::ldexp(sphere.radius, slip == ScaleSlip::r_by_k ? -k : -m);
+  const int t_exponent = slip == ScaleSlip::t_not_scaled_back     ? 0
+                         : slip == ScaleSlip::t_exponent_reversed ? k - m
+                                                                  : m - k;
+  const real a = glm::dot(d, d), b = glm::dot(fs, d), f_squared = glm::dot(fs, fs);
+  const vec3 l = fs - (b / a) * d;
+  const real l_length = glm::length(l);
+  const real discriminant = a * ((r - l_length) * (r + l_length));
+  if (!(discriminant >= 0)) return std::nullopt;
+  real c = f_squared - r * r;
+  if (!(std::abs(c) > f_squared / 16))
+    c = power_of_point(
+        ray.origin, sphere.center, sphere.radius,
+        slip == ScaleSlip::c_unscaled ? 0 : (slip == ScaleSlip::c_exponent_sign ? m : -m));
+  const real q = -(b + std::copysign(std::sqrt(discriminant), b));
+  real t1 = q / a, t2 = q != 0 ? c / q : t1;
+  if (t1 > t2) std::swap(t1, t2);
+  const bool near = interval.contains(std::ldexp(t1, t_exponent));
+  if (!near && !interval.contains(std::ldexp(t2, t_exponent))) return std::nullopt;
+  const real t = near ? t1 : t2;
+  const vec3 n = glm::normalize(fs + t * d);
+  Hit hit{std::ldexp(t, t_exponent),
+          sphere.center + (slip == ScaleSlip::point_scaled_r ? r : sphere.radius) * n, n, near};
+  if (!std::isfinite(hit.t) || !is_finite(hit.point) || !is_finite(hit.normal)) return std::nullopt;
+  return hit;
+}
+
+inline const char* scale_slip_hint(ScaleSlip slip) {
+  switch (slip) {
+    case ScaleSlip::t_not_scaled_back:
+      return "hint: your t is the scaled problem's t' as solved, not scaled back: after solving "
+             "with f' = f 2^-m, r' = r 2^-m and d' = d 2^-k, t = t' 2^(m - k)";
+    case ScaleSlip::t_exponent_reversed:
+      return "hint: your t is t' 2^(k - m): the scaled problem's t' is not scaled back right, the "
+             "exponent reversed; after solving with f' = f 2^-m, r' = r 2^-m and d' = d 2^-k, t = "
+             "t' 2^(m - k)";
+    case ScaleSlip::c_unscaled:
+      return "hint: your c' near the surface is the world's c = 4^m c' (power_of_point(o, c, r) "
+             "without the exponent): the scaled problem needs c' = f'.f' - r'^2 = "
+             "power_of_point(o, c, r, -m); near the surface the near root c' / q is off by 4^m";
+    case ScaleSlip::c_exponent_sign:
+      return "hint: your c' near the surface is power_of_point(o, c, r, +m) = c 4^m, not c' = c "
+             "4^-m: the exponent's sign; the scene is scaled by 2^-m, so power_of_point(o, c, r, "
+             "-m); near the surface the near root c' / q is off by 4^(2m)";
+    case ScaleSlip::r_by_k:
+      return "hint: your answer is what r' = r 2^-k gives (the direction's exponent): the radius "
+             "belongs to the scene and is scaled with f, r' = r 2^-m, d' = d 2^-k";
+    case ScaleSlip::d_by_m:
+      return "hint: your answer is what d' = d 2^-m gives (the scene's exponent): d is scaled by "
+             "its own size, d' = d 2^-k, and then t = t' 2^(m - k)";
+    case ScaleSlip::point_scaled_r:
+      return "hint: your point is c + r' n with the scaled radius r' = r 2^-m: the point is in "
+             "the world, c + r n (only t is scaled back; n is a unit vector at every scale)";
+    case ScaleSlip::none:
+      break;
+  }
+  return "";
+}
+
+inline const std::vector<ScaleSlip>& scale_slips() {
+  static const std::vector<ScaleSlip> all = {ScaleSlip::t_not_scaled_back,
+                                             ScaleSlip::t_exponent_reversed,
+                                             ScaleSlip::c_unscaled,
+                                             ScaleSlip::c_exponent_sign,
+                                             ScaleSlip::r_by_k,
+                                             ScaleSlip::d_by_m,
+                                             ScaleSlip::point_scaled_r};
+  return all;
 }
 
 }  // namespace rt::ch02_test

@@ -96,6 +96,42 @@ TEST_CASE("a ray tangent to the sphere touches it once", "[exercise][ch02]") {
                  std::string(k_see_solving));
 }
 
+TEST_CASE("a ray tangent at its own origin on the surface touches it there, entering",
+          "[exercise][ch02]") {
+  // o is on the surface to within rounding (|o - c|^2 - r^2 = 7.1e-17 exactly, and sqrt of the
+  // rounded f.f is r), d is perpendicular to f exactly (f.d = 0): b' = 0 and D' = a (r -
+  // |l|)(r + |l|) = 0 with l = f, so q = -(b' + sign(b') sqrt(D')) = 0 and the double root is
+  // t = q / a = 0. Either answer is right: a miss (in exact arithmetic the line passes just
+  // outside), or the double root t = 0 where the ray enters (front_face true), n = f / |f|.
+  const Sphere sphere{{0.5, -0.25, 0.75}, 1.3};
+  const vec3 origin{0.03562332056473538, 0.9642299204008595, 0.75};
+  const vec3 f = origin - sphere.center;
+  const Ray ray{origin, {-f.y, f.x, 0}};
+  for (const Interval& interval : {Interval::closed(0, k_infinity), Interval::closed(-1, 1)}) {
+    const HitResult got = intersect(ray, sphere, interval);
+    const bool right =
+        !got || (got->t == 0 && got->front_face &&
+                 glm::length(got->normal - glm::normalize(f)) <= k_regular_tolerance);
+    RT_EXPECT(right, [&] {
+      const bool taken_as_far = got && got->t == 0 && !got->front_face;
+      return "wrong answer for " + show(ray, sphere, interval) +
+             "\n  expected a miss, or t = 0 entering (front_face true), n = " +
+             str(glm::normalize(f)) + "\n  got      " + show(got) + "\n" +
+             (taken_as_far
+                  ? "hint: your t = 0 is taken as the far root t2 (front_face false): here b' = 0 "
+                    "and D' = 0, so q = 0 and the other root c / q is +-infinity or NaN (c = "
+                    "f.f - r^2 is a hair from 0); for q = 0 the double root is t1 = t2 = q / a, "
+                    "so take t_far = t_near when q = 0 (front_face true); see "
+                    "docs/02_sphere.md#b-the-origin-near-the-surface-or-a-huge-ground-sphere-the-"
+                    "roots-cancel"
+                  : "hint: a double root t = -b' / a = 0 is the near root: the ray enters there, "
+                    "front_face true, n = normalize(f + t d) = f / |f|; see "
+                    "docs/02_sphere.md#solving-it");
+    });
+    if (!right) break;
+  }
+}
+
 TEST_CASE("a ray that starts inside the sphere hits the far side from within", "[exercise][ch02]") {
   const Sphere sphere{{0.75, -1.5, 2.25}, 2.2};
   const std::string why =
@@ -560,8 +596,38 @@ std::vector<SphereCase> unit_sized_cases(Random& rng) {
   return cases;
 }
 
+// Two answers are the same: both a miss, or t within k_probe_agreement relative and the point
+// within it of the scene's size (a model's operations may round differently).
+bool same_answer(const HitResult& a, const HitResult& b, real size) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (std::abs(a->t - b->t) <= k_probe_agreement * std::abs(b->t) &&
+                glm::length(a->point - b->point) <= k_probe_agreement * size);
+}
+
+// The code under test and a scaling slip's model agree on some of the unit scenes scaled far
+// beyond unit size (where any code must scale): hits from outside and inside, misses, and
+// origins a hair off the surface.
+bool agrees_on_controls(ScaleSlip slip, const std::vector<SphereCase>& unit_cases) {
+  const std::pair<int, int> scales[] = {{-332, 100}, {478, -100}, {100, 332}};
+  for (const auto& [m, k] : scales)
+    for (std::size_t i = 0; i < unit_cases.size(); i += 7) {
+      const SphereCase& unit = unit_cases[i];
+      const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m),
+                          std::ldexp(unit.sphere.radius, m)};
+      const Ray ray{scale_by_power_of_two(unit.ray.origin, m),
+                    scale_by_power_of_two(unit.ray.direction, k)};
+      const real size = glm::length(sphere.center) + sphere.radius + glm::length(ray.origin);
+      if (!same_answer(scaled_model(ray, sphere, Interval::in_front(), slip),
+                       intersect(ray, sphere, Interval::in_front()), size))
+        return false;
+    }
+  return true;
+}
+
 // t relative to the reference, and the normal: what double gives at unit size, with room.
 constexpr real k_range_t_tolerance = 1e-12;
+// A ratio of two t that is an exact power of two has a whole log2, to its rounding.
+constexpr real k_whole_power = 1e-9;
 // The badness of a wrong hit or miss: above every error of t, below a t 2^N times too large.
 constexpr real k_wrong_decision = 1e300;
 constexpr real k_range_normal_tolerance = 1e-12;
@@ -594,6 +660,8 @@ TEST_CASE(
                            unit.sphere.radius
                      : vec3(0);
         const HitResult hit = intersect(ray, sphere, Interval::in_front());
+        const real size = glm::length(sphere.center) + sphere.radius + glm::length(ray.origin);
+        const vec3 point_expected = sphere.center + sphere.radius * normal_expected;
         // The case shown is the one that says most: a t off by an exact power of two (the
         // scaling's mistakes) before a wrong hit or miss, before the largest error.
         real badness = 0;
@@ -602,13 +670,15 @@ TEST_CASE(
         } else if (hit) {
           const real t_error = std::abs(hit->t - t_expected) / t_expected;
           const real normal_error = glm::length(hit->normal - normal_expected);
+          const real point_error = glm::length(hit->point - point_expected) / size;
           const real power = std::log2(hit->t / t_expected);
-          badness = std::isnan(t_error + normal_error)
-                        ? k_wrong_decision
-                        : std::min(std::max(t_error, normal_error), k_wrong_decision / 2);
+          badness =
+              std::isnan(t_error + normal_error + point_error)
+                  ? k_wrong_decision
+                  : std::min(std::max({t_error, normal_error, point_error}), k_wrong_decision / 2);
           if (hit->front_face != (unit.t_near > 0)) badness = k_wrong_decision;
           if (std::isfinite(power) && std::abs(power) >= 1 &&
-              std::abs(power - std::round(power)) < 1e-9)
+              std::abs(power - std::round(power)) < k_whole_power)
             badness = k_infinity;
         }
         const bool ok = badness <= k_range_t_tolerance && badness <= k_range_normal_tolerance;
@@ -622,21 +692,48 @@ TEST_CASE(
           if (expected)
             out << (unit.t_near > 0 ? " (entering)" : " (leaving)")
                 << ", n = " << str(normal_expected);
+          if (expected) out << ", p = " << str(point_expected);
           out << "\n  got      "
-              << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal)
+              << (hit ? "a hit at t = " + num(hit->t) + ", n = " + str(hit->normal) +
+                            ", p = " + str(hit->point)
                       : std::string("a miss"))
               << "\n";
+          // A slip of the scaling itself: its model gives the code's answer here and on
+          // the control scenes (so that a model that misses names a mistake only when it also
+          // gives the code's hits there).
+          for (const ScaleSlip slip : scale_slips())
+            if (same_answer(scaled_model(ray, sphere, Interval::in_front(), slip), hit, size) &&
+                agrees_on_controls(slip, unit_cases)) {
+              out << scale_slip_hint(slip) << "; see docs/02_sphere.md#d-the-whole-range-of-double";
+              return out.str();
+            }
+          // A right t with a wrong normal or point: the scaling of t is right, the output is not.
+          if (hit && expected &&
+              std::abs(hit->t - t_expected) <= k_range_t_tolerance * t_expected &&
+              hit->front_face == (unit.t_near > 0)) {
+            out << (glm::length(hit->normal - normal_expected) > k_range_normal_tolerance
+                        ? "hint: only your normal is wrong here (t and front_face are right): n = "
+                          "normalize(f' + t' d') takes the scaled f', d' and t' together (or f + t "
+                          "d "
+                          "all in the world); one scaled and one world quantity in it tilt it"
+                        : "hint: only your point is wrong here (t, n and front_face are right): "
+                          "the "
+                          "point is in the world, c + r n with the world's c and r")
+                << "; see docs/02_sphere.md#d-the-whole-range-of-double";
+            return out.str();
+          }
           const HitResult model = unscaled_model(ray, sphere);
           const bool same_as_model =
               model.has_value() == hit.has_value() &&
-              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+              (!hit || std::abs(model->t - hit->t) <= k_probe_agreement * std::abs(hit->t));
           const real power = hit && expected ? std::log2(hit->t / t_expected) : 0;
           if (std::isfinite(power) && std::abs(power) >= 1 &&
-              std::abs(power - std::round(power)) < 1e-9)
+              std::abs(power - std::round(power)) < k_whole_power)
             out << "hint: your t is 2^" << std::round(power)
                 << " times the right one: the scaled problem's t' is not scaled back right (t' "
-                   "as it is, or 2^(k - m) for 2^(m - k)). After solving with f' = f 2^-m, r' = r "
-                   "2^-m and d' = d 2^-k, t = t' 2^(m - k); "
+                   "as it is, or 2^(k - m) for 2^(m - k)), or, near the surface, c' = c 4^-m is "
+                   "at another scale (power_of_point(o, c, r, -m)). After solving with f' = f "
+                   "2^-m, r' = r 2^-m and d' = d 2^-k, t = t' 2^(m - k); "
                    "see docs/02_sphere.md#d-the-whole-range-of-double";
           else if (same_as_model)
             out << "hint: your answer is what the page's formula gives unscaled: a (r - |l|)(r + "
@@ -679,7 +776,8 @@ TEST_CASE("a hit farther than the largest double is a miss, and a short directio
         !short_direction
             ? "hint: a miss: d.d = 1e-400 underflows to 0 in the page's formula; scale d by a "
               "power of two"
-        : std::isfinite(power) && std::abs(power) >= 1 && std::abs(power - std::round(power)) < 1e-9
+        : std::isfinite(power) && std::abs(power) >= 1 &&
+                std::abs(power - std::round(power)) < k_whole_power
             ? "hint: your t is 2^" + num(std::round(power)) +
                   " times the right one: the scaled problem's t' is not scaled back right; "
                   "t = t' 2^(m - k) for d' = d 2^-k and f' = f 2^-m"
@@ -713,11 +811,22 @@ TEST_CASE("a hit farther than the largest double is a miss, and a short directio
   }
   // |d| = 1e-320 (a subnormal): t would be 4e320, beyond the largest double (1.8e308).
   const Ray beyond_ray{towards.origin, 1e-320 * towards.direction};
-  const HitResult beyond = intersect(beyond_ray, sphere, Interval::in_front());
-  RT_EXPECT(!beyond, [&] {
-    return "a direction 1e-320 long: " + show(beyond_ray, sphere, Interval::in_front()) +
-           "\n  expected a miss (t would be about 4e320)\n  got      " + show(beyond) +
-           "\nhint: a t that is not a finite double is a miss (contract in sphere.h); see "
-           "docs/02_sphere.md#d-the-whole-range-of-double";
-  });
+  // With in_front() = (0, infinity) the interval refuses t = infinity; closed(0, infinity) does
+  // not, and only the finiteness test of t says "miss".
+  for (const Interval& interval : {Interval::in_front(), Interval::closed(0, k_infinity)}) {
+    const HitResult beyond = intersect(beyond_ray, sphere, interval);
+    RT_EXPECT(!beyond, [&] {
+      return "a direction 1e-320 long: " + show(beyond_ray, sphere, interval) +
+             "\n  expected a miss (t would be about 4e320)\n  got      " + show(beyond) +
+             "\nhint: " +
+             (std::isinf(beyond->t) ? "your t is infinite: the world's t = t' 2^(m - k) "
+                                      "overflows, and a t that is not a finite double is a miss "
+                                      "(test std::isfinite(t) before returning a hit, "
+                                      "contract in sphere.h)"
+                                    : "a t that is not a finite double is a miss (contract in "
+                                      "sphere.h)") +
+             "; see docs/02_sphere.md#d-the-whole-range-of-double";
+    });
+    if (beyond) break;
+  }
 }
