@@ -155,3 +155,45 @@ rt_mistake(CHAPTER 04 NAME margin_times_edge_squared FILE triangle_implicit.cpp
   REPLACE ">= -margin * glm::length(to - from);" ">= -margin * glm::dot(to - from, to - from);"
   TEST "the margin is a distance from each edge's line, whatever the edge's length"
   HINT "multiplied by [|]b - a[|]\\^2")
+# Found by the second audit (issue 15).
+rt_mistake(CHAPTER 04 NAME edge_function_typo FILE triangle_implicit.cpp
+  REPLACE "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);" "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - b.x);"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
+  HINT "is not 0 at p = a: it looks like")
+rt_mistake(CHAPTER 04 NAME drop_axis_keeps_axis FILE triangle_implicit.cpp
+  REPLACE "return {point[(axis + 1) % 3], point[(axis + 2) % 3]};" "return {point[axis], point[(axis + 1) % 3]};"
+  TEST "dropping an axis keeps the other two coordinates in cyclic order"
+  HINT "keeps the coordinate `axis` itself")
+rt_mistake(CHAPTER 04 NAME margin_one_plus_cosine FILE triangle_implicit.cpp
+  REPLACE "(1 + 1 / cosine)" "(1 + cosine)"
+  TEST "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins outside misses, from both sides, at steep and grazing angles"
+  HINT "not 1.2 times")
+rt_mistake(CHAPTER 04 NAME degenerate_absolute_eps FILE triangle_implicit.cpp
+  REPLACE "if (area_normal == vec3(0)) return" "if (glm::length(area_normal) < 1e-12) return"
+  TEST "a tiny or huge triangle is not degenerate: its supporting plane has the unit normal of the same triangle at unit size"
+  HINT "no absolute epsilon")
+rt_mistake(CHAPTER 04 NAME inside_any_edge FILE triangle_implicit.cpp
+  REPLACE "return within(a, b) && within(b, c) && within(c, a);" "return within(a, b) || within(b, c) || within(c, a);"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
+  HINT "within ALL three edges")
+# And five more of the same kinds: a slip in a comparison, an index, a factor, a term.
+rt_mistake(CHAPTER 04 NAME dominant_axis_or FILE triangle_implicit.cpp
+  REPLACE "if (m.x >= m.y && m.x >= m.z) return 0;" "if (m.x >= m.y || m.x >= m.z) return 0;"
+  TEST "the dominant axis is the one where the normal's absolute value is largest, the first on a tie"
+  HINT "at least ONE of")
+rt_mistake(CHAPTER 04 NAME drop_axis_duplicate FILE triangle_implicit.cpp
+  REPLACE "return {point[(axis + 1) % 3], point[(axis + 2) % 3]};" "return {point[(axis + 1) % 3], point[(axis + 1) % 3]};"
+  TEST "dropping an axis keeps the other two coordinates in cyclic order"
+  HINT "returns .p..axis . 1. % 3., p..axis . 1. % 3.. for every axis")
+rt_mistake(CHAPTER 04 NAME margin_one_edge_length FILE triangle_implicit.cpp
+  REPLACE ">= -margin * glm::length(to - from);" ">= -margin * glm::length(b - a);"
+  TEST "the margin is a distance from each edge's line, whatever the edge's length"
+  HINT "for every edge: each edge function is compared")
+rt_mistake(CHAPTER 04 NAME margin_without_point FILE triangle_implicit.cpp
+  REPLACE "largest_coordinate(triangle.c)}) +\n                         largest_coordinate(hit->point);" "largest_coordinate(triangle.c)});"
+  TEST "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins outside misses, from both sides, at steep and grazing angles"
+  HINT "but not both")
+rt_mistake(CHAPTER 04 NAME axis_of_direction FILE triangle_implicit.cpp
+  REPLACE "const int axis = dominant_axis(plane.normal);" "const int axis = dominant_axis(ray.direction);"
+  TEST "triangles with a zero normal component are hit: the projection must drop the dominant axis"
+  HINT "the dominant axis of the ray's direction")

@@ -11,6 +11,7 @@
 #include "triangle_implicit.h"
 
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -93,12 +94,20 @@ TEST_CASE(
         same(plane.normal, n, k_value_tolerance), test::relative_distance(plane.normal, n), [&] {
           return asked() + "  expected n = " + str(n) +
                  " (|n| = 1)\n  got      n = " + str(plane.normal) +
-                 " (|n| = " + num(glm::length(plane.normal)) + ")\n" +
-                 test::explain({Slip::plane_not_normalized, Slip::plane_cross_reversed}, reproduces,
-                               "hint: n = (b - a) x (c - a) / |(b - a) x (c - a)|, the unit normal "
-                               "on the side from which "
-                               "a, b, c run counter-clockwise; see "
-                               "docs/04_triangle_implicit.md#the-supporting-plane");
+                 " (|n| = " + num(glm::length(plane.normal)) + ")\n" + [&] {
+                   const std::string rule =
+                       "n = (b - a) x (c - a) / |(b - a) x (c - a)|, the unit normal on the side "
+                       "from which a, b, c run counter-clockwise; see "
+                       "docs/04_triangle_implicit.md#the-supporting-plane";
+                   const std::string named =
+                       test::explain({Slip::plane_not_normalized, Slip::plane_cross_reversed},
+                                     reproduces, "hint: " + rule);
+                   if (named != "hint: " + rule) return named;
+                   const real area = glm::length(glm::cross(t.b - t.a, t.c - t.a));
+                   const std::string looks =
+                       test::looks_like(plane.normal, n, "n", {{"|(b - a) x (c - a)|", area}});
+                   return looks.empty() ? named : "hint: " + looks + ". " + rule;
+                 }();
         });
     // d is checked against your own n: a wrong n is the message above, not this one.
     real worst = 0;
@@ -144,6 +153,81 @@ TEST_CASE("a degenerate triangle has no supporting plane: its normal is zero, ne
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
+TEST_CASE(
+    "a tiny or huge triangle is not degenerate: its supporting plane has the unit normal of the "
+    "same triangle at unit size",
+    "[exercise][ch04]") {
+  // The tilted triangle scaled by 2^k (exact): edges from 2^-1000 (1e-301) to 2^490 (1e147).
+  // Its (b - a) x (c - a) is about |edge|^2: 1e-13 at 2^-21, still an ordinary double at
+  // 2^-432 (1e-260), below the normal doubles at 2^-560, beyond the largest at 2^490.
+  const int exponents[] = {-21, -40, -432, -560, -1000, 100, 432, 490};
+  const vec3 n0 = unit_normal(k_tilted);
+  struct Result {
+    int k;
+    Triangle t;
+    Plane plane;
+    bool ok;
+  };
+  std::vector<Result> results;
+  for (const int k : exponents) {
+    const Triangle t{std::ldexp(1.0, k) * k_tilted.a, std::ldexp(1.0, k) * k_tilted.b,
+                     std::ldexp(1.0, k) * k_tilted.c};
+    const Plane plane = supporting_plane(t);
+    const bool ok = same(plane.normal, n0, k_value_tolerance) &&
+                    same(plane.distance, glm::dot(n0, t.a), k_value_tolerance);
+    results.push_back({k, t, plane, ok});
+  }
+  const auto wrong_at = [&](int k) {
+    for (const Result& r : results)
+      if (r.k == k) return !r.ok;
+    return false;
+  };
+  test::Failures failures(
+      "supporting_plane of the tilted triangle scaled by 2^k: the same unit n, d = n.a");
+  for (const Result& r : results)
+    failures.record(r.ok, 1, [&] {
+      const vec3 area_normal = glm::cross(r.t.b - r.t.a, r.t.c - r.t.a);
+      const std::string got = str(r.plane.normal) + ", d = " + num(r.plane.distance);
+      const std::string edges =
+          "edges of 2^" + std::to_string(r.k) + " (" + num(std::ldexp(1.0, r.k)) + ")";
+      std::string hint;
+      if ((wrong_at(-21) || wrong_at(-40)) && r.plane.normal == vec3(0))
+        hint =
+            "hint: your supporting_plane refuses a triangle with " + edges +
+            " as degenerate (normal (0, 0, 0)), yet its (b - a) x (c - a) = " + str(area_normal) +
+            " is not zero: a tiny triangle is not a degenerate one. Refuse only the exact "
+            "(0, 0, 0), with no absolute epsilon on |(b - a) x (c - a)|; see "
+            "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane";
+      else if (wrong_at(-432) && !wrong_at(-40) && !wrong_at(100))
+        hint =
+            "hint: for edges of 2^-432 (1e-130) the plain cross product, 1e-260, is an "
+            "ordinary double, yet your n is " +
+            str(results[2].plane.normal) +
+            "; at 2^-40 it is right: where you scale, the edges must come out about 1 "
+            "long, scaled by 2^-e with 2^e their size (std::ilogb, std::ldexp); see "
+            "docs/04_triangle_implicit.md#the-whole-range-of-double";
+      else if (!wrong_at(-432) && !wrong_at(100) && !wrong_at(-40))
+        hint = "hint: your n is right for edges of 2^-432 to 2^100 but not for " + edges +
+               ": (b - a) x (c - a), about |edge|^2, is then below the normal doubles (0 for "
+               "1e-301) or beyond the largest (edges of 1e147). That is what the page's method "
+               "gives unscaled: scale both edges by the same 2^-e, 2^e their size (std::ilogb, "
+               "std::ldexp: exact), before the cross product; see "
+               "docs/04_triangle_implicit.md#the-whole-range-of-double";
+      else {
+        const real area = glm::length(area_normal);
+        const std::string looks =
+            test::looks_like(r.plane.normal, n0, "n", {{"|(b - a) x (c - a)|", area}});
+        hint = "hint: " + (looks.empty() ? "" : looks + ". ") +
+               "n = (b - a) x (c - a) / |(b - a) x (c - a)| and d = n.a at every size; see "
+               "docs/04_triangle_implicit.md#the-whole-range-of-double";
+      }
+      return "  supporting_plane(" + str_triangle(r.t) + "), " + edges +
+             "\n  expected n = " + str(n0) + ", d = " + num(glm::dot(n0, r.t.a)) +
+             "\n  got      n = " + got + "\n" + hint;
+    });
+  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+}
+
 // --- Exercise 2 ------------------------------------------------------------------------------
 
 TEST_CASE(
@@ -153,9 +237,11 @@ TEST_CASE(
     vec3 normal;
     int axis;
   };
-  const std::vector<Case> cases = {{{0.48, -0.8, 0.36}, 1}, {{-0.64, 0.6, -0.48}, 0},
-                                   {{0.36, 0.48, -0.8}, 2}, {{0.6, -0.6, 0.53}, 0},
-                                   {{0.6, 0.6, 0.53}, 0},   {{-0.28, 0.7, 0.7}, 1}};
+  // No tie, each axis first; ties of x with y, of x with z, of y with z (both signs).
+  const std::vector<Case> cases = {
+      {{0.48, -0.8, 0.36}, 1},  {{-0.64, 0.6, -0.48}, 0}, {{0.36, 0.48, -0.8}, 2},
+      {{0.3, -0.45, -0.84}, 2}, {{0.6, -0.6, 0.53}, 0},   {{0.6, 0.6, 0.53}, 0},
+      {{0.62, 0.48, -0.62}, 0}, {{-0.28, 0.7, 0.7}, 1},   {{0.2, -0.69, 0.69}, 1}};
   std::vector<int> got;
   test::Failures failures(
       "dominant_axis(n) is the axis of the largest |n_k|, the first one on a tie");
@@ -169,11 +255,30 @@ TEST_CASE(
     failures.record(got[i] == cases[i].axis, 1, [&] {
       return "  dominant_axis(" + str(cases[i].normal) + ")\n  expected " +
              std::to_string(cases[i].axis) + "\n  got      " + std::to_string(got[i]) + "\n" +
-             test::explain({Slip::axis_signed, Slip::axis_last_on_tie, Slip::axis_smallest},
-                           reproduces,
-                           "hint: 0, 1 or 2 for the largest of |n.x|, |n.y|, |n.z|, the first one "
-                           "on a tie; see "
-                           "docs/04_triangle_implicit.md#exercise-2-the-projection");
+             test::explain({Slip::axis_signed, Slip::axis_last_on_tie, Slip::axis_smallest,
+                            Slip::axis_or_for_and, Slip::axis_yz_tie_later},
+                           reproduces, [&] {
+                             // Which kind of normal you get wrong: ties, or not.
+                             const auto tie = [](const vec3& n) {
+                               const vec3 m = glm::abs(n);
+                               const real top = std::max({m.x, m.y, m.z});
+                               return (m.x == top) + (m.y == top) + (m.z == top) > 1;
+                             };
+                             bool wrong_tie = false, wrong_plain = false;
+                             for (std::size_t k = 0; k < cases.size(); ++k)
+                               if (got[k] != cases[k].axis)
+                                 (tie(cases[k].normal) ? wrong_tie : wrong_plain) = true;
+                             const std::string where =
+                                 wrong_plain ? "you are wrong for normals with one largest |n_k| "
+                                               "(no tie), e.g. this one"
+                                             : "you are wrong only on ties (two equal largest "
+                                               "|n_k|), and right without a tie: the first axis "
+                                               "wins a tie, so compare with >=";
+                             return "hint: " + where +
+                                    ". dominant_axis is 0, 1 or 2 for the largest of |n.x|, "
+                                    "|n.y|, |n.z|, the first one on a tie; see "
+                                    "docs/04_triangle_implicit.md#exercise-2-the-projection";
+                           }());
     });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
@@ -194,10 +299,30 @@ TEST_CASE("dropping an axis keeps the other two coordinates in cyclic order", "[
       return "  drop_axis(" + str(p) + ", " + std::to_string(axis) + ")\n  expected " +
              str2(expected[axis]) + "\n  got      " + str2(got[axis]) + "\n" +
              test::explain(
-                 {Slip::drop_swapped, Slip::drop_sorted, Slip::drop_keeps_axis}, reproduces,
-                 "hint: leave out p[axis] and keep the other two in cyclic order: dropping z gives "
-                 "(x, y), x gives (y, z), y gives (z, x); see "
-                 "docs/04_triangle_implicit.md#projecting-to-2d");
+                 {Slip::drop_swapped, Slip::drop_sorted, Slip::drop_keeps_axis}, reproduces, [&] {
+                   // Each coordinate you return, as p[...] relative to axis, when it is the same
+                   // for the three axes.
+                   const auto which = [&](int component) {
+                     std::string said;
+                     for (int ax = 0; ax < 3; ++ax) {
+                       std::string here = "something else";
+                       for (int k = 0; k < 3; ++k)
+                         if (got[ax][component] == p[(ax + k) % 3])
+                           here = k == 0 ? "p[axis]" : "p[(axis + " + std::to_string(k) + ") % 3]";
+                       if (ax > 0 && here != said) return std::string();
+                       said = here;
+                     }
+                     return said;
+                   };
+                   const std::string first = which(0), second = which(1);
+                   const std::string rule =
+                       "leave out p[axis] and keep the other two in cyclic order: dropping z gives "
+                       "(x, y), x gives (y, z), y gives (z, x); see "
+                       "docs/04_triangle_implicit.md#projecting-to-2d";
+                   if (first.empty() || second.empty()) return "hint: " + rule;
+                   return "hint: your drop_axis returns (" + first + ", " + second +
+                          ") for every axis, not (p[(axis + 1) % 3], p[(axis + 2) % 3]): " + rule;
+                 }());
     });
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
@@ -227,6 +352,99 @@ std::vector<InsideCase> both_windings(const std::vector<InsideCase>& cases) {
   return out;
 }
 
+// When no model explains your answers: the corners first (E is exactly 0 there), then which
+// cases are wrong, by winding and by the edge a point is beyond; else `otherwise`.
+std::string inside_localised(const std::vector<InsideCase>& cases, const std::vector<bool>& got,
+                             const std::string& otherwise) {
+  const char* names[3] = {"a", "b", "c"};
+  // Moving the whole picture changes no edge function: (b - a) x (p - a) has only differences.
+  const vec2 shift{5.5, -3.25};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const InsideCase& c = cases[i];
+    if (inside_triangle_2d(c.p + shift, c.a + shift, c.b + shift, c.c + shift, c.margin) != got[i])
+      return "hint: your answer changes when p and the corners are all moved by " + str2(shift) +
+             ": for p = " + str2(c.p) + " it is " + (got[i] ? "true" : "false") + ", moved it is " +
+             (got[i] ? "false" : "true") +
+             ". An edge function has only differences of coordinates, E_ab(p) = (b.x - a.x)(p.y "
+             "- a.y) - (b.y - a.y)(p.x - a.x): somewhere a coordinate (or the wrong one, y for "
+             "x) stands where p - a belongs; see "
+             "docs/04_triangle_implicit.md#inside-with-edge-functions";
+  }
+  bool centroid_inside = false;
+  for (const bool clockwise : {false, true}) {
+    const vec2 a = k_a, b = clockwise ? k_c : k_b, c = clockwise ? k_b : k_c;
+    centroid_inside = centroid_inside || inside_triangle_2d((a + b + c) / 3.0, a, b, c, 0);
+  }
+  if (!centroid_inside)
+    return "hint: even the centroid (a + b + c) / 3 of (" + str2(k_a) + ", " + str2(k_b) + ", " +
+           str2(k_c) +
+           ") is outside for you, in both windings: check the edge function E_ab(p) = (b.x - "
+           "a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), the orientation (the sign of E_ab(c)) and "
+           "the three edges ab, bc, ca; see "
+           "docs/04_triangle_implicit.md#inside-with-edge-functions";
+  for (const bool clockwise : {false, true}) {
+    const vec2 a = k_a, b = clockwise ? k_c : k_b, c = clockwise ? k_b : k_c;
+    const vec2 corners[3] = {a, b, c};
+    if (!inside_triangle_2d((a + b + c) / 3.0, a, b, c, 0)) continue;  // not a corner problem
+    for (int k = 0; k < 3; ++k)
+      if (!inside_triangle_2d(corners[k], a, b, c, 0))
+        return std::string("hint: with margin 0 the corner ") + names[k] + " " + str2(corners[k]) +
+               " of (a, b, c) = (" + str2(a) + ", " + str2(b) + ", " + str2(c) +
+               ") is outside for you; it lies on two edges' lines, where their edge functions "
+               "are exactly 0 (inside). Either your E_ab(p) is not (b - a) x (p - a) = (b.x - "
+               "a.x)(p.y - a.y) - (b.y - a.y)(p.x - a.x), 0 at a and at b, or you compare with > "
+               "where >= is needed; see docs/04_triangle_implicit.md#inside-with-edge-functions";
+  }
+  int wrong_in = 0, wrong_out = 0, wrong_ccw = 0, wrong_cw = 0, cases_cw = 0, cases_ccw = 0;
+  int beyond[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const InsideCase& c = cases[i];
+    const real area = test::edge_function(c.a, c.b, c.c);
+    (area < 0 ? cases_cw : cases_ccw)++;
+    if (got[i] == c.inside) continue;
+    if (area == 0) return otherwise;  // a degenerate case: its own test says it
+    (area < 0 ? wrong_cw : wrong_ccw)++;
+    (c.inside ? wrong_in : wrong_out)++;
+    const vec2 corners[3] = {c.a, c.b, c.c};
+    for (int e = 0; e < 3; ++e) {
+      const vec2 from = corners[e], to = corners[(e + 1) % 3];
+      if ((area > 0 ? 1 : -1) * test::edge_function(from, to, c.p) <
+          -c.margin * glm::length(to - from))
+        ++beyond[e];
+    }
+  }
+  const char* edges[3] = {"ab", "bc", "ca"};
+  std::string hint;
+  if (wrong_cw > 0 && wrong_ccw == 0 && cases_ccw > 0)
+    hint =
+        "only your answers for clockwise triangles (E_ab(c) < 0) are wrong, every "
+        "counter-clockwise one is right: the edge functions must have the sign of the area "
+        "E_ab(c) (orientation)";
+  else if (wrong_ccw > 0 && wrong_cw == 0 && cases_cw > 0)
+    hint =
+        "only your answers for counter-clockwise triangles (E_ab(c) > 0) are wrong, every "
+        "clockwise one is right: the edge functions must have the sign of the area E_ab(c) "
+        "(orientation)";
+  else if (wrong_in == 0) {
+    int edges_beyond = 0, edge = 0;
+    for (int e = 0; e < 3; ++e)
+      if (beyond[e] > 0) ++edges_beyond, edge = e;
+    hint = edges_beyond == 1
+               ? std::string("you say inside for points beyond the edge ") + edges[edge] +
+                     " only, and are right for the other edges and for points "
+                     "inside: look at how you test E_" +
+                     edges[edge] + "(p)"
+               : "you say inside for points beyond the edges (" + std::to_string(wrong_out) +
+                     " cases), and are right for every point inside: a point "
+                     "beyond any one edge is outside";
+  } else if (wrong_out == 0)
+    hint = "you say outside for points inside (" + std::to_string(wrong_in) +
+           " cases), and are right for every point outside: inside, E_ab(p), E_bc(p), E_ca(p) "
+           "all have the sign of E_ab(c) (or are within the margin)";
+  if (hint.empty()) return otherwise;
+  return "hint: " + hint + ". " + otherwise.substr(6);
+}
+
 // Runs inside_triangle_2d on every case: one message, with the first wrong case and the hint of
 // the first mistake that gives all of your answers.
 void check_inside_cases(const std::string& property, const std::vector<InsideCase>& cases,
@@ -252,7 +470,8 @@ void check_inside_cases(const std::string& property, const std::vector<InsideCas
               : area < 0 ? " (clockwise)"
                          : " (degenerate)") +
              "\n  expected " + (c.inside ? "true" : "false") + ", got " +
-             (got[i] ? "true" : "false") + "\n" + test::explain(slips, reproduces, otherwise);
+             (got[i] ? "true" : "false") + "\n" +
+             test::explain(slips, reproduces, inside_localised(cases, got, otherwise));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -267,7 +486,16 @@ const std::vector<Slip> k_inside_slips = {Slip::inside_ccw_only,
                                           Slip::inside_skips_bc,
                                           Slip::inside_skips_ca,
                                           Slip::inside_margin_added,
-                                          Slip::inside_margin_edge_squared};
+                                          Slip::inside_margin_edge_squared,
+                                          Slip::inside_always,
+                                          Slip::inside_reversed_ab,
+                                          Slip::inside_reversed_bc,
+                                          Slip::inside_reversed_ca,
+                                          Slip::inside_one_edge_length,
+                                          Slip::edge_x_from_b,
+                                          Slip::edge_y_from_b,
+                                          Slip::inside_orientation_inverted,
+                                          Slip::inside_margin_divided};
 
 vec2 at(const vec3& w) { return w.x * k_a + w.y * k_b + w.z * k_c; }
 
@@ -309,10 +537,14 @@ TEST_CASE("the margin is a distance from each edge's line, whatever the edge's l
   // The triangle at its size (edges 3.4 to 4.1 long) and at 1/8 of it (edges 0.42 to 0.51):
   // points off the middle of each edge by 0.6 and 1.4 times the margin along the outward normal,
   // and 0.6 times the margin inwards.
+  // And a thin triangle whose edges are 4.4, 0.97 and 3.9 long: a margin scaled by one edge's
+  // length for all three is wrong on it by a factor 4.5.
   std::vector<InsideCase> cases;
-  for (const real scale : {1.0, 0.125}) {
-    const vec2 a = scale * k_a, b = scale * k_b, c = scale * k_c;
-    const real margin = 0.05 * scale;
+  for (const real scale : {1.0, 0.125, -1.0}) {
+    const bool thin = scale < 0;
+    const vec2 a = thin ? vec2(0.25, -0.5) : scale * k_a, b = thin ? vec2(4.5, 0.75) : scale * k_b,
+               c = thin ? vec2(3.75, 1.375) : scale * k_c;
+    const real margin = thin ? 0.03 : 0.05 * scale;
     const vec2 corners[3] = {a, b, c};
     for (int i = 0; i < 3; ++i) {
       const vec2 from = corners[i], to = corners[(i + 1) % 3], edge = to - from;
@@ -498,7 +730,8 @@ std::vector<HitCase> oblique_hits() {
 const std::vector<Slip> k_hit_slips = {Slip::inside_ccw_only,    Slip::plane_d_negated,
                                        Slip::wrong_axis_dropped, Slip::axis_signed,
                                        Slip::drop_keeps_axis,    Slip::plane_cross_reversed,
-                                       Slip::inside_strict,      Slip::inside_margin_ignored};
+                                       Slip::inside_strict,      Slip::inside_margin_ignored,
+                                       Slip::axis_of_direction,  Slip::inside_tests_origin};
 
 }  // namespace
 
@@ -636,65 +869,214 @@ TEST_CASE(
       "far below 1e-9; see docs/04_triangle_implicit.md#the-seam-margin");
 }
 
+namespace {
+
+// A triangle some 700 from the origin: there M + |p| is about twice M or |p| alone.
+const vec3 k_far{310.5, -720.25, 455.125};
+const Triangle k_far_tilted{k_tilted.a + k_far, k_tilted.b + k_far, k_tilted.c + k_far};
+
+// A ray whose target on the triangle's plane is off the edge `e` (corners e, e + 1) by f times
+// the contract's margin
+//   k_seam_margin_ulps * epsilon * (M + |p|) * (1 + 1 / |cos angle|),
+// measured in the 2D projection the inside test sees; from `side` (+1 the front), at
+// `cosine`, with a direction `length` long.
+struct MarginCase {
+  Ray ray;
+  Triangle triangle;
+  real f, margin;
+  std::string what;
+};
+MarginCase margin_case(const Triangle& t, int e, real cosine, real side, real f, real length) {
+  const vec3 n = unit_normal(t);
+  const int axis = test::model_dominant_axis(n, Slip::none);
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  const vec3 corners[3] = {t.a, t.b, t.c};
+  const real area = test::edge_function(drop_axis_of(t.a, axis), drop_axis_of(t.b, axis),
+                                        drop_axis_of(t.c, axis));
+  const real M =
+      std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)});
+  const vec3 from = corners[e], to = corners[(e + 1) % 3];
+  const vec3 on_edge = from + 0.37 * (to - from);
+  const vec2 edge2 = drop_axis_of(to, axis) - drop_axis_of(from, axis);
+  // Outward in 2D: right of from -> to for a counter-clockwise projection, left otherwise.
+  const vec2 outward = (area > 0 ? 1.0 : -1.0) * vec2(edge2.y, -edge2.x) / glm::length(edge2);
+  const vec3 along = glm::normalize(to - from);
+  const vec3 towards = -side * cosine * n + std::sqrt(1 - cosine * cosine) *
+                                                glm::normalize(along - n * glm::dot(along, n));
+  const real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() *
+                      (M + largest_coordinate(on_edge)) * (1 + 1 / cosine);
+  // The target: the 2D point off the edge, lifted back onto the plane along the axis.
+  const vec2 q = drop_axis_of(on_edge, axis) + f * margin * outward;
+  vec3 target = on_edge;
+  target[i] = q.x;
+  target[j] = q.y;
+  target[axis] = (glm::dot(n, t.a) - n[i] * q.x - n[j] * q.y) / n[axis];
+  return {{target - 1.3 * towards, length * towards},
+          t,
+          f,
+          margin,
+          std::string(side > 0 ? "from the front" : "from the back") + ", cos angle " +
+              num(cosine) + ", |dir| " + num(length) + ", " + num(f) + " margins outside an edge"};
+}
+
+// Your margin in units of the contract's: the largest f (off an edge, in margins) that still
+// hits, found by bisection. Negative when points inside the edge miss too.
+real measured_margin(const Triangle& t, real cosine, real side, real length) {
+  const auto hits = [&](real f) {
+    const MarginCase c = margin_case(t, 0, cosine, side, f, length);
+    return implicit::intersect(c.ray, c.triangle, Interval::in_front()).has_value();
+  };
+  const real grid[] = {-0.9, -0.5, -0.2, 0,   0.01, 0.02, 0.05, 0.1, 0.2, 0.4, 0.7, 1,
+                       1.5,  3,    10,   100, 1e3,  1e4,  1e5,  1e6, 1e7, 1e8, 1e9, 1e10};
+  if (!hits(grid[0])) return -k_infinity;
+  real lo = grid[0], hi = k_infinity;
+  for (const real f : grid) {
+    if (!hits(f)) {
+      hi = f;
+      break;
+    }
+    lo = f;
+  }
+  if (hi == k_infinity) return k_infinity;
+  for (int step = 0; step < 40; ++step) {
+    const real mid = lo > 0 ? std::sqrt(lo * hi) : (lo + hi) / 2;
+    (hits(mid) ? lo : hi) = mid;
+  }
+  return (lo + hi) / 2;
+}
+
+// The margin of each typical mistake in units of the contract's, for cos angle c, a direction
+// `length` long from `side`, corners of size M and a point of size P; NaN when not a margin slip.
+real predicted_margin(Slip s, real c, real length, real side, real M, real P) {
+  const real C = 1 + 1 / c;
+  switch (s) {
+    case Slip::margin_zero:
+      return 0;
+    case Slip::margin_no_ulps:
+      return 1 / k_seam_margin_ulps;
+    case Slip::margin_float_epsilon:
+      return real(std::numeric_limits<float>::epsilon()) / std::numeric_limits<real>::epsilon();
+    case Slip::margin_signed_cosine:
+      return side > 0 ? (1 - 1 / c) / C : 1;
+    case Slip::margin_cosine_unnormalized:
+      return (1 + 1 / (c * length)) / C;
+    case Slip::margin_cosine_dir_squared:
+      return (1 + length / c) / C;
+    case Slip::margin_no_grazing_term:
+      return 1 / C;
+    case Slip::margin_one_plus_cosine:
+      return (1 + c) / C;
+    case Slip::margin_grazing_only:
+      return (1 / c) / C;
+    case Slip::margin_no_point:
+      return M / (M + P);
+    case Slip::margin_no_corners:
+      return P / (M + P);
+    default:
+      return std::nan("");
+  }
+}
+
+// A measured ratio, to the 3 digits a bisection through rounded points can tell.
+std::string three_digits(real x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", x);
+  return text;
+}
+
+// Measures your margin on 16 rays (near the origin and 700 away, cos angle 0.9 and 0.2, front
+// and back, |dir| 0.05 and 3.7) and names the mistake whose margin it is on all of them;
+// otherwise describes how yours relates to the contract's. Empty when your margin is right.
+std::string margin_diagnosis() {
+  struct Measure {
+    bool far;
+    real cosine, side, length, M, P, ratio;
+  };
+  std::vector<Measure> measures;
+  for (const bool far : {false, true})
+    for (const real length : {0.05, 3.7})
+      for (const real side : {1.0, -1.0})
+        for (const real cosine : {0.9, 0.2}) {
+          const Triangle& t = far ? k_far_tilted : k_tilted;
+          const real M =
+              std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)});
+          const real P = largest_coordinate(t.a + 0.37 * (t.b - t.a));
+          measures.push_back(
+              {far, cosine, side, length, M, P, measured_margin(t, cosine, side, length)});
+        }
+  // Rounding moves the point by an ulp or so of its coordinates, 1/32 of a margin at most.
+  const auto close = [](real got, real predicted) {
+    return std::abs(got - predicted) <= 0.15 * std::abs(predicted) + 0.01;
+  };
+  bool right = true;
+  for (const Measure& m : measures) right = right && close(m.ratio, 1);
+  if (right) return "";
+  for (const Slip s :
+       {Slip::margin_zero, Slip::margin_no_ulps, Slip::margin_float_epsilon,
+        Slip::margin_signed_cosine, Slip::margin_cosine_unnormalized,
+        Slip::margin_cosine_dir_squared, Slip::margin_no_grazing_term, Slip::margin_one_plus_cosine,
+        Slip::margin_grazing_only, Slip::margin_no_point, Slip::margin_no_corners}) {
+    bool all = true;
+    for (const Measure& m : measures)
+      all = all && close(m.ratio, predicted_margin(s, m.cosine, m.length, m.side, m.M, m.P));
+    if (all) return test::hint_of(s);
+  }
+  // Which of the four conditions your margin depends on: pairs that differ in one only.
+  const auto depends = [&](auto differ) {
+    for (const Measure& a : measures)
+      for (const Measure& b : measures)
+        if (differ(a, b) && !close(a.ratio, b.ratio) && std::isfinite(a.ratio + b.ratio))
+          return true;
+    return false;
+  };
+  const auto same_but = [](const Measure& a, const Measure& b, int which) {
+    const bool d[4] = {a.far != b.far, a.cosine != b.cosine, a.side != b.side,
+                       a.length != b.length};
+    for (int k = 0; k < 4; ++k)
+      if (d[k] != (k == which)) return false;
+    return true;
+  };
+  const char* names[4] = {"the distance from the origin (M + |p|)", "the angle (cos angle)",
+                          "the side (front or back)", "the length of dir"};
+  std::string on;
+  for (int k = 0; k < 4; ++k)
+    if (depends([&](const Measure& a, const Measure& b) { return same_but(a, b, k); }))
+      on += std::string(on.empty() ? "" : ", ") + names[k];
+  std::string list;
+  for (const Measure& m : measures)
+    if (!m.far && m.length == 0.05)
+      list += (list.empty() ? "" : ", ") + three_digits(m.ratio) + " (cos " +
+              three_digits(m.cosine) + (m.side > 0 ? ", front)" : ", back)");
+  return "hint: your margin is not the contract's k_seam_margin_ulps * epsilon * (M + |p|) * "
+         "(1 + 1 / |cos angle|). Measured (the farthest point off an edge that still hits), "
+         "yours is " +
+         list + " times it near the origin with |dir| 0.05; the factor " +
+         (on.empty() ? "is the same for every ray: a constant in the formula is off (with "
+                       "k_seam_margin_ulps = 32 right, your epsilon is " +
+                           three_digits(measures[0].ratio * std::numeric_limits<real>::epsilon()) +
+                           ", not 2^-52 = 2.2e-16)"
+                     : "changes with " + on + ": the term of the formula for that is off") +
+         "; see docs/04_triangle_implicit.md#the-seam-margin";
+}
+
+}  // namespace
+
 TEST_CASE(
     "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins "
     "outside misses, from both sides, at steep and grazing angles",
     "[exercise][ch04]") {
-  // Targets on the triangle's plane, off an edge by f times the contract's margin
-  //   k_seam_margin_ulps * epsilon * (M + |p|) * (1 + 1 / |cos angle|),
-  // measured in the 2D projection the inside test sees; f = 0.4 must hit and f = 3, 300, 3e4,
-  // 3e7 miss. The rays are 0.05 long (not unit), at cos angle 0.9 and 0.2, from the front and
-  // the back, for both windings and a triangle some 700 from the origin: a margin that is off
-  // by a factor (float's epsilon, a signed or unnormalized cosine, a term left out) hits or
-  // misses in its own pattern.
-  struct MarginCase {
-    Ray ray;
-    Triangle triangle;
-    real f, margin;
-    std::string what;
-  };
-  const vec3 far{310.5, -720.25, 455.125};
-  const Triangle far_tilted{k_tilted.a + far, k_tilted.b + far, k_tilted.c + far};
+  // Targets off an edge by f times the contract's margin (margin_case); f = 0.4 and 0.7 must
+  // hit and f = 3, 300, 3e4, 3e7 miss. The rays are 0.05 long (not unit), at cos angle 0.9 and
+  // 0.2, from the front and the back, for both windings and a triangle some 700 from the
+  // origin: a margin that is off by a factor (float's epsilon, a signed or unnormalized cosine,
+  // a term left out) hits or misses in its own pattern, and margin_diagnosis measures it.
   std::vector<MarginCase> cases;
-  for (const Triangle& t : {k_tilted, flipped(k_tilted), far_tilted}) {
-    const vec3 n = unit_normal(t);
-    const int axis = test::model_dominant_axis(n, Slip::none);
-    const int i = (axis + 1) % 3, j = (axis + 2) % 3;
-    const vec3 corners[3] = {t.a, t.b, t.c};
-    const real area = test::edge_function(drop_axis_of(t.a, axis), drop_axis_of(t.b, axis),
-                                          drop_axis_of(t.c, axis));
-    const real M =
-        std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)});
-    for (int e = 0; e < 3; ++e) {
-      const vec3 from = corners[e], to = corners[(e + 1) % 3];
-      const vec3 on_edge = from + 0.37 * (to - from);
-      const vec2 edge2 = drop_axis_of(to, axis) - drop_axis_of(from, axis);
-      // Outward in 2D: right of from -> to for a counter-clockwise projection, left otherwise.
-      const vec2 outward = (area > 0 ? 1.0 : -1.0) * vec2(edge2.y, -edge2.x) / glm::length(edge2);
-      const vec3 along = glm::normalize(to - from);
+  for (const Triangle& t : {k_tilted, flipped(k_tilted), k_far_tilted})
+    for (int e = 0; e < 3; ++e)
       for (const real cosine : {0.9, 0.2})
-        for (const real side : {1.0, -1.0}) {
-          const vec3 towards =
-              -side * cosine * n +
-              std::sqrt(1 - cosine * cosine) * glm::normalize(along - n * glm::dot(along, n));
-          const real margin = k_seam_margin_ulps * std::numeric_limits<real>::epsilon() *
-                              (M + largest_coordinate(on_edge)) * (1 + 1 / cosine);
-          for (const real f : {0.4, 3.0, 300.0, 3e4, 3e7}) {
-            // The target: the 2D point off the edge, lifted back onto the plane along the axis.
-            const vec2 q = drop_axis_of(on_edge, axis) + f * margin * outward;
-            vec3 target = on_edge;
-            target[i] = q.x;
-            target[j] = q.y;
-            target[axis] = (glm::dot(n, t.a) - n[i] * q.x - n[j] * q.y) / n[axis];
-            const Ray ray{target - 1.3 * towards, 0.05 * towards};
-            cases.push_back({ray, t, f, margin,
-                             std::string(side > 0 ? "from the front" : "from the back") +
-                                 ", cos angle " + num(cosine) + ", " + num(f) +
-                                 " margins outside an edge"});
-          }
-        }
-    }
-  }
+        for (const real side : {1.0, -1.0})
+          for (const real f : {0.4, 0.7, 3.0, 300.0, 3e4, 3e7})
+            cases.push_back(margin_case(t, e, cosine, side, f, 0.05));
   std::vector<bool> got;
   for (const MarginCase& c : cases)
     got.push_back(implicit::intersect(c.ray, c.triangle, Interval::in_front()).has_value());
@@ -706,28 +1088,30 @@ TEST_CASE(
     return true;
   };
   test::Failures failures(
-      "a point f margins outside an edge hits for f = 0.4 and misses for f = 3 to 3e7");
+      "a point f margins outside an edge hits for f = 0.4 and 0.7 and misses for f = 3 to 3e7");
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const MarginCase& c = cases[k];
     const bool expected = c.f < 1;
     failures.record(got[k] == expected, 1, [&] {
       const HitResult hit = implicit::intersect(c.ray, c.triangle, Interval::in_front());
       const std::string earlier = earlier_exercise_hint(c.ray, c.triangle);
+      const std::string measured = earlier.empty() ? margin_diagnosis() : "";
       return "  " + c.what + " (margin " + num(c.margin) + "): ray " + str(c.ray.origin) + " + t " +
              str(c.ray.direction) + ", triangle " + str_triangle(c.triangle) + "\n  expected " +
              (expected ? "a hit" : "a miss") + "\n  got      " + str_hit(hit) + "\n" +
-             (!earlier.empty()
-                  ? earlier
-                  : test::explain(
-                        {Slip::margin_signed_cosine, Slip::margin_float_epsilon,
-                         Slip::margin_cosine_unnormalized, Slip::margin_no_grazing_term,
-                         Slip::margin_absolute, Slip::margin_zero},
-                        reproduces,
-                        "hint: your margin is not the contract's k_seam_margin_ulps * epsilon * "
-                        "(M + |p|) * (1 + 1 / |cos angle|), here " +
-                            num(c.margin) +
-                            ": with M the largest corner coordinate, |p| the point's, cos angle = "
-                            "|n.dir| / |dir|; see docs/04_triangle_implicit.md#the-seam-margin"));
+             (!earlier.empty() ? earlier
+              : measured.rfind("hint: your margin is not", 0) != 0 && !measured.empty()
+                  ? measured
+                  : test::explain({Slip::margin_absolute}, reproduces,
+                                  !measured.empty()
+                                      ? measured
+                                      : "hint: your margin is not the contract's "
+                                        "k_seam_margin_ulps * epsilon * (M + |p|) * (1 + 1 / "
+                                        "|cos angle|), here " +
+                                            num(c.margin) +
+                                            ": with M the largest corner coordinate, |p| the "
+                                            "point's, cos angle = |n.dir| / |dir|; see "
+                                            "docs/04_triangle_implicit.md#the-seam-margin"));
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -742,11 +1126,19 @@ TEST_CASE("the interval decides whether a triangle hit counts", "[exercise][ch04
     const char* what;
   };
   const real below = t * (1 - 1e-9), above = t * (1 + 1e-9);
-  const std::vector<Case> cases = {{Interval::closed(0, above), true, "[0, t + 1e-9 t]"},
-                                   {Interval::closed(below, k_infinity), true, "[t - 1e-9 t, inf]"},
-                                   {Interval::open(0, below), false, "(0, t - 1e-9 t)"},
-                                   {Interval::open(above, k_infinity), false, "(t + 1e-9 t, inf)"},
-                                   {Interval::closed(-k_infinity, 0), false, "[-inf, 0]"}};
+  std::vector<Case> cases = {{Interval::closed(0, above), true, "[0, t + 1e-9 t]"},
+                             {Interval::closed(below, k_infinity), true, "[t - 1e-9 t, inf]"},
+                             {Interval::open(0, below), false, "(0, t - 1e-9 t)"},
+                             {Interval::open(above, k_infinity), false, "(t + 1e-9 t, inf)"},
+                             {Interval::closed(-k_infinity, 0), false, "[-inf, 0]"}};
+  // The interval's ends exactly at your own t: a closed end keeps the hit, an open one drops it.
+  if (const HitResult own = implicit::intersect(ray, k_tilted, Interval::in_front())) {
+    const real t_own = own->t;
+    cases.push_back({Interval::closed_open(t_own, k_infinity), true, "[your t, inf)"});
+    cases.push_back({Interval::open_closed(0, t_own), true, "(0, your t]"});
+    cases.push_back({Interval::open_closed(t_own, k_infinity), false, "(your t, inf]"});
+    cases.push_back({Interval::closed_open(0, t_own), false, "[0, your t)"});
+  }
   test::Failures failures("a hit counts only when its t lies in the interval");
   for (const Case& c : cases) {
     const HitResult got = implicit::intersect(ray, k_tilted, c.interval);
@@ -822,14 +1214,27 @@ TEST_CASE(
       from_edges({0.5, 1.25, -0.75}, {1, 0.75, -1}, {-0.5, -0.375, -0.5})};
   std::vector<HitCase> cases;
   for (const Triangle& t : triangles)
-    for (const real side : {1.0, -1.0})
-      cases.push_back({oblique_ray(t, point_of(t, {0.3, 0.35, 0.35}), side, 0.7), t,
+    for (const real side : {1.0, -1.0}) {
+      const vec3 target = point_of(t, {0.3, 0.35, 0.35});
+      cases.push_back({oblique_ray(t, target, side, 0.7), t,
                        std::string(side > 0 ? "from the front" : "from the back") + ", normal " +
                            str(unit_normal(t))});
+      // A grazing ray along the axis where the normal is 0 (in the plane), cos angle 0.3: its
+      // own dominant axis is that one, not the normal's.
+      const vec3 n = unit_normal(t);
+      vec3 in_plane(0);
+      in_plane[n.x == 0 ? 0 : n.y == 0 ? 1 : 2] = 1;
+      const vec3 dir = 1.7 * (0.95 * in_plane - side * 0.3 * n);
+      cases.push_back({{target - 2.3 * dir, dir},
+                       t,
+                       std::string(side > 0 ? "from the front" : "from the back") +
+                           ", grazing along the plane, normal " + str(n)});
+    }
   check_output(
       answers_of(cases), "the ray hits the triangle",
       [](const HitResult& got, const HitResult&) { return got.has_value(); },
-      {Slip::wrong_axis_dropped, Slip::axis_signed, Slip::drop_keeps_axis, Slip::inside_ccw_only},
+      {Slip::wrong_axis_dropped, Slip::axis_signed, Slip::drop_keeps_axis, Slip::inside_ccw_only,
+       Slip::axis_of_direction},
       same_hit_or_miss,
       "hint: drop the axis along which |normal| is largest; another one may squash the triangle to "
       "a line; "
@@ -1076,6 +1481,21 @@ TEST_CASE(
     "is hit as at unit size",
     "[exercise][ch04]") {
   const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x04a11, 120);
+  // Which scales fail: any at scene scale 2^0 and none at direction 2^0 says the direction's
+  // scaling; the other way round, the scene's.
+  bool fails_at_m0 = false, fails_at_k0 = false;
+  for (const int m : test::k_range_scene_exponents)
+    for (const int k : test::k_range_direction_exponents) {
+      if (std::abs(m - k) > 1000 || (m != 0 && k != 0)) continue;
+      for (const test::UnitTriangleCase& unit : unit_cases) {
+        const test::ScaledTriangleCase scaled = test::scaled_case(unit, m, k);
+        const HitResult hit =
+            implicit::intersect(scaled.ray, scaled.triangle, Interval::in_front());
+        if (test::range_badness(unit, scaled, hit) > test::k_range_tolerance)
+          (m == 0 ? fails_at_m0 : fails_at_k0) = true;
+      }
+    }
+  const bool direction_only = fails_at_m0 && !fails_at_k0, scene_only = fails_at_k0 && !fails_at_m0;
   test::Failures failures("the same scene at another scale gives the same hit, scaled");
   for (const int m : test::k_range_scene_exponents)
     for (const int k : test::k_range_direction_exponents) {
@@ -1096,17 +1516,26 @@ TEST_CASE(
                    " times the right one: a t' solved with a scaled "
                    "direction or scene, not scaled back? See "
                    "docs/04_triangle_implicit.md#the-whole-range-of-double";
+          else if (direction_only)
+            out +=
+                "hint: you fail for directions 2^-1000 short or 2^468 long even at the "
+                "unit-sized scene, and never for a direction of unit length: dir.dir under- or "
+                "overflows there (0 or inf), and so does the margin's cos angle = |n.dir| / "
+                "|dir|. Take it from dir scaled by 2^-e (e = std::ilogb of its largest "
+                "component: exact, the same cosine); see "
+                "docs/04_triangle_implicit.md#the-whole-range-of-double";
           else if (same_as_model)
             out +=
-                "hint: your answer is what the page's method gives unscaled: the cross product and "
-                "the edge "
-                "functions are about |edge|^2 = 2^" +
+                "hint: your answer is what the page's method gives unscaled: the cross product "
+                "and the edge functions are about |edge|^2 = 2^" +
                 std::to_string(2 * m) +
-                ", outside double's range "
-                "(2^-1074 to 2^1024) for tiny or huge triangles. Scale the edges (and the 2D "
-                "points and the "
-                "margin) by 2^-e, 2^e the size of the edges (std::ilogb, std::ldexp: exact); see "
-                "docs/04_triangle_implicit.md#the-whole-range-of-double";
+                ", outside double's range (2^-1074 to 2^1024) for tiny or huge triangles. "
+                "Scale the edges (and the 2D points and the margin) by 2^-e, 2^e the size of "
+                "the edges (std::ilogb, std::ldexp: exact)" +
+                (scene_only ? "; if you do, the exponent's sign: they must come out about 1 "
+                              "long, not 2^2e"
+                            : "") +
+                "; see docs/04_triangle_implicit.md#the-whole-range-of-double";
           else if (m != 0 &&
                    test::model_intersect(unit.ray, unit.triangle, Interval::in_front(), Slip::none,
                                          std::ldexp(1.0, m))
@@ -1115,6 +1544,14 @@ TEST_CASE(
             out += "hint: your answer is that of a margin 2^" + std::to_string(m) +
                    " times too wide, relative to the points: you scale the 2D points by 2^-e but "
                    "not the margin. It is a distance: scale it by the same 2^-e; see "
+                   "docs/04_triangle_implicit.md#the-whole-range-of-double";
+          else if (scene_only)
+            out += "hint: you fail for scenes 2^" + std::to_string(m) +
+                   " times the unit one whatever the direction, and never at scene scale 2^0; "
+                   "supporting_plane has its own test: what is left is the 2D part. The edge "
+                   "functions are about |edge|^2: scale the 2D points and the margin by the same "
+                   "2^-e, 2^e the size of the 2D edges (std::ilogb, std::ldexp), so that they "
+                   "come out about 1 long; see "
                    "docs/04_triangle_implicit.md#the-whole-range-of-double";
           else if (test::range_badness(
                        unit, test::scaled_case(unit, 0, 0),

@@ -30,6 +30,8 @@ enum class Slip {
   axis_signed,
   axis_last_on_tie,
   axis_smallest,
+  axis_or_for_and,
+  axis_yz_tie_later,
   // drop_axis
   drop_swapped,
   drop_sorted,
@@ -45,6 +47,15 @@ enum class Slip {
   inside_skips_ca,
   inside_margin_added,
   inside_margin_edge_squared,
+  inside_always,
+  inside_reversed_ab,
+  inside_reversed_bc,
+  inside_reversed_ca,
+  inside_one_edge_length,
+  edge_x_from_b,
+  edge_y_from_b,
+  inside_orientation_inverted,
+  inside_margin_divided,
   // implicit::intersect
   wrong_axis_dropped,
   margin_absolute,
@@ -59,6 +70,14 @@ enum class Slip {
   weights_not_divided,
   normal_faces_ray,
   front_face_inverted,
+  axis_of_direction,
+  inside_tests_origin,
+  margin_one_plus_cosine,
+  margin_grazing_only,
+  margin_no_point,
+  margin_no_corners,
+  margin_no_ulps,
+  margin_cosine_dir_squared,
 };
 
 // The hint of each mistake, in the page's notation (n, d, E_ab(p), alpha, beta, gamma, ...).
@@ -82,7 +101,7 @@ inline std::string hint_of(Slip s) {
       return "hint: your n is -(b - a) x (c - a): the cross product in the wrong order, (c - a) x "
              "(b - a). The "
              "front is the side from which a, b, c run counter-clockwise, n = (b - a) x (c - a) / "
-             "|...|; see " +
+             "|...| (or one edge reversed: a - b for b - a, a - c for c - a); see " +
              page + "#the-supporting-plane";
     case Slip::plane_degenerate_nan:
       return "hint: your normal is NaN: a degenerate triangle has (b - a) x (c - a) = (0, 0, 0), "
@@ -105,6 +124,85 @@ inline std::string hint_of(Slip s) {
              "largest (the dominant one), so that the projected triangle keeps the most area; "
              "see " +
              page + "#projecting-to-2d";
+    case Slip::axis_or_for_and:
+      return "hint: your axis is x whenever |n.x| is at least ONE of |n.y|, |n.z|: x is dominant "
+             "only when |n.x| >= |n.y| and |n.x| >= |n.z| (&&, not ||); see " +
+             page + "#exercise-2-the-projection";
+    case Slip::axis_yz_tie_later:
+      return "hint: on a tie of |n.y| and |n.z| your axis is z, the later one (a strict > in "
+             "m.y > m.z): the contract takes the first one, y (>=); your ties with x are right; "
+             "see " +
+             page + "#exercise-2-the-projection";
+    case Slip::inside_always:
+      return "hint: every point is inside for you, also those beyond an edge: a point is inside "
+             "only when it is within ALL three edges (within(a, b) && within(b, c) && within(c, "
+             "a), not ||), each on the side of the area's sign (orientation * E_ab(p), not "
+             "|E_ab(p)|); see " +
+             page + "#inside-with-edge-functions";
+    case Slip::inside_reversed_ab:
+    case Slip::inside_reversed_bc:
+    case Slip::inside_reversed_ca: {
+      const char* edge = s == Slip::inside_reversed_ab   ? "ab: you test b -> a"
+                         : s == Slip::inside_reversed_bc ? "bc: you test c -> b"
+                                                         : "ca: you test a -> c";
+      return std::string("hint: your test runs the wrong way along the edge ") + edge +
+             ", and E_ba(p) = -E_ab(p): points inside are outside for you and points beyond that "
+             "edge inside. The edges go round the triangle, E_ab(p), E_bc(p), E_ca(p); see " +
+             page + "#inside-with-edge-functions";
+    }
+    case Slip::inside_one_edge_length:
+      return "hint: your margin is multiplied by |b - a| for every edge: each edge function is "
+             "compared with -margin times ITS edge's length, |b - a| for ab, |c - b| for bc, "
+             "|a - c| for ca; see " +
+             page + "#the-seam-margin";
+    case Slip::edge_x_from_b:
+    case Slip::edge_y_from_b:
+      return "hint: your edge function E_ab(p) is not 0 at p = a: it looks like (b - a) x (p - a) "
+             "with p - b in one of its terms. E_ab(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x "
+             "- a.x), p - a in both, which is 0 at a and at b; see " +
+             page + "#inside-with-edge-functions";
+    case Slip::inside_orientation_inverted:
+      return "hint: no point is inside for you, not even the centroid: your orientation has the "
+             "opposite of the area's sign, or one edge is tested both ways (within(b, c) and "
+             "within(c, b)). orientation = +1 when E_ab(c) > 0, -1 when E_ab(c) < 0, and the "
+             "three edges go round the triangle: ab, bc, ca; see " +
+             page + "#inside-with-edge-functions";
+    case Slip::inside_margin_divided:
+      return "hint: your margin is divided by the edge's length, not multiplied: E_ab(p) is "
+             "|b - a| times p's distance from the line ab, so compare orientation * E_ab(p) >= "
+             "-margin * |b - a|; see " +
+             page + "#the-seam-margin";
+    case Slip::axis_of_direction:
+      return "hint: your intersect drops the dominant axis of the ray's direction: drop that of "
+             "the plane's normal, dominant_axis(plane.normal); a ray along the plane then "
+             "squashes the triangle to a line; see " +
+             page + "#projecting-to-2d";
+    case Slip::inside_tests_origin:
+      return "hint: your inside test is given the ray's origin o, not the hit point o + t dir: "
+             "test p = drop_axis(hit point, axis); see " +
+             page + "#exercise-4-the-hit";
+    case Slip::margin_one_plus_cosine:
+      return "hint: your margin's last factor is (1 + |cos angle|), not (1 + 1 / |cos angle|): "
+             "a grazing ray (cos 0.2) needs 6 times epsilon (M + |p|), not 1.2 times; see " +
+             page + "#the-seam-margin";
+    case Slip::margin_grazing_only:
+      return "hint: your margin's last factor is 1 / |cos angle|, without the 1 of (1 + 1 / "
+             "|cos angle|): the point's own rounding error counts for a steep ray too; see " +
+             page + "#the-seam-margin";
+    case Slip::margin_no_point:
+    case Slip::margin_no_corners:
+      return "hint: your margin has M or |p| but not both: the contract's (M + |p|) adds the "
+             "largest corner coordinate M and the point's largest coordinate |p| "
+             "(largest_coordinate of each), about twice either alone; see " +
+             page + "#the-seam-margin";
+    case Slip::margin_no_ulps:
+      return "hint: your margin is 32 times too narrow: k_seam_margin_ulps (32) left out of "
+             "k_seam_margin_ulps * epsilon * (M + |p|) * (1 + 1 / |cos angle|); see " +
+             page + "#the-seam-margin";
+    case Slip::margin_cosine_dir_squared:
+      return "hint: your margin's cosine is |n.dir| / |dir|^2 (divided by dir.dir, without the "
+             "square root): cos angle = |n.dir| / |dir|, with |dir| = std::sqrt(dir.dir); see " +
+             page + "#the-seam-margin";
     case Slip::drop_swapped:
       return "hint: your drop_axis returns the two coordinates the other way round: keep "
              "(p[(axis + 1) % 3], p[(axis + 2) % 3]) in this order, dropping z gives (x, y), x "
@@ -134,9 +232,9 @@ inline std::string hint_of(Slip s) {
              "see " +
              page + "#exercise-3-inside-in-2d";
     case Slip::inside_margin_unscaled:
-      return "hint: your margin is compared with the edge function as it is: E_ab(p) is |b - a| "
-             "times p's "
-             "distance from the line ab, so compare orientation * E_ab(p) >= -margin * |edge| (|b "
+      return "hint: your margin is compared with the edge function as it is (or divided by the "
+             "edge's length): E_ab(p) is |b - a| times p's distance from the line ab, so compare "
+             "orientation * E_ab(p) >= -margin * |edge| (|b "
              "- a| for ab, "
              "and so for bc, ca); see " +
              page + "#the-seam-margin";
@@ -168,7 +266,8 @@ inline std::string hint_of(Slip s) {
              ">= +margin * |b - a|; see " +
              page + "#the-seam-margin";
     case Slip::margin_zero:
-      return "hint: your answers are those of an exact inside test (margin 0): pass "
+      return "hint: your answers are those of an exact inside test (margin 0, or one far "
+             "below the contract's, as with std::numeric_limits<real>::min() for epsilon): pass "
              "inside_triangle_2d the margin k_seam_margin_ulps * epsilon * (M + |p|) * "
              "(1 + 1 / |cos angle|) of triangle_implicit.h, not 0; see " +
              page + "#the-seam-margin";
@@ -267,6 +366,14 @@ inline Plane model_plane(const Triangle& t, Slip s) {
 
 inline int model_dominant_axis(const vec3& normal, Slip s) {
   const vec3 m = s == Slip::axis_signed ? normal : glm::abs(normal);
+  if (s == Slip::axis_or_for_and) {
+    if (m.x >= m.y || m.x >= m.z) return 0;
+    return m.y >= m.z ? 1 : 2;
+  }
+  if (s == Slip::axis_yz_tie_later) {
+    if (m.x >= m.y && m.x >= m.z) return 0;
+    return m.y > m.z ? 1 : 2;
+  }
   if (s == Slip::axis_smallest) {
     if (m.x <= m.y && m.x <= m.z) return 0;
     return m.y <= m.z ? 1 : 2;
@@ -292,23 +399,37 @@ inline vec2 model_drop_axis(const vec3& p, int axis, Slip s) {
   }
 }
 
+// E_ab(p) with an edge-function slip (one p - a written p - b), else the page's.
+inline real model_edge_function(const vec2& a, const vec2& b, const vec2& p, Slip s) {
+  if (s == Slip::edge_x_from_b) return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - b.x);
+  if (s == Slip::edge_y_from_b) return (b.x - a.x) * (p.y - b.y) - (b.y - a.y) * (p.x - a.x);
+  return edge_function(a, b, p);
+}
+
 inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const vec2& c, real margin,
                             Slip s) {
-  const real area = edge_function(a, b, c);
+  const real area = model_edge_function(a, b, c, s);
   if (!(area != 0) && s != Slip::inside_degenerate_accepted) return false;
-  const real orientation = s == Slip::inside_ccw_only || area > 0 ? 1 : -1;
+  const real orientation = (s == Slip::inside_ccw_only || area > 0 ? 1 : -1) *
+                           (s == Slip::inside_orientation_inverted ? -1 : 1);
   const real m = s == Slip::inside_margin_ignored ? 0 : margin;
   const auto within = [&](const vec2& from, const vec2& to) {
-    const real lhs = orientation * edge_function(from, to, p);
-    const real rhs = s == Slip::inside_margin_unscaled       ? -m
+    const real lhs = s == Slip::inside_always ? std::abs(edge_function(from, to, p))
+                                              : orientation * model_edge_function(from, to, p, s);
+    const real rhs = s == Slip::inside_one_edge_length       ? -m * glm::length(b - a)
+                     : s == Slip::inside_margin_divided      ? -m / glm::length(to - from)
+                     : s == Slip::inside_margin_unscaled     ? -m
                      : s == Slip::inside_margin_added        ? m * glm::length(to - from)
                      : s == Slip::inside_margin_edge_squared ? -m * glm::dot(to - from, to - from)
                                                              : -m * glm::length(to - from);
     return s == Slip::inside_strict ? lhs > rhs : lhs >= rhs;
   };
-  return (s == Slip::inside_skips_ab || within(a, b)) &&
-         (s == Slip::inside_skips_bc || within(b, c)) &&
-         (s == Slip::inside_skips_ca || within(c, a));
+  return (s == Slip::inside_skips_ab ||
+          (s == Slip::inside_reversed_ab ? within(b, a) : within(a, b))) &&
+         (s == Slip::inside_skips_bc ||
+          (s == Slip::inside_reversed_bc ? within(c, b) : within(b, c))) &&
+         (s == Slip::inside_skips_ca ||
+          (s == Slip::inside_reversed_ca ? within(a, c) : within(c, a)));
 }
 
 // implicit::intersect with one slip, the plane's hit computed here (plain double, as chapter
@@ -325,23 +446,35 @@ inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interv
   if (!std::isfinite(t_hit) || !interval.contains(t_hit)) return std::nullopt;
   const vec3 point = ray.origin + t_hit * ray.direction;
   const vec3 n = unit_vector_of(plane.normal);
-  int axis = model_dominant_axis(n, s);
+  int axis = model_dominant_axis(s == Slip::axis_of_direction ? ray.direction : n, s);
   if (s == Slip::wrong_axis_dropped) axis = (axis + 1) % 3;
-  const vec2 p = model_drop_axis(point, axis, s), a = model_drop_axis(t.a, axis, s),
-             b = model_drop_axis(t.b, axis, s), c = model_drop_axis(t.c, axis, s);
+  const vec2 p = model_drop_axis(s == Slip::inside_tests_origin ? ray.origin : point, axis, s),
+             a = model_drop_axis(t.a, axis, s), b = model_drop_axis(t.b, axis, s),
+             c = model_drop_axis(t.c, axis, s);
   const real signed_cosine = s == Slip::margin_cosine_unnormalized
                                  ? glm::dot(n, ray.direction)
                                  : glm::dot(n, ray.direction) / glm::length(ray.direction);
-  const real cosine = s == Slip::margin_signed_cosine ? signed_cosine : std::abs(signed_cosine);
+  const real cosine =
+      s == Slip::margin_signed_cosine ? signed_cosine
+      : s == Slip::margin_cosine_dir_squared
+          ? std::abs(glm::dot(n, ray.direction)) / glm::dot(ray.direction, ray.direction)
+          : std::abs(signed_cosine);
   const real epsilon = s == Slip::margin_float_epsilon ? std::numeric_limits<float>::epsilon()
                                                        : std::numeric_limits<real>::epsilon();
-  const real grazing = s == Slip::margin_no_grazing_term ? 1 : 1 + 1 / cosine;
-  const real magnitude =
-      std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)}) +
-      largest_coordinate(point);
+  const real grazing = s == Slip::margin_no_grazing_term   ? 1
+                       : s == Slip::margin_one_plus_cosine ? 1 + cosine
+                       : s == Slip::margin_grazing_only    ? 1 / cosine
+                                                           : 1 + 1 / cosine;
+  const real corners =
+      std::max({largest_coordinate(t.a), largest_coordinate(t.b), largest_coordinate(t.c)});
+  const real magnitude = s == Slip::margin_no_point     ? corners
+                         : s == Slip::margin_no_corners ? largest_coordinate(point)
+                                                        : corners + largest_coordinate(point);
   const real margin =
       (s == Slip::margin_zero ? 0 : margin_factor) *
-      (s == Slip::margin_absolute ? 1e-9 : k_seam_margin_ulps * epsilon * magnitude * grazing);
+      (s == Slip::margin_absolute
+           ? 1e-9
+           : (s == Slip::margin_no_ulps ? 1 : k_seam_margin_ulps) * epsilon * magnitude * grazing);
   if (!model_inside_2d(p, a, b, c, margin, s)) return std::nullopt;
   const real area = edge_function(a, b, c);
   const vec3 e{edge_function(b, c, p), edge_function(c, a, p), edge_function(a, b, p)};
