@@ -11,6 +11,7 @@
 // regular tests compare with; each other slip is one typical mistake on top of it.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -19,6 +20,7 @@
 
 #include "cylinder.h"
 #include "hit_outputs.h"
+#include "rt/basis.h"
 #include "rt_test.h"
 
 namespace rt::ch07_test {
@@ -62,6 +64,22 @@ enum class Slip {
   side_normal_unnormalized,     // n = f_across + t d_across, r long
   axis_not_normalized,          // u = top - base
   height_squared,               // h = |top - base|^2
+  axis_reversed,                // axis = base - top: s measured from base away from top
+  axis_not_normalized_h_dot,    // u = top - base, h = axis.u = |top - base|^2
+  f_from_top,                   // f = o - top
+  f_reversed,                   // f = base - o
+  f_along_from_origin,          // f_along = o.u, not (o - base).u
+  f_across_uses_d_along,        // f_across = f - d_along u
+  d_across_uses_f_along,        // d_across = d - f_along u
+  along_t_sign,                 // s(t) = f_along - t d_along
+  height_unit,                  // the axial test s <= 1
+  side_point_s_times_axis,      // p = base + r n + s (top - base)
+  side_point_radius_forgotten,  // p = base + n + s u
+  side_point_from_top,          // p = top + r n + s u
+  side_point_s_without_t,       // p = base + r n + f_along u
+  side_front_face_reversed,     // front_face = !(d.n < 0) on the side
+  cap_test_uses_d,              // the cap's radial test with f_across + t d
+  cap_test_f_not_projected,     // the cap's radial test with f + t d_across
   // Precision: right on paper, wrong in double for some inputs only.
   circle_about_base,            // Ray{base + f_across, d_across}, Sphere{base, r}
   no_rim_allowance,             // s in [0, h] and |across|^2 <= r^2 exactly
@@ -84,6 +102,9 @@ inline HitResult model(const Ray& ray, const Cylinder& c, const Interval& interv
   } else if (slip == Slip::axis_not_normalized) {
     u = axis;
     height = glm::length(axis);
+  } else if (slip == Slip::axis_not_normalized_h_dot) {
+    u = axis;
+    height = glm::dot(axis, axis);
   } else if (slip == Slip::height_squared) {
     height = glm::dot(axis, axis);
     u = axis / glm::length(axis);
@@ -92,19 +113,27 @@ inline HitResult model(const Ray& ray, const Cylinder& c, const Interval& interv
     u = axis / height;
   }
   if (!(height > 0) || !std::isfinite(height) || !is_finite(u)) return std::nullopt;
+  if (slip == Slip::axis_reversed) u = -u;
 
-  const vec3 f = ray.origin - c.base;
-  const real f_along = glm::dot(f, u), d_along = glm::dot(d, u);
-  const vec3 f_across = f - f_along * u, d_across = d - d_along * u;
+  const vec3 f = slip == Slip::f_from_top   ? ray.origin - c.top
+                 : slip == Slip::f_reversed ? c.base - ray.origin
+                                            : ray.origin - c.base;
+  const real f_along = glm::dot(slip == Slip::f_along_from_origin ? ray.origin : f, u),
+             d_along = glm::dot(d, u);
+  const vec3 f_across = f - (slip == Slip::f_across_uses_d_along ? d_along : f_along) * u,
+             d_across = d - (slip == Slip::d_across_uses_f_along ? f_along : d_along) * u;
   const real s0 = slip == Slip::axial_sign_reversed ? -f_along : f_along;
-  const auto along = [&](real t) { return s0 + t * d_along; };
+  const auto along = [&](real t) {
+    return slip == Slip::along_t_sign ? s0 - t * d_along : s0 + t * d_along;
+  };
+  const real top_end = slip == Slip::height_unit ? 1 : height;
   const bool rim = slip != Slip::no_rim_allowance;
   const auto on_side = [&](real t) {
     if (slip == Slip::infinite_side) return true;
     const real s = along(t);
     const real slack =
         rim ? k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(t * d_along) + height) : 0;
-    return s >= -slack && s <= height + slack;
+    return s >= -slack && s <= top_end + slack;
   };
 
   HitResult best;
@@ -134,8 +163,13 @@ inline HitResult model(const Ray& ray, const Cylinder& c, const Interval& interv
         const vec3 n = slip == Slip::side_normal_not_reprojected
                            ? n2
                            : glm::normalize(n2 - glm::dot(n2, u) * u);
-        const vec3 point = c.base + r * n + along(t) * u;
-        Hit hit{t, point, n, entering};
+        const vec3 point = slip == Slip::side_point_s_times_axis
+                               ? c.base + r * n + along(t) * (c.top - c.base)
+                           : slip == Slip::side_point_radius_forgotten ? c.base + n + along(t) * u
+                           : slip == Slip::side_point_from_top    ? c.top + r * n + along(t) * u
+                           : slip == Slip::side_point_s_without_t ? c.base + r * n + s0 * u
+                                                                  : c.base + r * n + along(t) * u;
+        Hit hit{t, point, n, slip == Slip::side_front_face_reversed ? !entering : entering};
         if (slip == Slip::side_normal_with_axial_part) hit.normal = glm::normalize(point - c.base);
         if (slip == Slip::side_normal_inward) hit.normal = -n;
         if (slip == Slip::side_normal_unnormalized) hit.normal = g + t * e;
@@ -178,14 +212,16 @@ inline HitResult model(const Ray& ray, const Cylinder& c, const Interval& interv
       const real t = glm::dot(centre - ray.origin, normal) / denominator;
       const Interval& search = slip == Slip::caps_not_narrowed ? interval : window;
       if (!search.contains(t)) continue;
-      const vec3 from_axis = slip == Slip::cap_distance_from_base ? ray.origin + t * d - c.base
-                                                                  : f_across + t * d_across;
+      const vec3 from_axis = slip == Slip::cap_distance_from_base     ? ray.origin + t * d - c.base
+                             : slip == Slip::cap_test_uses_d          ? f_across + t * d
+                             : slip == Slip::cap_test_f_not_projected ? f + t * d_across
+                                                                      : f_across + t * d_across;
       const real limit = slip == Slip::cap_radius_not_squared ? r : r * r;
       const real slack = rim ? k_rim_ulps * k_eps * r *
                                    (glm::length(f_across) + std::abs(t) * glm::length(d_across) + r)
                              : 0;
       if (glm::dot(from_axis, from_axis) <= limit + slack || slip == Slip::cap_disc_unbounded)
-        keep(Hit{t, ray.origin + t * d, normal, denominator < 0});
+        keep(Hit{t, ray.origin + t * d, glm::normalize(normal), denominator < 0});
     }
   }
   if (best && (!std::isfinite(best->t) || !is_finite(best->normal))) return std::nullopt;
@@ -320,6 +356,69 @@ inline const std::vector<Hinted>& slips() {
        "hint: your answer is what h = |top - base|^2 gives: the axial test is 0 <= s(t) <= h "
        "with the height h = |top - base| itself; see " RT_CH07_PAGE
        "#the-axial-test-and-the-far-root"},
+      {Slip::axis_reversed,
+       "hint: your answer is what the axis u = (base - top) / h gives: u points from base to "
+       "top, u = (top - base) / h, so that s(t) = f_along + t d_along runs from 0 at base to h "
+       "at top (with u reversed the side is searched at -h <= s <= 0, behind base); "
+       "see " RT_CH07_PAGE "#along-the-axis-and-across-it"},
+      {Slip::axis_not_normalized_h_dot,
+       "hint: your answer is what u = top - base (not divided by h) gives: the split along and "
+       "across the axis needs a unit u = (top - base) / h; then h = (top - base).u; "
+       "see " RT_CH07_PAGE "#along-the-axis-and-across-it"},
+      {Slip::f_from_top,
+       "hint: your answer is what f = o - top gives: the split is about base, f = o - base, so "
+       "that s(t) is the height above base and the side is 0 <= s(t) <= h; see " RT_CH07_PAGE
+       "#along-the-axis-and-across-it"},
+      {Slip::f_reversed,
+       "hint: your answer is what f = base - o gives: f = o - base, from base to the ray's "
+       "origin (r(t) - base = f + t d); see " RT_CH07_PAGE "#along-the-axis-and-across-it"},
+      {Slip::f_along_from_origin,
+       "hint: your answer is what f_along = o.u gives: f_along = f.u with f = o - base, the "
+       "height of the origin above base (and f_across = f - f_along u); see " RT_CH07_PAGE
+       "#along-the-axis-and-across-it"},
+      {Slip::f_across_uses_d_along,
+       "hint: your answer is what f_across = f - d_along u gives: f_across = f - f_along u, f "
+       "without its own part along u (f_across.u = 0); see " RT_CH07_PAGE
+       "#along-the-axis-and-across-it"},
+      {Slip::d_across_uses_f_along,
+       "hint: your answer is what d_across = d - f_along u gives: d_across = d - d_along u, d "
+       "without its own part along u (d_across.u = 0); see " RT_CH07_PAGE
+       "#along-the-axis-and-across-it"},
+      {Slip::along_t_sign,
+       "hint: your answer is what s(t) = f_along - t d_along gives: the height at t is s(t) = "
+       "f_along + t d_along (r(t) - base = (f_along + t d_along) u + ...); see " RT_CH07_PAGE
+       "#along-the-axis-and-across-it"},
+      {Slip::height_unit,
+       "hint: your side ends at s = 1: the axial test is 0 <= s(t) <= h with the height h = "
+       "|top - base| (here not 1); see " RT_CH07_PAGE "#the-axial-test-and-the-far-root"},
+      {Slip::side_point_s_times_axis,
+       "hint: only your point is wrong, and it is what base + r n + s(t) (top - base) gives: "
+       "s(t) is a length along the unit u, so the point is base + r n + s(t) u; see " RT_CH07_PAGE
+       "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
+      {Slip::side_point_radius_forgotten,
+       "hint: only your point is wrong, and it is what base + n + s(t) u gives: the unit n "
+       "needs the radius, base + r n + s(t) u; see " RT_CH07_PAGE
+       "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
+      {Slip::side_point_from_top,
+       "hint: only your point is wrong, and it is what top + r n + s(t) u gives: s(t) is the "
+       "height above base, so the point is base + r n + s(t) u; see " RT_CH07_PAGE
+       "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
+      {Slip::side_point_s_without_t,
+       "hint: only your point is wrong, and it is what base + r n + f_along u gives: the height "
+       "at the hit is s(t) = f_along + t d_along, not the origin's f_along; see " RT_CH07_PAGE
+       "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
+      {Slip::side_front_face_reversed,
+       "hint: your front_face on the side is reversed: it is true where the ray arrives from "
+       "outside, d.n < 0 (chapter 02's front_face as it comes), false where it leaves; "
+       "see " RT_CH07_PAGE "#the-contract"},
+      {Slip::cap_test_uses_d,
+       "hint: your answer is what the cap test |f_across + t d|^2 <= r^2 gives: the point's "
+       "offset from the axis is f_across + t d_across, with d projected like f; see " RT_CH07_PAGE
+       "#the-caps-are-chapter-03s-planes"},
+      {Slip::cap_test_f_not_projected,
+       "hint: your answer is what the cap test |f + t d_across|^2 <= r^2 gives: the point's "
+       "offset from the axis is f_across + t d_across, with f projected like d; see " RT_CH07_PAGE
+       "#the-caps-are-chapter-03s-planes"},
       {Slip::circle_about_base,
        "hint: your answer is what the circle solved about the base gives: solve the circle about "
        "0 with origin f_across, Ray{f_across, d_across} and Sphere{0, r}: base + f_across rounds "
@@ -465,6 +564,28 @@ inline const std::vector<Probe>& probes() {
         p.push_back(
             {{w.cylinder.top + at * radius * w.across + 1.3 * w.u, -1.7 * w.u}, w.cylinder, front});
     }
+    // In through the base cap, out through the side: the base's cap forgotten gives the far
+    // wall, caps searched over the whole interval do not.
+    {
+      const vec3 on_cap = c.base - 0.4 * c.radius * t.across2;
+      const vec3 d = c.base + 0.6 * t.height * t.u + c.radius * t.across2 - on_cap;
+      p.push_back({{on_cap - 0.7 * d, d}, c, front});
+    }
+    // From inside, near the base, down onto the base cap: f_along is small there, so a cap
+    // test that forgets to project f still keeps it, while the caps forgotten miss.
+    p.push_back(
+        {{c.base + 0.1 * t.height * t.u + 0.2 * c.radius * t.across, -0.8 * t.u + 0.05 * t.across2},
+         c,
+         front});
+    // Along the axis onto the top cap of a cylinder wider than tall (r 2.5, h 2.24), near the
+    // axis: |p - base| < r there, so a cap test measured from base keeps the top cap.
+    {
+      const Tilted w = tilted(2.5);
+      p.push_back(
+          {{w.cylinder.top + 0.3 * 2.5 * w.across + 1.3 * w.u, -1.7 * w.u}, w.cylinder, front});
+    }
+    // Across the infinite cylinder far above the top (s about 3 h, beyond h^2 too): a miss.
+    p.push_back({{c.top + 4.5 * t.u + 3.0 * t.across, -1.1 * t.across + 0.02 * t.u}, c, front});
     // A cylinder along x, and the far side only (an interval that starts past the near one).
     p.push_back({{{2, 0.3, 5}, {0.1, 0, -2}}, {{0, 0, 0}, {4, 0, 0}, 1.1, true}, front});
     p.push_back({{mid + 3.1 * t.across, -1.5 * t.across}, c, Interval::open(2.5, 10)});
@@ -505,11 +626,267 @@ inline std::string diagnose(const Ray& ray, const Cylinder& c, const Interval& i
       [&](const HitResult& m) { return reproduces(m, got, expected, o); }, mistakes, otherwise);
 }
 
+// The fallback hint with what localise() found first: "hint: <facts>. <the rule>".
+template <typename Facts>
+std::string localised(const std::string& otherwise, const Facts& facts) {
+  const std::string found = facts();
+  const std::string prefix = "hint: ";
+  if (found.empty() || otherwise.rfind(prefix, 0) != 0) return otherwise;
+  return prefix + found + ". " + otherwise.substr(prefix.size());
+}
+
 // --- One case examined -----------------------------------------------------------------------
 // How close a regular case must come: t relative 1e-12 (these cases are well-conditioned, the
 // page's formulas round to some 1e-15, room for another careful order of operations); the
 // point 1e-12 of the sizes involved (|base| + |top - base| + r + |o|); the normal 1e-12.
 constexpr real k_regular_tolerance = 1e-12;
+
+// --- Where a wrong answer goes wrong, when no model explains it -------------------------------
+// Facts about the answer, in the page's notation, so that the first hint localises the slip:
+// which outputs are wrong and which right; where the ray is at the returned t (its distance
+// from the axis |f_across + t d_across| and its height s(t)); which parts of the point are
+// wrong (along the axis, across it); and which simple side hits on the same cylinder (across
+// the axis at several heights, oblique up and down, the cylinder moved to base = 0) the code
+// gets right. They state what the numbers show, never a fix they do not prove.
+
+// Six significant digits: the facts a localisation states are read, not pasted back.
+inline std::string about(real x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", x);
+  return text;
+}
+
+// The cylinder's own frame, in plain double.
+struct Frame {
+  vec3 u;
+  real h;
+  vec3 a1, a2;  // unit vectors across the axis
+};
+inline Frame frame_of(const Cylinder& c) {
+  const vec3 axis = c.top - c.base;
+  const real h = glm::length(axis);
+  const vec3 u = axis / h;
+  const Basis b = orthonormal_basis(u);
+  return {u, h, b.tangent, b.bitangent};
+}
+
+// Height along the axis and distance from it of a point.
+struct Place {
+  real s, rho;
+};
+inline Place place_of(const vec3& p, const Cylinder& c, const Frame& w) {
+  const vec3 q = p - c.base;
+  const real s = glm::dot(q, w.u);
+  return {s, glm::length(q - s * w.u)};
+}
+
+// What the right hit is: "the side", "the base cap", "the top cap".
+inline std::string kind_of(const Hit& hit, const Cylinder& c, const Frame& w) {
+  const Place at = place_of(hit.point, c, w);
+  const real near = 1e-9 * (w.h + c.radius);
+  if (std::abs(at.s) <= near && at.rho <= c.radius + near) return "the base cap";
+  if (std::abs(at.s - w.h) <= near && at.rho <= c.radius + near) return "the top cap";
+  return "the side";
+}
+
+inline bool all_right(const HitResult& got, const HitResult& expected, real tolerance) {
+  if (got.has_value() != expected.has_value()) return false;
+  return !got || rt::test::wrong_outputs(*got, *expected, tolerance).empty();
+}
+
+// The simple side hits of cylinder c, and what the code under test answers on them.
+inline std::string side_battery(const Cylinder& c, const Frame& w, real tolerance) {
+  const Interval front = Interval::in_front();
+  const real r = c.radius;
+  const auto across_at = [&](const Cylinder& cyl, real k) {
+    const vec3 o = cyl.base + k * w.h * w.u + 2.7 * r * w.a1 + 0.35 * r * w.a2;
+    return Ray{o, -1.7 * r * w.a1};
+  };
+  const auto right = [&](const Ray& ray, const Cylinder& cyl) {
+    return all_right(intersect(ray, cyl, front), model(ray, cyl, front, Slip::none), tolerance);
+  };
+  const real heights[] = {0.2, 0.4, 0.6, 0.8};
+  bool level[4];
+  int level_right = 0;
+  for (int i = 0; i < 4; ++i) level_right += level[i] = right(across_at(c, heights[i]), c);
+  const auto oblique = [&](real from, real to) {
+    const vec3 o = c.base + from * w.h * w.u + 2.7 * r * w.a1 + 0.35 * r * w.a2;
+    return Ray{o, 0.9 * (c.base + to * w.h * w.u - o)};
+  };
+  const bool up = right(oblique(0.25, 0.45), c), down = right(oblique(0.75, 0.55), c);
+  if (level_right == 4 && up && down) return "";
+  if (level_right == 4) {
+    // Right again for the same cylinder 1 long (top - base = u)? Then top - base stood for u.
+    const Cylinder unit_long{c.base, c.base + w.u, c.radius, c.capped};
+    const vec3 o = c.base + 0.25 * w.u + 2.7 * r * w.a1 + 0.35 * r * w.a2;
+    const bool unit_right = right(Ray{o, 0.9 * (c.base + 0.45 * w.u - o)}, unit_long);
+    return std::string("rays across the axis (d.u = 0) hit the side right, ") +
+           (up     ? "falling"
+            : down ? "rising"
+                   : "rising and falling") +
+           " ones (d.u != 0) wrong: a term with d.u (d_along, d_across = d - d_along u, s(t) = "
+           "f_along + t d_along)" +
+           (unit_right ? ", and they are right for the same cylinder made 1 long (top = base + "
+                         "u): top - base taken for the unit u"
+                       : "");
+  }
+  if (level_right > 0) {
+    std::string ok, bad;
+    for (int i = 0; i < 4; ++i) {
+      std::string& list = level[i] ? ok : bad;
+      list += (list.empty() ? "" : ", ") + about(heights[i] * w.h);
+    }
+    return "rays across the axis (d.u = 0) hit the side right at s = " + ok +
+           ", wrong at s = " + bad + " (h = " + about(w.h) + "): the side's extent, 0 <= s(t) <= h";
+  }
+  // Wrong at every height: is it right for the same cylinder and ray moved to base = 0?
+  const Cylinder at_zero{vec3(0), c.top - c.base, c.radius, c.capped};
+  const Ray ray = across_at(c, 0.5);
+  if (right(Ray{ray.origin - c.base, ray.direction}, at_zero))
+    return "even a ray across the axis (d.u = 0) at s = h / 2 is wrong, but right with the "
+           "cylinder and ray moved to base = 0: a term with base (f = o - base, the point base "
+           "+ r n + s(t) u)";
+  // Or right for the same cylinder 1 long, where top - base is the unit u and h = 1?
+  const Cylinder unit_long{c.base, c.base + w.u, c.radius, c.capped};
+  const vec3 o1 = c.base + 0.5 * w.u + 2.7 * r * w.a1 + 0.35 * r * w.a2;
+  if (right(Ray{o1, -1.7 * r * w.a1}, unit_long))
+    return "even a ray across the axis (d.u = 0) at s = h / 2 is wrong (h = " + about(w.h) +
+           "), but right for the same cylinder made 1 long (top = base + u): a length along "
+           "the axis taken with top - base instead of the unit u (f.u, d.u, s(t) u), or h "
+           "where 1 belongs, or 1 where h belongs";
+  // Or the right roots negated, on the whole line: the 2D ray pointing the wrong way.
+  const Interval line = Interval::open(-k_infinity, k_infinity);
+  const HitResult yours = intersect(ray, c, line), t1 = model(ray, c, line, Slip::none);
+  const HitResult t2 = t1 ? model(ray, c, Interval::open(t1->t, k_infinity), Slip::none) : t1;
+  if (yours && t2 && std::abs(yours->t + t2->t) <= 1e-9 * t2->t)
+    return "even a ray across the axis (d.u = 0) at s = h / 2 is wrong, and on the whole line "
+           "(-inf, inf) your t is -t2 = " +
+           about(yours->t) +
+           ", the far root negated: your 2D ray runs the wrong way (a sign in "
+           "f_across = f - f_along u or d_across = d - d_along u)";
+  return "even a ray across the axis (d.u = 0) at s = h / 2 is wrong, also with base = 0: the "
+         "2D ray (f_across, d_across), the circle's r, the axis u or the axial test";
+}
+
+inline std::string cap_battery(const Cylinder& c, const Frame& w, real tolerance) {
+  if (!c.capped) return "";
+  const Interval front = Interval::in_front();
+  const real r = c.radius;
+  const auto right = [&](const Ray& ray) {
+    return all_right(intersect(ray, c, front), model(ray, c, front, Slip::none), tolerance);
+  };
+  const auto slanted = [&](const vec3& o, const vec3& aim) { return Ray{o, 0.8 * (aim - o)}; };
+  const bool top_along = right({c.top + 0.45 * r * w.a1 + 1.3 * w.u, -1.7 * w.u});
+  const bool base_along = right({c.base - 0.35 * r * w.a2 - 0.9 * w.u, 0.6 * w.u});
+  const bool top_slanted =
+      right(slanted(c.top + 1.1 * w.u + 0.9 * r * w.a2, c.top + 0.3 * r * w.a1));
+  const bool base_slanted =
+      right(slanted(c.base - 1.2 * w.u - 0.8 * r * w.a1, c.base + 0.25 * r * w.a2));
+  if (top_along && base_along && top_slanted && base_slanted) return "";
+  if (top_along && top_slanted) return "only the base cap's hits are wrong (the top cap's right)";
+  if (base_along && base_slanted) return "only the top cap's hits are wrong (the base cap's right)";
+  if (top_along && base_along)
+    return "cap hits along the axis are right, slanted ones (d_across != 0) wrong";
+  if (top_slanted && base_slanted)
+    return "slanted cap hits are right, those along the axis (d_across = 0) wrong";
+  return "every simple cap hit is wrong (along the axis and slanted, top and base)";
+}
+
+inline std::string localise(const Ray& ray, const Cylinder& c, const Interval& interval,
+                            const HitResult& got, const HitResult& expected, real tolerance) {
+  (void)interval;
+  const vec3 axis = c.top - c.base;
+  if (!(glm::length(axis) > 0) || !(c.radius > 0) || !is_finite(axis)) return "";
+  const Frame w = frame_of(c);
+  const real r = c.radius;
+  const real size = glm::length(c.base) + w.h + r + glm::length(ray.origin);
+  // Where the ray is at t, and on which part of the cylinder (to 1e-9 of the sizes: far
+  // below what a slip moves it, far above rounding).
+  const auto where = [&](real t) {
+    const Place at = place_of(ray.origin + t * ray.direction, c, w);
+    const real near = 1e-9 * size;
+    std::string text = "|f_across + t d_across| = " + about(at.rho) + ", s(t) = " + about(at.s);
+    if (std::abs(at.rho - r) <= near)
+      text += at.s < -near ? ": on the infinite side below base (s < 0), a root that fails the "
+                             "axial test 0 <= s(t) <= h"
+              : at.s > w.h + near ? ": on the infinite side beyond top (s > h), a root that "
+                                    "fails the axial test 0 <= s(t) <= h"
+                                  : ": on the side";
+    else if (std::abs(at.s) <= near)
+      text += at.rho <= r ? ": on the base cap" : ": on the base's plane outside the disc";
+    else if (std::abs(at.s - w.h) <= near)
+      text += at.rho <= r ? ": on the top cap" : ": on the top's plane outside the disc";
+    else
+      text += ": on no part of the cylinder";
+    return text;
+  };
+  const std::string sizes = "r = " + about(r) + ", h = " + about(w.h);
+  std::vector<std::string> facts;
+  const auto joined = [&] {
+    std::string text;
+    for (const std::string& f : facts) text += (text.empty() ? "" : "; ") + f;
+    return text;
+  };
+  if (got && expected && rt::test::relative_distance(got->t, expected->t) <= tolerance) {
+    facts.push_back(rt::test::which_wrong(*got, *expected, tolerance) + " on " +
+                    kind_of(*expected, c, w));
+    if (!(rt::test::relative_distance(got->point, expected->point) <= tolerance)) {
+      const Place g = place_of(got->point, c, w), e = place_of(expected->point, c, w);
+      const bool along_ok = std::abs(g.s - e.s) <= tolerance * size;
+      const bool across_ok = std::abs(g.rho - e.rho) <= tolerance * size;
+      const std::string height = "height along the axis " + about(g.s) + " (s(t) = " + about(e.s) +
+                                 rt::test::looks_like(g.s, e.s, "; yours", {{"h", w.h}}) + ")";
+      const std::string distance =
+          "distance from the axis " + about(g.rho) + " (the hit's: " + about(e.rho) + ")";
+      if (along_ok && across_ok)
+        facts.push_back(
+            "your point has the right height and distance from the axis but lies "
+            "elsewhere around it");
+      else if (along_ok)
+        facts.push_back("your point has the right height but the " + distance);
+      else if (across_ok)
+        facts.push_back("your point has the right distance from the axis but the " + height +
+                        (std::abs(std::abs(g.s - e.s) - w.h) <= tolerance * size
+                             ? ", h away: measured from the other end"
+                             : ""));
+      else
+        facts.push_back("your point has the " + height + " and the " + distance);
+    } else if (!(glm::length(got->normal - expected->normal) <= tolerance)) {
+      const real n_len = glm::length(got->normal), n_u = glm::dot(got->normal, w.u);
+      if (!(std::abs(n_len - 1) <= tolerance))
+        facts.push_back("your n is " + about(n_len) + " long, not 1 (" + sizes + ")");
+      if (kind_of(*expected, c, w) == "the side" && !(std::abs(n_u) <= tolerance))
+        facts.push_back("your n leans along the axis: n.u = " + about(n_u) + ", not 0");
+      if (glm::length(got->normal + expected->normal) <= tolerance)
+        facts.push_back(std::string("your n is the right one reversed") +
+                        (expected->front_face ? ""
+                                              : ": where the ray leaves (front_face false) n "
+                                                "still points outward"));
+    } else if (got->front_face != expected->front_face) {
+      facts.push_back("d.n = " + about(glm::dot(ray.direction, expected->normal)) +
+                      " with the outward n, so front_face is " +
+                      (expected->front_face ? "true" : "false"));
+    }
+    return joined();
+  }
+  if (got && expected)
+    facts.push_back("your t = " + num(got->t) + " puts the ray at " + where(got->t) +
+                    "; the right hit is " + kind_of(*expected, c, w) + " (" + sizes + ")");
+  else if (got)
+    facts.push_back("a hit where the ray misses: your t = " + num(got->t) + " puts it at " +
+                    where(got->t) + " (" + sizes + ")");
+  else if (expected)
+    facts.push_back("a miss where the ray hits " + kind_of(*expected, c, w) + " (" + sizes + ")");
+  const std::string side = side_battery(c, w, tolerance), caps = cap_battery(c, w, tolerance);
+  const bool cap_case = (expected && kind_of(*expected, c, w) != "the side") ||
+                        (got && kind_of(*got, c, w) != "the side");
+  if (side.empty() && caps.empty())
+    facts.push_back(std::string("simple rays at this cylinder's side") +
+                    (c.capped ? " and caps" : "") + " are right");
+  if (!side.empty()) facts.push_back(side);
+  if (!caps.empty() && (side.empty() || cap_case)) facts.push_back(caps);
+  return joined();
+}
 
 struct Failure {
   real badness;
@@ -556,7 +933,9 @@ inline std::optional<Failure> examine(const Ray& ray, const Cylinder& c, const I
   std::ostringstream out;
   out << "wrong " << output_name(*wrong) << " for " << show(ray, c, interval) << "\n  expected "
       << show(expected, *wrong) << "\n  got      " << show(got, *wrong) << "\n"
-      << diagnose(ray, c, interval, got, expected, *wrong, otherwise);
+      << diagnose(ray, c, interval, got, expected, *wrong, localised(otherwise, [&] {
+                    return localise(ray, c, interval, got, expected, k_regular_tolerance);
+                  }));
   return Failure{badness, out.str()};
 }
 

@@ -120,3 +120,48 @@ rt_mistake(CHAPTER 07 NAME top_cap_normal_down FILE cylinder.cpp
   REPLACE "std::pair{cylinder.top, u}}" "std::pair{cylinder.top, -u}}"
   TEST "a ray along the axis hits the cap, not the side"
   HINT "your top cap's normal is")
+# Audit 2's mistakes (issue 15), named by the models of cylinder_models.h.
+rt_mistake(CHAPTER 07 NAME d_across_uses_f_along FILE cylinder.cpp
+  REPLACE "d_across = ray.direction - d_along * u;" "d_across = ray.direction - f_along * u;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "what d_across = d - f_along u gives")
+rt_mistake(CHAPTER 07 NAME side_point_s_times_axis FILE cylinder.cpp
+  REPLACE "const vec3 point = cylinder.base + r * normal + s * u;"
+          "const vec3 point = cylinder.base + r * normal + s * axis;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "is a length along the unit u")
+rt_mistake(CHAPTER 07 NAME on_side_unit_height FILE cylinder.cpp
+  REPLACE "return s >= -slack && s <= height + slack;" "return s >= -slack && s <= 1 + slack;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "your side ends at s = 1")
+rt_mistake(CHAPTER 07 NAME window_not_narrowed FILE cylinder.cpp
+  REPLACE "window = window.up_to(hit.t);" "(void)0;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "a cap's hit behind a nearer one")
+rt_mistake(CHAPTER 07 NAME axis_reversed FILE cylinder.cpp
+  REPLACE "const vec3 axis = cylinder.top - cylinder.base;" "const vec3 axis = cylinder.base - cylinder.top;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "u points from base to top")
+# Slips of the split and the point (issue 15, round 3).
+rt_mistake(CHAPTER 07 NAME f_from_top FILE cylinder.cpp
+  REPLACE "const vec3 f = ray.origin - cylinder.base;" "const vec3 f = ray.origin - cylinder.top;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "what f = o - top gives")
+rt_mistake(CHAPTER 07 NAME along_t_sign FILE cylinder.cpp
+  REPLACE "const auto along = [&](real t) { return f_along + t * d_along; };"
+          "const auto along = [&](real t) { return f_along - t * d_along; };"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "f_along - t d_along gives")
+rt_mistake(CHAPTER 07 NAME side_point_radius_forgotten FILE cylinder.cpp
+  REPLACE "const vec3 point = cylinder.base + r * normal + s * u;"
+          "const vec3 point = cylinder.base + normal + s * u;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "the unit n needs the radius")
+rt_mistake(CHAPTER 07 NAME side_front_face_reversed FILE cylinder.cpp
+  REPLACE "return Hit{h.t, point, normal, h.front_face};" "return Hit{h.t, point, normal, !h.front_face};"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "your front_face on the side is reversed")
+rt_mistake(CHAPTER 07 NAME cap_test_f_not_projected FILE cylinder.cpp
+  REPLACE "const vec3 from_axis = f_across + h->t * d_across;" "const vec3 from_axis = f + h->t * d_across;"
+  TEST "a ray along the axis hits the cap, not the side"
+  HINT "with f projected like d")
