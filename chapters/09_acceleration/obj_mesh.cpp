@@ -136,9 +136,10 @@ class ObjChecker {
            " (OBJ counts from 1), or -1 for the last");
     const bool in_range = i > 0 ? std::size_t(i) <= total : std::size_t(-i) <= so_far;
     if (!in_range)
-      fail("index " + std::to_string(i) + " is beyond the " +
-           std::to_string(i > 0 ? total : so_far) + " " + what_plural +
-           (i > 0 ? " of the file" : " so far") + "; expected an index of one that exists");
+      fail("index " + std::to_string(i) + " is beyond the " + what_plural +
+           (i > 0 ? " of the file (" + std::to_string(total) + ")"
+                  : " so far (" + std::to_string(so_far) + ")") +
+           "; expected an index of one that exists");
   }
 
   // v, v/t, v//n or v/t/n.

@@ -134,8 +134,8 @@ TEST_CASE("a bad OBJ file gets one line naming the file, the line and what was e
   };
   const std::vector<Bad> cases = {
       {"index_zero.obj", ":4: index 0; expected 1 for the first vertex"},
-      {"index_beyond.obj", ":4: index 4 is beyond the 3 vertices of the file"},
-      {"negative_index_beyond.obj", ":4: index -4 is beyond the 3 vertices so far"},
+      {"index_beyond.obj", ":4: index 4 is beyond the vertices of the file \\(3\\)"},
+      {"negative_index_beyond.obj", ":4: index -4 is beyond the vertices so far \\(3\\)"},
       {"not_a_number.obj", ":1: 'x' is not a number; expected a number"},
       {"nan.obj", ":2: 'nan' is not finite; expected finite numbers"},
       {"overflow.obj", ":2: '1e400' is out of range"},
@@ -144,7 +144,7 @@ TEST_CASE("a bad OBJ file gets one line naming the file, the line and what was e
       {"two_corners.obj", ":3: a face with 2 corners; expected at least 3"},
       {"unknown_statement.obj", ":4: unknown statement 'vp'; expected v, vn, vt, f"},
       {"zero_normal.obj", ":4: the normal has length 0; expected a direction"},
-      {"normal_index_beyond.obj", ":5: index 2 is beyond the 1 normals of the file"},
+      {"normal_index_beyond.obj", ":5: index 2 is beyond the normals of the file \\(1\\)"},
       {"two_numbers.obj", ":1: 2 numbers; expected a vertex v x y z"},
       {"no_area.obj", ": no triangle with an area"},
       {"fraction_index.obj", ":4: '3.5' is not an index; expected a whole number"},
