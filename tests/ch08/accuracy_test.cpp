@@ -207,6 +207,9 @@ TEST_CASE("rounding cannot undo the offset: the origin moves at least one step",
   // step the wrong way from a move to the wrong side.
   const glm::dvec3 p(1e4, -3, 0.5), n = glm::normalize(glm::dvec3(0.48, -0.6, 0.64)), e(1e-30);
   const glm::dvec3 n0(0.6, 0, -0.8);
+  // An offset of exactly half a step of p_x = 1 (2^-53): p + offset is a tie, rounded to even,
+  // to p_x itself; the step comes after that rounding, not before it.
+  const glm::dvec3 p_tie(1, -3, 0.5), e_tie(std::ldexp(1.0, -53), 0, 0), n_tie(1, 0, 0);
   const bool in_double = check_spawns<double>(
       "each coordinate the offset moved is one std::nextafter step past p + offset",
       {{p, e, n, n},
@@ -214,7 +217,8 @@ TEST_CASE("rounding cannot undo the offset: the origin moves at least one step",
        {p, e, n0, n0},
        {p, e, n0, -n0},
        {k_p1, k_e1, k_n1, k_out1},
-       {k_p1, k_e1, k_n1, k_in1}},
+       {k_p1, k_e1, k_n1, k_in1},
+       {p_tie, e_tie, n_tie, glm::dvec3(0.6, 0.8, 0)}},
       step_badness<double>, step_says<double>);
   const glm::vec3 pf(1e4f, 2.5f, -0.75f), nf = glm::normalize(glm::vec3(-0.6f, 0.64f, -0.48f)),
                                           ef(1e-20f);

@@ -94,3 +94,51 @@ rt_mistake(CHAPTER 08 NAME step_from_p FILE spawn.cpp
           "else if (offset[i] < T(0)) origin[i] = std::nextafter(p[i],"
   TEST "a ray leaving the surface starts on its side, beyond the error box"
   HINT "you stepped p_i, not p_i \\+ offset_i")
+
+# --- issue 15, the second audit's mistakes (/work/audit2), and more of their kinds -----------
+rt_mistake(CHAPTER 08 NAME step_by_epsilon FILE spawn.cpp
+  REPLACE "origin[i] = std::nextafter(origin[i], std::numeric_limits<T>::infinity());"
+          "origin[i] += std::numeric_limits<T>::epsilon();"
+          "origin[i] = std::nextafter(origin[i], -std::numeric_limits<T>::infinity());"
+          "origin[i] -= std::numeric_limits<T>::epsilon();"
+  TEST "rounding cannot undo the offset: the origin moves at least one step"
+  HINT "you stepped by \\+-epsilon")
+rt_mistake(CHAPTER 08 NAME no_offset_inward FILE spawn.cpp
+  REPLACE "(glm::dot(d, n) > T(0) ? distance : -distance)" "(glm::dot(d, n) > T(0) ? distance : T(0))"
+  TEST "a transmitted ray starts below the surface"
+  HINT "where d . n <= 0 .* your origin is p itself")
+rt_mistake(CHAPTER 08 NAME grazing_returns_p FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);"
+          "if (glm::dot(d, n) == T(0)) return p; const T distance = glm::dot(glm::abs(n), error);"
+  TEST "a ray along the surface (d . n = 0 exactly) starts below it: d . n > 0 is strict"
+  HINT "for d . n = 0 exactly your origin is p itself")
+rt_mistake(CHAPTER 08 NAME step_if_moved FILE spawn.cpp
+  REPLACE "if (offset[i] > T(0))" "if (origin[i] > p[i])"
+          "else if (offset[i] < T(0))" "else if (origin[i] < p[i])"
+  TEST "rounding cannot undo the offset: the origin moves at least one step"
+  HINT "not stepped on: step every coordinate the offset moved")
+rt_mistake(CHAPTER 08 NAME error_as_relative FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);"
+          "const T distance = glm::dot(glm::abs(n), error) * glm::length(p);"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "dot\\(\\|n\\|, error\\) times \\|p\\|")
+rt_mistake(CHAPTER 08 NAME grazing_by_sign FILE spawn.cpp
+  REPLACE "(glm::dot(d, n) > T(0) ? distance : -distance) * n" "glm::sign(glm::dot(d, n)) * distance * n"
+  TEST "a ray along the surface (d . n = 0 exactly) starts below it: d . n > 0 is strict"
+  HINT "glm::sign\\(d . n\\) = 0")
+rt_mistake(CHAPTER 08 NAME n_squared FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(n * n, error);"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "dot\\(n \\* n, error\\)")
+rt_mistake(CHAPTER 08 NAME always_along_minus_n FILE spawn.cpp
+  REPLACE "(glm::dot(d, n) > T(0) ? distance : -distance) * n" "-distance * n"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "along -n for every d")
+rt_mistake(CHAPTER 08 NAME origin_without_p FILE spawn.cpp
+  REPLACE "V3<T> origin = p + offset;" "V3<T> origin = offset;"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "the offset alone, p left out")
+rt_mistake(CHAPTER 08 NAME step_before_adding FILE spawn.cpp
+  REPLACE "V3<T> origin = p + offset;" "V3<T> origin = p;" "return origin;" "return origin + offset;"
+  TEST "rounding cannot undo the offset: the origin moves at least one step"
+  HINT "you stepped p, then added the offset")

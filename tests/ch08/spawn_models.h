@@ -25,10 +25,15 @@ constexpr const char* k_offset_section =
 enum class Slip {
   none,
   // the side
-  always_along_n,       // distance * n, whatever d
-  side_reversed,        // d . n < 0 ? distance : -distance
-  side_inclusive,       // d . n >= 0 moves along n: a ray along the surface starts above it
-  origin_minus_offset,  // p - offset: the side's sign applied twice
+  always_along_n,        // distance * n, whatever d
+  side_reversed,         // d . n < 0 ? distance : -distance
+  side_inclusive,        // d . n >= 0 moves along n: a ray along the surface starts above it
+  origin_minus_offset,   // p - offset: the side's sign applied twice
+  always_along_minus_n,  // -distance * n, whatever d
+  inward_not_moved,      // no offset (origin p) when d . n <= 0
+  grazing_is_p,          // origin p when d . n = 0 (an early return, or glm::sign(0) = 0)
+  side_by_p,             // the side from p . n, not d . n
+  origin_is_offset,      // origin = offset: p left out
   // the line
   along_d,      // offset * d
   along_abs_n,  // offset * |n|
@@ -40,6 +45,10 @@ enum class Slip {
   error_sum,      // error_x + error_y + error_z: |n| left out
   reach_of_d,     // dot(|d|, error): d for n
   half_reach,     // dot(|n|, error) / 2
+  n_squared,      // dot(n * n, error): n_i^2 for |n_i|
+  euclid_reach,   // |(|n_i| error_i)|: the length of the products, not their sum
+  times_p,        // dot(|n|, error) |p|: the error taken as relative
+  plus_epsilon,   // dot(|n|, error) + machine epsilon
   double_reach,   // 2 dot(|n|, error)
   distance_in_float,
   absolute_epsilon,  // a fixed 1e-4
@@ -49,6 +58,12 @@ enum class Slip {
   step_by_normal_sign,    // the sign of n_i, not of offset_i
   step_every_coordinate,  // also where offset_i = 0
   step_from_p,            // nextafter(p_i, ...): the offset lost
+  step_by_d_sign,         // the sign of d_i
+  step_in_float,          // nextafter of float(origin_i)
+  step_relative_epsilon,  // origin_i +- |origin_i| epsilon
+  negative_not_stepped,   // only the coordinates with offset_i > 0 stepped
+  step_before_add,        // p stepped, then the offset added
+  step_by_epsilon,        // origin_i +- machine epsilon, an absolute length
 };
 
 template <class T>
@@ -74,6 +89,14 @@ T model_distance(const SpawnCase<T>& s, Slip slip) {
       return glm::dot(glm::abs(s.d), s.error);
     case Slip::half_reach:
       return reach / T(2);
+    case Slip::n_squared:
+      return glm::dot(s.n * s.n, s.error);
+    case Slip::euclid_reach:
+      return glm::length(glm::abs(s.n) * s.error);
+    case Slip::times_p:
+      return reach * glm::length(s.p);
+    case Slip::plus_epsilon:
+      return reach + std::numeric_limits<T>::epsilon();
     case Slip::double_reach:
       return reach * T(2);
     case Slip::distance_in_float:
@@ -90,27 +113,46 @@ template <class T>
 V3<T> model(const SpawnCase<T>& s, Slip slip) {
   const T distance = model_distance(s, slip);
   const T dn = glm::dot(s.d, s.n);
-  const bool along_n = slip == Slip::always_along_n   ? true
-                       : slip == Slip::side_reversed  ? dn < T(0)
-                       : slip == Slip::side_inclusive ? dn >= T(0)
-                                                      : dn > T(0);
+  if ((slip == Slip::inward_not_moved && dn <= T(0)) || (slip == Slip::grazing_is_p && dn == T(0)))
+    return s.p;
+  const bool along_n = slip == Slip::always_along_n         ? true
+                       : slip == Slip::always_along_minus_n ? false
+                       : slip == Slip::side_reversed        ? dn < T(0)
+                       : slip == Slip::side_inclusive       ? dn >= T(0)
+                       : slip == Slip::side_by_p            ? glm::dot(s.p, s.n) > T(0)
+                                                            : dn > T(0);
   const V3<T> offset =
       (along_n ? distance : -distance) * (slip == Slip::along_d       ? s.d
                                           : slip == Slip::along_abs_n ? glm::abs(s.n)
                                                                       : s.n);
-  V3<T> origin = slip == Slip::origin_minus_offset ? s.p - offset : s.p + offset;
+  V3<T> origin = slip == Slip::origin_minus_offset ? s.p - offset
+                 : slip == Slip::origin_is_offset  ? offset
+                 : slip == Slip::step_before_add   ? s.p
+                                                   : s.p + offset;
   if (slip == Slip::no_step) return origin;
   const T inf = std::numeric_limits<T>::infinity();
   const T up = slip == Slip::step_wrong_way ? -inf : inf;
+  const auto step = [&](T from, T towards) {
+    if (slip == Slip::step_in_float) return T(std::nextafter(float(from), float(towards)));
+    if (slip == Slip::step_by_epsilon)
+      return towards > 0 ? from + std::numeric_limits<T>::epsilon()
+                         : from - std::numeric_limits<T>::epsilon();
+    if (slip == Slip::step_relative_epsilon)
+      return towards > 0 ? from + std::abs(from) * std::numeric_limits<T>::epsilon()
+                         : from - std::abs(from) * std::numeric_limits<T>::epsilon();
+    return std::nextafter(from, towards);
+  };
   for (int i = 0; i < 3; ++i) {
-    const T moved = slip == Slip::step_by_normal_sign ? s.n[i] : offset[i];
+    const T moved = slip == Slip::step_by_normal_sign ? s.n[i]
+                    : slip == Slip::step_by_d_sign    ? s.d[i]
+                                                      : offset[i];
     const T from = slip == Slip::step_from_p ? s.p[i] : origin[i];
     if (moved > T(0) || (slip == Slip::step_every_coordinate && moved == T(0)))
-      origin[i] = std::nextafter(from, up);
-    else if (moved < T(0))
-      origin[i] = std::nextafter(from, -up);
+      origin[i] = step(from, up);
+    else if (moved < T(0) && slip != Slip::negative_not_stepped)
+      origin[i] = step(from, -up);
   }
-  return origin;
+  return slip == Slip::step_before_add ? origin + offset : origin;
 }
 
 inline std::string hint_of(Slip slip) {
@@ -134,6 +176,26 @@ inline std::string hint_of(Slip slip) {
       return "hint: your origin is p - offset: the offset +-dot(|n|, error) n already points to "
              "d's side, so the origin is p + offset" +
              see;
+    case Slip::always_along_minus_n:
+      return "hint: your origin moved along -n for every d, also where d . n > 0: move to the "
+             "side d points to (along n when d . n > 0, along -n otherwise)" +
+             see;
+    case Slip::inward_not_moved:
+      return "hint: where d . n <= 0 (a ray into the surface, or along it) your origin is p "
+             "itself, not moved: such a ray starts below the surface, offset -dot(|n|, error) n "
+             "and its step; only the side changes with d" +
+             see;
+    case Slip::grazing_is_p:
+      return "hint: for d . n = 0 exactly your origin is p itself, neither moved nor stepped (an "
+             "early return there, or glm::sign(d . n) = 0 as the side's factor): a ray along the "
+             "surface moves along -n like one into it" +
+             see;
+    case Slip::side_by_p:
+      return "hint: your side follows p . n (where p is), not d . n: the origin moves along n when "
+             "d . n > 0 (the ray leaves along n's side), along -n otherwise" +
+             see;
+    case Slip::origin_is_offset:
+      return "hint: your origin is the offset alone, p left out: origin = p + offset" + see;
     case Slip::along_d:
       return "hint: your origin moved along d, the ray's direction: the offset goes along the "
              "normal, +-dot(|n|, error) n" +
@@ -170,6 +232,24 @@ inline std::string hint_of(Slip slip) {
       return "hint: your distance is dot(|d|, error), with the ray's direction d: the box's "
              "reach is along the normal, dot(|n|, error)" +
              see;
+    case Slip::n_squared:
+      return "hint: your distance is dot(n * n, error) = sum n_i^2 error_i, n_i squared: the box "
+             "reaches dot(|n|, error) = sum |n_i| error_i along n, |n_i| not squared" +
+             see;
+    case Slip::euclid_reach:
+      return "hint: your distance is the length of the vector (|n_i| error_i), not the sum of its "
+             "components: the box reaches dot(|n|, error) = sum |n_i| error_i along n" +
+             see;
+    case Slip::times_p:
+      return "hint: your distance is dot(|n|, error) times |p|: error is already absolute (a "
+             "length in p's units, each error_i bounds |p_i - exact p_i|), not relative to |p|; "
+             "move dot(|n|, error)" +
+             see;
+    case Slip::plus_epsilon:
+      return "hint: your distance is dot(|n|, error) + epsilon (machine epsilon, 2.2e-16 in "
+             "double, an absolute length here): the step with std::nextafter already covers the "
+             "rounding; move exactly dot(|n|, error)" +
+             see;
     case Slip::half_reach:
       return "hint: your distance is dot(|n|, error) / 2, half the box's reach: move the whole "
              "dot(|n|, error) along n" +
@@ -199,6 +279,34 @@ inline std::string hint_of(Slip slip) {
       return "hint: you stepped by the sign of n_i, not of offset_i: where the origin moves "
              "along -n (d . n <= 0) that steps back towards the surface" +
              see;
+    case Slip::step_by_d_sign:
+      return "hint: you stepped by the sign of d_i, the ray's direction, not of offset_i: step "
+             "each coordinate the way the offset moved it (towards +inf where offset_i > 0, -inf "
+             "where < 0)" +
+             see;
+    case Slip::step_in_float:
+      return "hint: your step is a float's (std::nextafter of a float, about 1e-7 relative): step "
+             "in T, std::nextafter(origin[i], +-std::numeric_limits<T>::infinity())" +
+             see;
+    case Slip::step_relative_epsilon:
+      return "hint: you stepped by |origin_i| epsilon, which is one or two representable steps "
+             "depending on where origin_i lies in its binade: step exactly one with "
+             "std::nextafter" +
+             see;
+    case Slip::negative_not_stepped:
+      return "hint: only your coordinates with offset_i > 0 are stepped: those with offset_i < 0 "
+             "need their step too, towards -inf" +
+             see;
+    case Slip::step_by_epsilon:
+      return "hint: you stepped by +-epsilon (machine epsilon, 2.2e-16 in double), an absolute "
+             "length: below half a step of a coordinate (|x| > 1) it changes nothing, above 2 it "
+             "is less than a step; step one representable number with std::nextafter" +
+             see;
+    case Slip::step_before_add:
+      return "hint: you stepped p, then added the offset: the sum p + offset is rounded after your "
+             "step and can land elsewhere (here a tie, rounded to even); add first, then step "
+             "each coordinate of p + offset" +
+             see;
     case Slip::step_every_coordinate:
       return "hint: you stepped coordinates the offset did not move (offset_i = 0): step only "
              "those that moved" +
@@ -212,6 +320,11 @@ inline const std::vector<Slip>& all_slips() {
                                           Slip::side_reversed,
                                           Slip::side_inclusive,
                                           Slip::origin_minus_offset,
+                                          Slip::always_along_minus_n,
+                                          Slip::inward_not_moved,
+                                          Slip::grazing_is_p,
+                                          Slip::side_by_p,
+                                          Slip::origin_is_offset,
                                           Slip::along_d,
                                           Slip::along_abs_n,
                                           Slip::signed_dot,
@@ -221,6 +334,10 @@ inline const std::vector<Slip>& all_slips() {
                                           Slip::error_sum,
                                           Slip::reach_of_d,
                                           Slip::half_reach,
+                                          Slip::n_squared,
+                                          Slip::euclid_reach,
+                                          Slip::times_p,
+                                          Slip::plus_epsilon,
                                           Slip::double_reach,
                                           Slip::distance_in_float,
                                           Slip::absolute_epsilon,
@@ -228,7 +345,13 @@ inline const std::vector<Slip>& all_slips() {
                                           Slip::step_wrong_way,
                                           Slip::step_by_normal_sign,
                                           Slip::step_every_coordinate,
-                                          Slip::step_from_p};
+                                          Slip::step_from_p,
+                                          Slip::step_by_d_sign,
+                                          Slip::step_in_float,
+                                          Slip::step_relative_epsilon,
+                                          Slip::negative_not_stepped,
+                                          Slip::step_before_add,
+                                          Slip::step_by_epsilon};
   return slips;
 }
 
@@ -281,7 +404,8 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
       return std::string("hint: your origin moved along ") + (along > 0 ? "+n" : "-n") +
              " for d . n = " + text(dn) + ": along n when d . n > 0, along -n otherwise" + see;
     if (std::abs(std::abs(along) - reach) > room) {
-      const std::string relation = rt::test::looks_like(std::abs(along), reach, "distance");
+      const std::string relation =
+          rt::test::looks_like(std::abs(along), reach, "distance", {{"|p|", glm::length(p)}});
       return "hint: your origin moved " + text(std::abs(along)) +
              " along n, the box's reach dot(|n|, error) = sum |n_i| error_i is " + text(reach) +
              (relation.empty() ? "" : ": " + relation) + see;
@@ -318,15 +442,43 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
   return "";
 }
 
+// Fixed cases on every side that a model must also reproduce before it names a mistake, so
+// that mistakes that agree on one test's cases (all leaving, say) are told apart: leaving and
+// entering at a general point, along the surface (d . n = 0 exactly), and an offset of exactly
+// half a step of p_x (a tie, which p + offset rounds to even).
+template <class T>
+std::vector<SpawnCase<T>> probe_cases() {
+  const glm::dvec3 p(1.25, -2.5, 3.75), e(3e-10, 1e-10, 2e-10),
+      n = glm::normalize(glm::dvec3(-0.6, 0.48, 0.64));
+  const glm::dvec3 n0(0.6, 0, -0.8), p0(2.5, -1.75, 0.375), e0(4e-11, 3e-11, 6e-11);
+  const double half_step_of_1 = std::ldexp(1.0, -53);
+  const std::vector<SpawnCase<double>> cases = {
+      {p, e, n, glm::normalize(glm::dvec3(-0.2, 0.9, 0.4))},
+      {p, e, n, glm::normalize(glm::dvec3(0.3, -0.2, -0.9))},
+      {-p, e, -n, glm::normalize(glm::dvec3(0.2, -0.9, -0.4))},
+      {p0, e0, n0, glm::dvec3(0.8, 0.3, 0.6)},
+      {{1, -3, 0.5}, {half_step_of_1, 0, 0}, {1, 0, 0}, {0.6, 0.8, 0}}};
+  std::vector<SpawnCase<T>> out;
+  for (const SpawnCase<double>& c : cases)
+    out.push_back({V3<T>(c.p), V3<T>(c.error), V3<T>(c.n), V3<T>(c.d)});
+  return out;
+}
+
 // The hint for a wrong origin got[0] of input cases[0]: the first model that gives every
-// origin of the test (its other cases tell mistakes apart that agree on the first), then what
-// got[0] shows, then the property.
+// origin of the test (its other cases tell mistakes apart that agree on the first) and of the
+// probes, then what got[0] shows, then the property.
 template <class T>
 std::string diagnosis(const std::vector<SpawnCase<T>>& cases, const std::vector<V3<T>>& got,
                       const std::string& property) {
+  const std::vector<SpawnCase<T>> probes = probe_cases<T>();
+  std::vector<V3<T>> probed;
+  for (const SpawnCase<T>& s : probes)
+    probed.push_back(rt::study::offset_ray_origin(s.p, s.error, s.n, s.d));
   for (const Slip slip : all_slips()) {
     bool all = true;
     for (std::size_t i = 0; i < cases.size() && all; ++i) all = model(cases[i], slip) == got[i];
+    for (std::size_t i = 0; i < probes.size() && all; ++i)
+      all = model(probes[i], slip) == probed[i];
     if (all) return hint_of(slip);
   }
   const std::string shape = shape_of(cases[0], got[0]);
