@@ -6,6 +6,7 @@
 // failing case the first model that gives the same answer as your code (a miss, or the same
 // span) names the mistake; when none does, the hint says which property fails.
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,30 @@ enum class Slip {
   other_axis_inverse,  // 1 / d of the next axis
   scaled_enlargement,  // t *= 1 -+ slack: shrinks a negative t_exit
   input_unchecked,     // NaN or infinite input not refused
+  // the per-axis t
+  faces_swapped,  // near face hi for d > 0, lo for d < 0: entries and exits exchanged
+  o_minus_face,   // (o - b) * inv: every t negated
+  far_is_near,    // t_far from the near face (or t_exit = min with t_near): exits are entries
+  hi_is_lo,       // hi_i read as lo_i: a box of zero thickness on every axis
+  // combining the axes
+  min_for_enter,         // t_enter = min(t_enter, t_near)
+  enter_overwritten,     // t_enter = t_near: the last axis's entry
+  exit_overwritten,      // t_exit = t_far: the last axis's exit
+  enter_starts_at_zero,  // t_enter = 0 (or a tiny positive value) at the start
+  // d == 0
+  parallel_never_outside,   // o < lo && o > hi (&& for ||), or no test at all
+  parallel_bounds_swapped,  // o < hi || o > lo
+  parallel_falls_through,   // no continue: 1 / (+-0) = +-inf goes on into the arithmetic
+  flat_box_refused,         // !(lo < hi): a box of zero thickness refused
+  // the slack
+  slack_inward,        // t_enter up, t_exit down
+  slack_absolute,      // slack without |t|
+  exit_not_enlarged,   // only t_enter moved
+  enter_not_enlarged,  // only t_exit moved
+  // the clipping
+  enter_clipped_by_min,  // min(t_enter, interval.min)
+  exit_clipped_by_max,   // max(t_exit, interval.max)
+  empty_before_clip,     // t_enter <= t_exit tested before clipping, the clipped span returned
 };
 
 inline constexpr real k_model_slack = 2 * (3 * k_epsilon / 2) / (1 - 3 * k_epsilon / 2);
@@ -50,42 +75,61 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
       (!is_finite(ray.origin) || !is_finite(ray.direction) || !is_finite(box.lo) ||
        !is_finite(box.hi) || std::isnan(interval.min) || std::isnan(interval.max)))
     return std::nullopt;
-  real t_enter = -k_infinity, t_exit = k_infinity;
+  real t_enter = slip == Slip::enter_starts_at_zero ? 0 : -k_infinity, t_exit = k_infinity;
   for (int axis = 0; axis < 3; ++axis) {
     const real o = ray.origin[axis], d = ray.direction[axis];
-    const real lo = box.lo[axis], hi = box.hi[axis];
+    const real lo = box.lo[axis], hi = slip == Slip::hi_is_lo ? box.lo[axis] : box.hi[axis];
     if (!(lo <= hi) && slip != Slip::input_unchecked) return std::nullopt;
+    if (slip == Slip::flat_box_refused && !(lo < hi)) return std::nullopt;
     if (d == 0 && slip != Slip::nan_propagates) {
-      const bool outside =
-          slip == Slip::face_plane_outside ? (o <= lo || o >= hi) : (o < lo || o > hi);
+      const bool outside = slip == Slip::face_plane_outside        ? (o <= lo || o >= hi)
+                           : slip == Slip::parallel_never_outside  ? false
+                           : slip == Slip::parallel_bounds_swapped ? (o < hi || o > lo)
+                                                                   : (o < lo || o > hi);
       if (outside) return std::nullopt;
-      continue;
+      if (slip != Slip::parallel_falls_through) continue;
     }
     const real inverse =
         slip == Slip::other_axis_inverse ? 1 / ray.direction[(axis + 1) % 3] : 1 / d;
-    const bool forward = slip == Slip::no_swap || d > 0;
-    const real near_face = forward ? lo : hi, far_face = forward ? hi : lo;
-    const real t_near =
-        slip == Slip::divided_by_inverse ? (near_face - o) / inverse : (near_face - o) * inverse;
-    const real t_far =
-        slip == Slip::divided_by_inverse ? (far_face - o) / inverse : (far_face - o) * inverse;
-    t_enter = slip == Slip::nan_propagates ? std::max(t_near, t_enter) : std::max(t_enter, t_near);
-    t_exit = slip == Slip::nan_propagates ? std::min(t_far, t_exit)
-             : slip == Slip::max_for_exit ? std::max(t_exit, t_far)
-                                          : std::min(t_exit, t_far);
+    const bool forward = slip == Slip::no_swap || (slip == Slip::faces_swapped ? d < 0 : d > 0);
+    const real near_face = forward ? lo : hi;
+    const real far_face = slip == Slip::far_is_near ? near_face : forward ? hi : lo;
+    const auto t_of = [&](real face) {
+      return slip == Slip::divided_by_inverse ? (face - o) / inverse
+             : slip == Slip::o_minus_face     ? (o - face) * inverse
+                                              : (face - o) * inverse;
+    };
+    const real t_near = t_of(near_face), t_far = t_of(far_face);
+    t_enter = slip == Slip::nan_propagates      ? std::max(t_near, t_enter)
+              : slip == Slip::min_for_enter     ? std::min(t_enter, t_near)
+              : slip == Slip::enter_overwritten ? t_near
+                                                : std::max(t_enter, t_near);
+    t_exit = slip == Slip::nan_propagates     ? std::min(t_far, t_exit)
+             : slip == Slip::max_for_exit     ? std::max(t_exit, t_far)
+             : slip == Slip::exit_overwritten ? t_far
+                                              : std::min(t_exit, t_far);
   }
   if (slip == Slip::scaled_enlargement) {
     t_enter *= 1 - k_model_slack;
     t_exit *= 1 + k_model_slack;
+  } else if (slip == Slip::slack_inward) {
+    t_enter += k_model_slack * std::abs(t_enter);
+    t_exit -= k_model_slack * std::abs(t_exit);
+  } else if (slip == Slip::slack_absolute) {
+    t_enter -= k_model_slack;
+    t_exit += k_model_slack;
   } else {
-    t_enter -= k_model_slack * std::abs(t_enter);
-    t_exit += k_model_slack * std::abs(t_exit);
+    if (slip != Slip::enter_not_enlarged) t_enter -= k_model_slack * std::abs(t_enter);
+    if (slip != Slip::exit_not_enlarged) t_exit += k_model_slack * std::abs(t_exit);
   }
-  const BoxSpan span = slip == Slip::not_clipped ? BoxSpan{t_enter, t_exit}
-                                                 : BoxSpan{std::max(t_enter, interval.min),
-                                                           std::min(t_exit, interval.max)};
-  const bool empty =
-      slip == Slip::strict_empty ? !(span.t_enter < span.t_exit) : !(span.t_enter <= span.t_exit);
+  const real enter = slip == Slip::enter_clipped_by_min ? std::min(t_enter, interval.min)
+                                                        : std::max(t_enter, interval.min);
+  const real exit = slip == Slip::exit_clipped_by_max ? std::max(t_exit, interval.max)
+                                                      : std::min(t_exit, interval.max);
+  const BoxSpan span = slip == Slip::not_clipped ? BoxSpan{t_enter, t_exit} : BoxSpan{enter, exit};
+  const bool empty = slip == Slip::strict_empty        ? !(span.t_enter < span.t_exit)
+                     : slip == Slip::empty_before_clip ? !(t_enter <= t_exit)
+                                                       : !(span.t_enter <= span.t_exit);
   if (empty) return std::nullopt;
   return span;
 }
@@ -105,7 +149,10 @@ inline bool same_answer(const std::optional<BoxSpan>& a, const std::optional<Box
   const auto close = [](real x, real y) {
     // A quarter of the reference's slack: about one rounding, so that a span with and one
     // without the enlargement are told apart.
-    return x == y || std::abs(x - y) <= k_model_slack / 4 * std::max(std::abs(x), std::abs(y));
+    // Or both within a few of the smallest normal doubles of 0: a start at 0 or at
+    // numeric_limits<real>::min() is the same slip.
+    return x == y || std::abs(x - y) <= k_model_slack / 4 * std::max(std::abs(x), std::abs(y)) ||
+           std::abs(x - y) <= 4 * std::numeric_limits<real>::min();
   };
   return close(a->t_enter, b->t_enter) && close(a->t_exit, b->t_exit);
 }
@@ -164,6 +211,89 @@ inline const std::vector<KnownMistake>& known_mistakes() {
        "for finite components (and the interval for NaN) first; max and min with a NaN can "
        "silently drop it; see " +
            k_sec_exercise},
+      {Slip::faces_swapped,
+       "hint: your near and far faces are swapped: the ray enters slab i through lo_i when "
+       "d_i > 0 and through hi_i when d_i < 0 (t_near = ((d_i > 0 ? lo_i : hi_i) - o_i) / d_i); "
+       "with them exchanged every entry is an exit and every box is missed; see " +
+           k_sec_slab},
+      {Slip::o_minus_face,
+       "hint: your t's have the wrong sign: t = (b_i - o_i) / d_i, the face minus the origin "
+       "(o_i + t d_i = b_i), not (o_i - b_i) / d_i; see " +
+           k_sec_slab},
+      {Slip::far_is_near,
+       "hint: your exits are entries: t_far is computed from the near face again (or t_exit "
+       "takes the min with t_near): t_far = ((d_i > 0 ? hi_i : lo_i) - o_i) / d_i, and "
+       "t_exit = min(t_exit, t_far); see " +
+           k_sec_slab},
+      {Slip::hi_is_lo,
+       "hint: your answers are those of a box with hi = lo (every slab of zero thickness): "
+       "hi_i is read from box.lo (a copy-paste?); see " +
+           k_sec_slab},
+      {Slip::min_for_enter,
+       "hint: your t_enter is the smallest of the entries: the ray is in the box only once it "
+       "is in all three slabs, so t_enter = max of the entries (and t_exit = min of the "
+       "exits); see " +
+           k_sec_slab},
+      {Slip::enter_overwritten,
+       "hint: your t_enter is the last axis's entry: each axis overwrites it (t_enter = t_near); "
+       "keep the largest, t_enter = max(t_enter, t_near); see " +
+           k_sec_slab},
+      {Slip::exit_overwritten,
+       "hint: your t_exit is the last axis's exit: each axis overwrites it (t_exit = t_far); "
+       "keep the smallest, t_exit = min(t_exit, t_far); see " +
+           k_sec_slab},
+      {Slip::enter_starts_at_zero,
+       "hint: your t_enter starts at 0 (or another value >= 0, such as "
+       "numeric_limits<real>::min(), the smallest positive double), not at -inf: from inside "
+       "the box, or with an interval below 0, t_enter is negative; start with t_enter = -inf "
+       "and let the clipping to interval.min do the rest; see " +
+           k_sec_exercise},
+      {Slip::parallel_never_outside,
+       "hint: a ray parallel to a slab (d_i = 0) outside it (o_i < lo_i or o_i > hi_i) is a "
+       "miss, and you do not refuse it (the test needs || between the two, not &&); see " +
+           k_sec_zero},
+      {Slip::parallel_bounds_swapped,
+       "hint: with d_i = 0 you refuse rays inside the slab: outside is o_i < lo_i || o_i > "
+       "hi_i, lo and hi in their places; see " +
+           k_sec_zero},
+      {Slip::parallel_falls_through,
+       "hint: with d_i = 0 you decide the slab and then go on into the arithmetic with 1 / d_i "
+       "= +-inf (d_i > 0 is false for +0, so the near face is hi_i and t_near = +inf): after "
+       "the d_i == 0 test, continue with the next axis; see " +
+           k_sec_zero},
+      {Slip::flat_box_refused,
+       "hint: you refuse a box of zero thickness (lo_i == hi_i, a flat triangle's box): only "
+       "lo_i > hi_i holds no point, test !(lo_i <= hi_i); see " +
+           k_sec_exercise},
+      {Slip::slack_inward,
+       "hint: your slack moves the ends inward (t_enter up, t_exit down): the span must grow, "
+       "t_enter -= slack |t_enter| and t_exit += slack |t_exit|; see " +
+           k_sec_fix},
+      {Slip::slack_absolute,
+       "hint: your slack is absolute (t_enter - slack, t_exit + slack): the rounding error of t "
+       "is relative, move each end by slack |t|; see " +
+           k_sec_fix},
+      {Slip::exit_not_enlarged,
+       "hint: only your t_enter is moved outward: t_exit must move up too, by slack |t_exit|; "
+       "see " +
+           k_sec_fix},
+      {Slip::enter_not_enlarged,
+       "hint: only your t_exit is moved outward: t_enter must move down too, by slack "
+       "|t_enter|; see " +
+           k_sec_fix},
+      {Slip::enter_clipped_by_min,
+       "hint: your t_enter is clipped with min(t_enter, interval.min): the span starts at "
+       "max(t_enter, interval.min), the later of the two; see " +
+           k_sec_exercise},
+      {Slip::exit_clipped_by_max,
+       "hint: your t_exit is clipped with max(t_exit, interval.max): the span ends at "
+       "min(t_exit, interval.max), the earlier of the two; see " +
+           k_sec_exercise},
+      {Slip::empty_before_clip,
+       "hint: you test t_enter <= t_exit before clipping and return the clipped span "
+       "unchecked: test the clipped ends, max(t_enter, interval.min) <= min(t_exit, "
+       "interval.max); see " +
+           k_sec_exercise},
       {Slip::no_enlargement,
        "hint: your answers are the naive slab test's: rounded t_enter and t_exit compared as "
        "they come miss a ray that grazes an edge; move t_enter down and t_exit up by 2 gamma(3) "
@@ -171,6 +301,67 @@ inline const std::vector<KnownMistake>& known_mistakes() {
            k_sec_fix},
   };
   return mistakes;
+}
+
+// When no model reproduces a span: which end is wrong and what it equals among the per-axis
+// t's (entries, exits, their negatives), the interval's ends and 0, in the page's symbols.
+// A miss where the ray touches the box: the per-axis spans and where they overlap. Empty when
+// both ends are right, or when the reference itself misses.
+inline std::string locate(const Ray& ray, const Box& box, const Interval& interval,
+                          const std::optional<BoxSpan>& got) {
+  const std::optional<BoxSpan> right = model(Slip::none, ray, box, interval);
+  if (!right || (got && (std::isnan(got->t_enter) || std::isnan(got->t_exit)))) return "";
+  const auto near = [](real x, real y) {
+    return x == y || std::abs(x - y) <= 4 * k_model_slack * std::max(std::abs(x), std::abs(y));
+  };
+  const bool enter_ok = got && near(got->t_enter, right->t_enter),
+             exit_ok = got && near(got->t_exit, right->t_exit);
+  if (enter_ok && exit_ok) return "";
+  struct Named {
+    std::string name;
+    real t;
+  };
+  std::vector<Named> candidates;
+  std::string table;
+  const char* axes = "xyz";
+  for (int axis = 0; axis < 3; ++axis) {
+    const real o = ray.origin[axis], d = ray.direction[axis];
+    if (d == 0) continue;
+    const std::string i(1, axes[axis]);
+    const real t_near = ((d > 0 ? box.lo[axis] : box.hi[axis]) - o) / d;
+    const real t_far = ((d > 0 ? box.hi[axis] : box.lo[axis]) - o) / d;
+    table +=
+        std::string(table.empty() ? "" : ", ") + i + " [" + num(t_near) + ", " + num(t_far) + "]";
+    candidates.push_back({"the entry of axis " + i, t_near});
+    candidates.push_back({"the exit of axis " + i, t_far});
+    candidates.push_back({"minus the entry of axis " + i, -t_near});
+    candidates.push_back({"minus the exit of axis " + i, -t_far});
+  }
+  candidates.push_back({"interval.min", interval.min});
+  candidates.push_back({"interval.max", interval.max});
+  candidates.push_back({"0", 0});
+  const auto which = [&](real t) {
+    for (const Named& c : candidates)
+      if (near(t, c.t)) return ": it is " + c.name;
+    return std::string(": none of the per-axis t's");
+  };
+  if (!got)
+    return "hint: you return a miss, but the three slabs overlap from t = " + num(right->t_enter) +
+           " to " + num(right->t_exit) + " within the interval. Per axis [entry, exit]: " + table +
+           "; t_enter = max(entries, interval.min), t_exit = min(exits, interval.max), a miss "
+           "only when t_enter > t_exit; see " +
+           k_sec_slab;
+  std::string said = "hint: ";
+  if (!enter_ok)
+    said += "your t_enter (" + num(got->t_enter) + ") is wrong" + which(got->t_enter) +
+            " (the right one is " + num(right->t_enter) + ")";
+  if (!exit_ok)
+    said += std::string(enter_ok ? "" : "; ") + "your t_exit (" + num(got->t_exit) + ") is wrong" +
+            which(got->t_exit) + " (the right one is " + num(right->t_exit) + ")";
+  said += enter_ok ? "; your t_enter is right" : exit_ok ? "; your t_exit is right" : "";
+  return said + ". Per axis [entry, exit]: " + table +
+         "; t_enter = max(entries, interval.min), t_exit = min(exits, interval.max); see " +
+         k_sec_slab;
 }
 
 // The hint for a wrong answer on one case: the first model that reproduces it (on this case
@@ -192,7 +383,8 @@ inline std::string diagnose_case(const Case& c, const std::optional<BoxSpan>& go
                                intersect(p.ray, p.box, p.interval));
     if (all) return m.hint;
   }
-  return otherwise;
+  const std::string located = locate(c.ray, c.box, c.interval, got);
+  return located.empty() ? otherwise : located;
 }
 
 }  // namespace rt::ch09_test

@@ -39,6 +39,14 @@ const std::vector<Case>& probes() {
       {{{0, 1, -2}, {0.3, 0, 0.2}}, {{-1, 1, -3}, {1, 1, -1}}},
       {{{-0.5, 1.75, 2}, {0.1, -0.0, -1}}, k_box},
       {{{0.25, 1, -2.2}, {0.1, 0.2, 0.9}}, k_box, Interval::closed(-k_infinity, k_infinity)},
+      // Into the box through its corner lo, at t = 2 on all three axes at once.
+      {{{-3.25, -0.5, -4.5}, {1, 0.5, 0.75}}, k_box},
+      // A finite interval.max inside the span: clipping decides t_exit.
+      {{{2, 3, 1}, {-0.45, -0.31, -0.72}}, k_box, Interval::closed(0, 4.5)},
+      // Along x only, through a box flat in x: the one slab gives t_enter == t_exit = 3.125.
+      {{{-2, 1, -2}, {0.8, 0, 0}},
+       {{0.5, 0.5, -3}, {0.5, 1.75, -1.5}},
+       Interval::closed(-k_infinity, k_infinity)},
   };
   return cases;
 }
@@ -272,15 +280,30 @@ TEST_CASE("NaN input is a miss, never a span with a NaN end", "[exercise][ch09]"
       {ray, {{0.75, 0.5, -3}, {-1.25, 1.75, -1.5}}},  // lo > hi on x: no point at all
   };
   Failures failures("NaN or infinite input, or lo > hi: a miss");
+  // Which input of the case is degenerate, in the contract's words.
+  const auto degenerate = [](const Case& c) -> std::string {
+    if (!is_finite(c.ray.origin)) return "a NaN or infinite origin o";
+    if (!is_finite(c.ray.direction)) return "a NaN or infinite direction d";
+    if (!is_finite(c.box.lo) || !is_finite(c.box.hi)) return "a NaN or infinite box corner";
+    if (std::isnan(c.interval.min) || std::isnan(c.interval.max))
+      return "a NaN end of the interval";
+    return "a box with lo > hi";
+  };
   for (const Case& c : cases) {
     const std::optional<BoxSpan> got = intersect(c.ray, c.box, c.interval);
     failures.record(!got, 1, [&] {
+      const std::string which = degenerate(c);
       return case_text(c) + "\n  expected a miss\n  got      " + span_text(got) + "\n" +
-             diagnose_case(
-                 c, got, probes(),
-                 "hint: this input is degenerate (NaN or infinity, or lo > hi): test for it "
-                 "first and return a miss; see " +
-                     k_sec_exercise);
+             (which == "a box with lo > hi"
+                  ? "hint: a box with lo > hi on some axis holds no point: test !(lo_i <= hi_i) "
+                    "first and return a miss; see " +
+                        k_sec_exercise
+                  : "hint: NaN or infinite input must be a miss, and you return a span for " +
+                        which +
+                        ": test the origin, the direction and the box for finite components "
+                        "(and the interval for NaN) first; max and min with a NaN can silently "
+                        "drop it; see " +
+                        k_sec_exercise);
     });
   }
   expect_none(failures);

@@ -60,3 +60,43 @@ rt_mistake(CHAPTER 09 NAME parallel_by_epsilon FILE box.cpp
   REPLACE "if (d == 0) {" "if (std::abs(d) < 1e-12) {"
   TEST "a tiny direction component (1e-200) is not parallel: the ray crosses the slab far out"
   HINT "a small d_i is an ordinary")
+
+# --- issue 15, the second audit's mistakes (/work/audit2), and more of their kinds -----------
+rt_mistake(CHAPTER 09 NAME near_far_faces_swapped FILE box.cpp
+  REPLACE "const real t_near = ((d > 0 ? lo : hi) - o) * inverse;" "const real t_near = ((d < 0 ? lo : hi) - o) * inverse;"
+          "const real t_far = ((d > 0 ? hi : lo) - o) * inverse;" "const real t_far = ((d < 0 ? hi : lo) - o) * inverse;"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your near and far faces are swapped")
+rt_mistake(CHAPTER 09 NAME slack_inward FILE box.cpp
+  REPLACE "t_enter -= k_slab_slack * std::abs(t_enter);" "t_enter += k_slab_slack * std::abs(t_enter);"
+          "t_exit += k_slab_slack * std::abs(t_exit);" "t_exit -= k_slab_slack * std::abs(t_exit);"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your slack moves the ends inward")
+rt_mistake(CHAPTER 09 NAME clip_min_max_swapped FILE box.cpp
+  REPLACE "std::max(t_enter, interval.min)" "std::min(t_enter, interval.min)"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "clipped with min\\(t_enter, interval.min\\)")
+rt_mistake(CHAPTER 09 NAME t_enter_starts_at_0 FILE box.cpp
+  REPLACE "real t_enter = -k_infinity, t_exit = k_infinity;" "real t_enter = 0, t_exit = k_infinity;"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "your t_enter starts at 0")
+rt_mistake(CHAPTER 09 NAME exit_clipped_by_max FILE box.cpp
+  REPLACE "std::min(t_exit, interval.max)" "std::max(t_exit, interval.max)"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "clipped with max\\(t_exit, interval.max\\)")
+rt_mistake(CHAPTER 09 NAME hi_read_from_lo FILE box.cpp
+  REPLACE "const real lo = box.lo[axis], hi = box.hi[axis];" "const real lo = box.lo[axis], hi = box.lo[axis];"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "a box with hi = lo")
+rt_mistake(CHAPTER 09 NAME t_enter_overwritten FILE box.cpp
+  REPLACE "t_enter = std::max(t_enter, t_near);" "t_enter = t_near;"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t_enter is the last axis's entry")
+rt_mistake(CHAPTER 09 NAME empty_tested_before_clipping FILE box.cpp
+  REPLACE "if (!(span.t_enter <= span.t_exit)) return std::nullopt;" "if (!(t_enter <= t_exit)) return std::nullopt;"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "you test t_enter <= t_exit before clipping")
+rt_mistake(CHAPTER 09 NAME parallel_without_continue FILE box.cpp
+  REPLACE "if (o < lo || o > hi) return std::nullopt; continue;" "if (o < lo || o > hi) return std::nullopt;"
+  TEST "direction components of +0 and -0: parallel to a slab, inside it or not"
+  HINT "after the d_i == 0 test, continue")
