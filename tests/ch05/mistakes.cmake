@@ -151,3 +151,48 @@ rt_mistake(CHAPTER 05 NAME barycentric_normal_reversed FILE triangle_barycentric
   REPLACE "const vec3 n = glm::cross(edge_b, edge_c);" "const vec3 n = glm::cross(edge_c, edge_b);"
   TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
   HINT "your weights are all negated")
+# The second audit's mistakes (issue 15), named by localising hints: which weight or which
+# hits are wrong, and how.
+rt_mistake(CHAPTER 05 NAME alpha_uses_corner_a FILE triangle_barycentric.cpp
+  REPLACE "signed_area(point, triangle.b, triangle.c)" "signed_area(triangle.a, triangle.b, triangle.c)"
+  TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
+  HINT "only your alpha is wrong .*yours is 1: its numerator is the whole triangle's")
+rt_mistake(CHAPTER 05 NAME second_edge_not_from_u FILE triangle_barycentric.cpp
+  REPLACE "return glm::dot(n, glm::cross(v - u, w - u));" "return glm::dot(n, glm::cross(v - u, w));"
+  TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
+  HINT "second vector as w itself, not w - u")
+rt_mistake(CHAPTER 05 NAME only_negative_rejected FILE triangle_barycentric.cpp
+  REPLACE "  const bool some_positive = w_a > 0 || w_b > 0 || w_c > 0;\n" ""
+          "if (some_negative && some_positive) return std::nullopt;" "if (some_negative) return std::nullopt;"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "you miss exactly the hits from the front")
+rt_mistake(CHAPTER 05 NAME weight_exponent_once FILE triangle_barycentric.cpp
+  REPLACE "x.exponent + y.exponent - 2 * e" "x.exponent + y.exponent - e"
+  TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
+  HINT "exact powers of two times the right ones")
+rt_mistake(CHAPTER 05 NAME n_normalized_first FILE triangle_barycentric.cpp
+  REPLACE "const vec3 n = glm::cross(edge_b, edge_c);" "const vec3 n = glm::normalize(glm::cross(edge_b, edge_c));"
+  TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
+  HINT "or n was normalised before the areas")
+# More of the kinds no model lists, each named by a localiser.
+rt_mistake(CHAPTER 05 NAME inside_test_or FILE triangle_barycentric.cpp
+  REPLACE "if (some_negative && some_positive) return std::nullopt;" "if (some_negative || some_positive) return std::nullopt;"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "you miss every hit, from the front and from the back")
+rt_mistake(CHAPTER 05 NAME w_b_not_compared FILE triangle_barycentric.cpp
+  REPLACE "const bool some_negative = w_a < 0 || w_b < 0 || w_c < 0;" "const bool some_negative = w_a < 0 || w_c < 0;"
+          "const bool some_positive = w_a > 0 || w_b > 0 || w_c > 0;" "const bool some_positive = w_a > 0 || w_c > 0;"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "it passes beyond the edge ca [(]w_b = d.[(]c x a[)][)]")
+rt_mistake(CHAPTER 05 NAME point_unit_direction FILE triangle_barycentric.cpp
+  REPLACE "Hit hit{t, ray.origin + t * ray.direction," "Hit hit{t, ray.origin + t * glm::normalize(ray.direction),"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "s = t / [|]d[|], the point goes along the unit direction")
+rt_mistake(CHAPTER 05 NAME edge_not_from_a FILE triangle_barycentric.cpp
+  REPLACE "const vec3 edge_b = triangle.b - triangle.a, edge_c = triangle.c - triangle.a;" "const vec3 edge_b = triangle.b, edge_c = triangle.c - triangle.a;"
+  TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
+  HINT "your weights change when the point and the triangle move together")
+rt_mistake(CHAPTER 05 NAME interval_max_ignored FILE triangle_barycentric.cpp
+  REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;" "if (!(t >= interval.min) || !std::isfinite(t)) return std::nullopt;"
+  TEST "the interval decides whether the hit counts"
+  HINT "accepts t = 2 beyond interval.max")

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "../ch04/triangle_range_cases.h"
+#include "barycentric_models.h"
 #include "moller_trumbore.h"
 #include "rt/basis.h"
 #include "rt/exact.h"
@@ -282,36 +283,146 @@ bool same_hit(const HitResult& x, const HitResult& y, real tolerance) {
          test::relative_distance(x->barycentric, y->barycentric) <= tolerance;
 }
 
-// The first output of `got` that differs from `expected`, and the hint for it.
-std::string output_hint(const HitResult& expected, const HitResult& got) {
+// Exercise 2's weights in the page's notation, for the localising hints.
+const test::ch05::WeightNotation k_ex2_notation{
+    {"alpha", "beta", "gamma"},
+    {"alpha = w_a / D with w_a = d.(b x c)", "beta = w_b / D with w_b = d.(c x a)",
+     "gamma = w_c / D with w_c = d.(a x b)"},
+    "divide w_a, w_b, w_c by their sum D = w_a + w_b + w_c itself, with its sign (D = n.d is "
+    "negative for a front hit, and so are the w's: the signs cancel)",
+    "divide w_a, w_b, w_c by their sum D = w_a + w_b + w_c, so that the weights sum to 1",
+    k_expanded};
+
+// The w's of the page's computation, for saying why a ray hits or misses.
+struct Ws {
+  real a, b, c, sum;
+};
+Ws ws_of(const Ray& ray, const Triangle& tri) {
+  const vec3& d = ray.direction;
+  const vec3 a = tri.a - ray.origin, b = tri.b - ray.origin, c = tri.c - ray.origin;
+  const real w_a = triple_product_adaptive(d, b, c), w_b = triple_product_adaptive(d, c, a),
+             w_c = triple_product_adaptive(d, a, b);
+  return {w_a, w_b, w_c, w_a + w_b + w_c};
+}
+std::string side_of(const Ws& w) {
+  return w.sum < 0 ? "from the front (n.d < 0: w_a, w_b, w_c and their sum D all <= 0)"
+                   : "from the back (n.d > 0: w_a, w_b, w_c and their sum D all >= 0)";
+}
+
+std::string output_hint(const Ray& ray, const Triangle& tri, const Interval& interval,
+                        const HitResult& expected, const HitResult& got);
+
+// Why this ray hits or misses, when your code says the other.
+std::string hit_or_miss_hint(const Ray& ray, const Triangle& tri, const Interval& interval,
+                             const HitResult& expected) {
+  const Ws w = ws_of(ray, tri);
+  // Your code on the whole line: a hit there says your inside test is right and your t is not.
+  const Interval line_interval = Interval::closed(-k_infinity, k_infinity);
+  const HitResult on_line = intersect(ray, tri, line_interval);
+  const HitResult right_on_line = model(ray, tri, line_interval, Slip::none);
+  if (expected && on_line && right_on_line &&
+      test::relative_distance(on_line->t, right_on_line->t) > k_same_tolerance)
+    return "hint: with the whole line [-inf, inf] as the interval your code hits this ray, at t "
+           "= " +
+           num(on_line->t) + " (the right t is " + num(right_on_line->t) +
+           "): your inside test is right, your t is not, and falls outside the interval. " +
+           output_hint(ray, tri, line_interval, right_on_line, on_line).substr(6);
+  if (expected)
+    return "hint: this ray hits the triangle " + side_of(w) + ", at t = " + num(expected->t) +
+           " in the interval " + text(interval) +
+           ": inside means the three w's share a sign (zeros allowed), negative from the front, "
+           "positive from the back" +
+           k_ex2;
+  const bool agree = !((w.a < 0 || w.b < 0 || w.c < 0) && (w.a > 0 || w.b > 0 || w.c > 0));
+  if (!agree) {
+    // The w's whose sign differs from D's: the edges the ray passes beyond.
+    const char* edges[3] = {"bc (w_a = d.(b x c))", "ca (w_b = d.(c x a))", "ab (w_c = d.(a x b))"};
+    const real each[3] = {w.a, w.b, w.c};
+    std::vector<std::string> beyond;
+    for (int i = 0; i < 3; ++i)
+      if (each[i] != 0 && (each[i] < 0) != (w.sum < 0)) beyond.push_back(edges[i]);
+    return "hint: this ray misses: it passes beyond the edge " + test::ch05::list_of(beyond) +
+           ", whose w has the sign opposite to the other w's; your inside test lets it through: "
+           "does it compare " +
+           (beyond.size() == 1 ? "that w, with that formula" : "those w's, with those formulas") +
+           "? Miss when some w < 0 and some w > 0" + k_ex2;
+  }
+  const HitResult line = model(ray, tri, Interval::closed(-k_infinity, k_infinity), Slip::none);
+  if (line)
+    return "hint: this ray's line meets the triangle at t = " + num(line->t) +
+           (line->t < 0 ? ", behind the origin," : "") + " which is not in the interval " +
+           text(interval) + ": a miss; accept t only if interval.contains(t)" + k_ex2;
+  return "hint: this ray misses: it is parallel to the plane, or the triangle is degenerate "
+         "(D = w_a + w_b + w_c = 0), or something is NaN or infinite" +
+         k_ex2;
+}
+
+// Which output of `got` differs from `expected`, how, and the hint for it.
+std::string output_hint(const Ray& ray, const Triangle& tri, const Interval& interval,
+                        const HitResult& expected, const HitResult& got) {
   if (expected.has_value() != got.has_value())
-    return expected
-               ? "hint: this ray hits the triangle: all three w's have the sign of their sum (or "
-                 "are 0) and t is in "
-                 "the interval" +
-                     k_ex2
-               : "hint: this ray misses: two w's have opposite signs, or t is not in the interval" +
-                     k_ex2;
+    return hit_or_miss_hint(ray, tri, interval, expected);
   if (!got) return "";
+  const std::string which = test::ch05::which_outputs_wrong(*got, *expected, k_same_tolerance);
   // How the wrong output relates to the right one (a sign, a factor, float), when it says.
-  const auto with = [](const std::string& looks, const std::string& property) {
-    return looks.empty() ? "hint: " + property : "hint: " + looks + ". " + property;
+  const auto with = [&](const std::string& looks, const std::string& property) {
+    return "hint: " + which + (looks.empty() ? ": " : ". " + looks + ". ") + property;
   };
-  if (test::relative_distance(got->t, expected->t) > k_same_tolerance)
-    return with(test::looks_like(got->t, expected->t, "t"),
-                "t = n.(A - o) / n.d with n = (B - A) x (C - A), both dot products with "
-                "rt::dot_adaptive" +
-                    k_ex2);
-  if (test::relative_distance(got->point, expected->point) > k_same_tolerance)
-    return with(test::looks_like(got->point, expected->point, "point"),
-                "your t is right, and the point is o + t d" + k_ex2);
-  if (test::relative_distance(got->normal, expected->normal) > k_same_tolerance)
-    return with(test::looks_like(got->normal, expected->normal, "normal"),
-                "the normal is the unit vector of n = (B - A) x (C - A), the same on both sides "
-                "(rt::unit_vector_of)" +
-                    k_ex2);
-  if (got->front_face != expected->front_face)
-    return "hint: your front_face is wrong: front_face = (n.d < 0)" + k_ex2;
+  const vec3& d = ray.direction;
+  const vec3 n = glm::cross(tri.b - tri.a, tri.c - tri.a);
+  const std::vector<test::Quantity> lengths = {{"|d|", glm::length(d)}, {"|n|", glm::length(n)}};
+  if (test::relative_distance(got->t, expected->t) > k_same_tolerance) {
+    const std::string looks =
+        test::ch05::weight_near(got->t * expected->t, 1)
+            ? "your t (" + num(got->t) + ") is 1 / t: n.d / n.(A - o), the fraction upside down"
+            : test::looks_like(got->t, expected->t, "t", lengths);
+    // The point o + t d follows from a wrong t: say so in a few words.
+    Hit others = *got;
+    others.t = expected->t;
+    if (test::relative_distance(got->point, ray.origin + got->t * d) <= k_model_tolerance)
+      others.point = expected->point;
+    const std::string rest = test::ch05::which_outputs_wrong(others, *expected, k_same_tolerance);
+    const std::string wrong_t =
+        "your t is wrong" +
+        std::string(others.point == expected->point ? ", and the point o + t d with it" : "") +
+        (rest.empty() ? " (the rest is right)" : "; " + rest);
+    return "hint: " + wrong_t + (looks.empty() ? ": " : ". " + looks + ". ") +
+           "t = n.(A - o) / n.d, both dot products by rt::dot_adaptive" + k_ex2;
+  }
+  if (test::relative_distance(got->point, expected->point) > k_same_tolerance) {
+    // Where your point lies relative to the ray: o + s d for some s, or t d without o.
+    std::string looks;
+    const vec3 from_o = got->point - ray.origin;
+    const real s = glm::dot(from_o, d) / glm::dot(d, d);
+    const vec3 offset = got->point - (ray.origin + got->t * d);
+    const char* corners[3] = {"A", "B", "C"};
+    const vec3 corner_of[3] = {tri.a, tri.b, tri.c};
+    for (int i = 0; i < 3 && looks.empty(); ++i)
+      if (test::relative_distance(offset, corner_of[i] - ray.origin) <= k_model_tolerance)
+        looks =
+            std::string("your point is ") + corners[i] + " + t d: the ray starts at o, p = o + t d";
+    if (!looks.empty())
+      ;  // a corner for the origin, said above
+    else if (test::relative_distance(got->point, got->t * d) <= k_model_tolerance)
+      looks = "your point is t d: the origin o is not added";
+    else if (glm::length(from_o - s * d) <= k_model_tolerance * glm::length(from_o))
+      looks = "your point is o + s d with s = " + num(s) + ", not t = " + num(got->t) +
+              (test::ch05::weight_near(s * glm::length(d), got->t)
+                   ? ": s = t / |d|, the point goes along the unit direction d / |d|, while t "
+                     "counts lengths of d itself"
+                   : "");
+    else
+      looks = test::looks_like(got->point, expected->point, "point");
+    return with(looks, "the point is o + t d, with your t" + k_ex2);
+  }
+  if (glm::length(got->normal - expected->normal) > k_same_tolerance)
+    return with(test::looks_like(got->normal, expected->normal, "normal", lengths),
+                "the normal is the unit vector of n = (B - A) x (C - A), on both sides" + k_ex2);
+  if (got->front_face != expected->front_face) return with("", "front_face = (n.d < 0)" + k_ex2);
+  const std::string relation =
+      test::ch05::weights_relation(got->barycentric, expected->barycentric, k_ex2_notation,
+                                   {{"|d|", glm::length(d)}, {"|n|", glm::length(n)}});
+  if (!relation.empty()) return "hint: " + which + ". " + relation.substr(6);
   return with(
       test::looks_like(got->barycentric, expected->barycentric, "weights (alpha, beta, gamma)"),
       "(alpha, beta, gamma) = (w_a, w_b, w_c) / (w_a + w_b + w_c), in the order a, b, c" +
@@ -327,7 +438,7 @@ std::string hit_hint(const Ray& ray, const Triangle& tri, const Interval& interv
     if (m && same_hit(m, got, k_model_tolerance) && !same_hit(m, expected, k_same_tolerance))
       return hint_of(s);
   }
-  return output_hint(expected, got);
+  return output_hint(ray, tri, interval, expected, got);
 }
 
 // Scenarios' hits, checked output by output against the right answer: one message for all,
@@ -338,6 +449,51 @@ struct HitCase {
   Triangle triangle;
   Interval interval;
 };
+// Which of the hits a code misses, when that set says something: exactly those from one side
+// (the w's of a front hit are all negative, of a back hit all positive), or every hit.
+std::string missed_hits_hint(const std::vector<HitCase>& cases,
+                             const std::vector<HitResult>& expected,
+                             const std::vector<HitResult>& got) {
+  int front = 0, back = 0, front_missed = 0, back_missed = 0;
+  const Interval line = Interval::closed(-k_infinity, k_infinity);
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (!expected[i]) continue;
+    // A missed hit that your code finds on the whole line, at another t: a t problem, which
+    // the case's own hint says.
+    if (!got[i]) {
+      const HitResult on_line = intersect(cases[i].ray, cases[i].triangle, line);
+      const HitResult right = model(cases[i].ray, cases[i].triangle, line, Slip::none);
+      if (on_line && right && test::relative_distance(on_line->t, right->t) > k_same_tolerance)
+        return "";
+    }
+    (expected[i]->front_face ? front : back) += 1;
+    if (!got[i]) (expected[i]->front_face ? front_missed : back_missed) += 1;
+  }
+  if (front == 0 || back == 0 || front_missed + back_missed == 0) return "";
+  const std::string share =
+      "inside means the three w's share a sign, either sign (zeros allowed): miss only when some "
+      "w < 0 AND some w > 0" +
+      k_ex2;
+  if (front_missed == front && back_missed == 0)
+    return "hint: you miss exactly the hits from the front (n.d < 0, where w_a, w_b, w_c and "
+           "their sum D are all negative); every hit from the back (all positive) is right: "
+           "your test refuses negative w's, or a negative D? " +
+           share;
+  if (back_missed == back && front_missed == 0)
+    return "hint: you miss exactly the hits from the back (n.d > 0, where w_a, w_b, w_c and "
+           "their sum D are all positive); every hit from the front (all negative) is right: "
+           "your test refuses positive w's, or a positive D? " +
+           share;
+  if (front_missed == front && back_missed == back)
+    return "hint: you miss every hit, from the front and from the back, also through the "
+           "middle of the triangle: either your inside test refuses w's that share a sign (|| "
+           "where && belongs: miss when some w < 0 AND some w > 0), or one w has the wrong "
+           "formula (two w's that are negatives of each other never share a sign): w_a = "
+           "d.(b x c), w_b = d.(c x a), w_c = d.(a x b)" +
+           k_ex2;
+  return "";
+}
+
 void expect_hits(const std::string& property, const std::vector<HitCase>& cases) {
   std::vector<HitResult> expected, got;
   for (const HitCase& c : cases) {
@@ -359,16 +515,20 @@ void expect_hits(const std::string& property, const std::vector<HitCase>& cases)
       break;
     }
   }
+  // Else, which hits are missed: those from one side only, or all of them.
+  const std::string missed = whole.empty() ? missed_hits_hint(cases, expected, got) : "";
   test::Failures failures(property);
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const HitCase& c = cases[i];
+    const bool missed_hit = expected[i] && !got[i];
     failures.record(same_hit(got[i], expected[i], k_same_tolerance),
                     expected[i].has_value() != got[i].has_value() ? 2 : 1, [&] {
                       return "  " + c.scenario + ": ray " + text(c.ray) + ", triangle " +
                              text(c.triangle) + ", interval " + text(c.interval) + "\n  expected " +
                              text(expected[i]) + "\n  got      " + text(got[i]) + "\n" +
-                             (!whole.empty()
-                                  ? whole
+                             (!whole.empty() ? whole
+                              : missed_hit && !missed.empty()
+                                  ? missed
                                   : hit_hint(c.ray, c.triangle, c.interval, expected[i], got[i]));
                     });
   }
@@ -382,13 +542,15 @@ enum class WeightSlip {
   lengths_signed,  // the same lengths with the sign of n.((v - u) x (w - u)): the height not
                    // dropped
   xy_dropped,  // the weights of the point and the corners with z dropped (projected along z, not n)
-  not_divided,        // n.((v - u) x (w - u)) not divided by n.n
-  order_swapped,      // (beta, alpha, gamma)
-  divided_by_length,  // divided by |n| instead of n.n
-  alpha_reversed,     // area(p, c, b): one weight's corners in the other order
-  beta_reversed,      // area(a, c, p)
-  gamma_reversed,     // area(b, a, p)
-  normal_reversed,    // n = (c - a) x (b - a): every signed area negated, n.n not
+  not_divided,               // n.((v - u) x (w - u)) not divided by n.n
+  order_swapped,             // (beta, alpha, gamma)
+  divided_by_length,         // divided by |n| instead of n.n
+  alpha_reversed,            // area(p, c, b): one weight's corners in the other order
+  beta_reversed,             // area(a, c, p)
+  gamma_reversed,            // area(b, a, p)
+  normal_reversed,           // n = (c - a) x (b - a): every signed area negated, n.n not
+  first_vector_not_from_u,   // n.(v x (w - u)): the first vector not taken from u
+  second_vector_not_from_u,  // n.((v - u) x w): the second vector not taken from u
 };
 
 std::string hint_of(WeightSlip s) {
@@ -421,8 +583,20 @@ std::string hint_of(WeightSlip s) {
              k_areas;
     case WeightSlip::divided_by_length:
       return "hint: your weights are |n| times too large: each signed area n.((v - u) x (w - u)) "
-             "is |n| times an area, so divide by n.n = |n|^2, not by |n|" +
+             "is |n| times an area, so divide by n.n = |n|^2, not by |n|; or n was normalised "
+             "before the areas (then n.n = 1, and the areas lose their factor |n| too): n = "
+             "(b - a) x (c - a) as it is" +
              k_areas;
+    case WeightSlip::first_vector_not_from_u:
+    case WeightSlip::second_vector_not_from_u: {
+      const bool first = s == WeightSlip::first_vector_not_from_u;
+      return std::string("hint: your signed areas take the ") + (first ? "first" : "second") +
+             " vector as " + (first ? "v" : "w") + " itself, not " + (first ? "v - u" : "w - u") +
+             ": n." + (first ? "(v x (w - u))" : "((v - u) x w)") +
+             " changes when the whole scene moves; each area is n.((v - u) x (w - u)), both "
+             "vectors from u" +
+             k_areas;
+    }
     case WeightSlip::alpha_reversed:
     case WeightSlip::beta_reversed:
     case WeightSlip::gamma_reversed: {
@@ -439,7 +613,8 @@ std::string hint_of(WeightSlip s) {
              " / area(a, b, c)" + k_areas;
     }
     case WeightSlip::normal_reversed:
-      return "hint: your weights are all negated: your n is (c - a) x (b - a); with n = "
+      return "hint: your weights are all negated: your n is (c - a) x (b - a), or each signed "
+             "area is n.((w - u) x (v - u)) with its two vectors the other way round; with n = "
              "(b - a) x (c - a) the signed areas n.((v - u) x (w - u)) have the sign of the "
              "winding a, b, c" +
              k_areas;
@@ -465,7 +640,9 @@ std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s)
   const real area = glm::dot(n, n);
   if (!(area > 0) || !std::isfinite(area)) return std::nullopt;
   const auto signed_area = [&](const vec3& u, const vec3& v, const vec3& w) {
-    const vec3 x = glm::cross(v - u, w - u);
+    const vec3 x = s == WeightSlip::first_vector_not_from_u    ? glm::cross(v, w - u)
+                   : s == WeightSlip::second_vector_not_from_u ? glm::cross(v - u, w)
+                                                               : glm::cross(v - u, w - u);
     if (s == WeightSlip::unsigned_areas) return glm::length(n) * glm::length(x);
     if (s == WeightSlip::lengths_signed)
       return std::copysign(glm::length(n) * glm::length(x), glm::dot(n, x));
@@ -482,11 +659,18 @@ std::optional<vec3> weight_model(const vec3& p, const Triangle& t, WeightSlip s)
   return s == WeightSlip::order_swapped ? vec3(beta, alpha, gamma) : vec3(alpha, beta, gamma);
 }
 
-const std::initializer_list<WeightSlip> k_weight_slips = {
-    WeightSlip::not_divided,    WeightSlip::order_swapped, WeightSlip::lengths_signed,
-    WeightSlip::unsigned_areas, WeightSlip::xy_dropped,    WeightSlip::divided_by_length,
-    WeightSlip::alpha_reversed, WeightSlip::beta_reversed, WeightSlip::gamma_reversed,
-    WeightSlip::normal_reversed};
+const std::initializer_list<WeightSlip> k_weight_slips = {WeightSlip::not_divided,
+                                                          WeightSlip::order_swapped,
+                                                          WeightSlip::lengths_signed,
+                                                          WeightSlip::unsigned_areas,
+                                                          WeightSlip::xy_dropped,
+                                                          WeightSlip::divided_by_length,
+                                                          WeightSlip::alpha_reversed,
+                                                          WeightSlip::beta_reversed,
+                                                          WeightSlip::gamma_reversed,
+                                                          WeightSlip::normal_reversed,
+                                                          WeightSlip::first_vector_not_from_u,
+                                                          WeightSlip::second_vector_not_from_u};
 
 bool same_weights(const std::optional<vec3>& x, const std::optional<vec3>& y, real tolerance) {
   if (x.has_value() != y.has_value()) return false;
@@ -519,16 +703,74 @@ std::string whole_weight_hint(const std::vector<WeightCase>& cases) {
   return "";
 }
 
+// Exercise 1's weights in the page's notation, for the localising hints.
+const test::ch05::WeightNotation k_ex1_notation{
+    {"alpha", "beta", "gamma"},
+    {"alpha = area(p, b, c) / area(a, b, c)", "beta = area(a, p, c) / area(a, b, c)",
+     "gamma = area(a, b, p) / area(a, b, c)"},
+    "each signed area n.((v - u) x (w - u)) has the other sign: n = (c - a) x (b - a) instead of "
+    "(b - a) x (c - a), or the two vectors of each cross product the other way round",
+    "the three signed areas are right relative to each other, so the divisor (or the n in "
+    "them) is wrong: divide each n.((v - u) x (w - u)) by n.n = |n|^2, with n = (b - a) x (c - a)",
+    k_areas};
+// A correct code moved by a few units changes its weights by rounding only (1e-15 of the
+// triangle's size over its area); a corner used where a difference belongs, by 1e-1 or more.
+constexpr real k_translation_tolerance = 1e-6;
+
+// Points with weights w (summing to 1), on the plane of t.
+vec3 at_weights(const Triangle& t, const vec3& w) { return w.x * t.a + w.y * t.b + w.z * t.c; }
+
 // What wrong weights show: `whole` when a model explains the whole test, else the mistake whose
 // model reproduces them here, else how they relate to the right ones, else `otherwise`.
 std::string weight_hint(const vec3& p, const Triangle& t, const std::optional<vec3>& got,
                         const std::string& otherwise, const std::string& whole = "") {
   if (!whole.empty()) return whole;
   const std::optional<vec3> right = weight_model(p, t, WeightSlip::none);
+  // A model names the mistake only if it also gives your weights at a general point of the
+  // same triangle: at a corner, a slip in one weight looks like a slip in all three.
+  const vec3 general = at_weights(t, vec3(0.2, 0.3, 0.5));
+  const std::optional<vec3> yours_there = barycentric(general, t);
   for (WeightSlip s : k_weight_slips) {
     const std::optional<vec3> m = weight_model(p, t, s);
-    if (same_weights(m, got, k_model_tolerance) && !same_weights(m, right, k_same_tolerance))
+    if (same_weights(m, got, k_model_tolerance) && !same_weights(m, right, k_same_tolerance) &&
+        same_weights(weight_model(general, t, s), yours_there, k_model_tolerance))
       return hint_of(s);
+  }
+  if (got && right) {
+    // The weights depend only on differences of points: moved together, they stay the same.
+    const vec3 shift(1.75, -2.5, 3.25);
+    const auto moved = barycentric(p + shift, {t.a + shift, t.b + shift, t.c + shift});
+    if (moved && !(test::relative_distance(*moved, *got) <= k_translation_tolerance))
+      return "hint: your weights change when the point and the triangle move together by " +
+             str(shift) + ": " + str(*got) + " becomes " + str(*moved) +
+             ". Weights depend only on differences of points: somewhere a corner or p is used "
+             "itself where a difference belongs (b - a and c - a in n, v - u and w - u in each "
+             "area n.((v - u) x (w - u)))" +
+             k_areas;
+    // A general point of the same triangle (weights all different, none 0) tells which
+    // weight is wrong and what it is instead, where p itself (a corner, the centroid) may not.
+    const vec3 n = glm::cross(t.b - t.a, t.c - t.a);
+    const std::vector<test::Quantity> inputs = {{"|n|", glm::length(n)}, {"n.n", glm::dot(n, n)}};
+    const vec3 probe_weights(0.2, 0.3, 0.5);
+    const vec3 probe = at_weights(t, probe_weights);
+    const auto at_probe = barycentric(probe, t);
+    if (at_probe && !(test::relative_distance(*at_probe, probe_weights) <= k_same_tolerance)) {
+      const std::string relation =
+          test::ch05::weights_relation(*at_probe, probe_weights, k_ex1_notation, inputs);
+      if (!relation.empty())
+        return "hint: at p = 0.2 a + 0.3 b + 0.5 c = " + str(probe) + " your weights are " +
+               str(*at_probe) + ". " + relation.substr(6);
+    }
+    const std::string relation = test::ch05::weights_relation(*got, *right, k_ex1_notation, inputs);
+    if (!relation.empty()) return relation;
+  }
+  if (!got && right) {
+    const vec3 n = glm::cross(t.b - t.a, t.c - t.a);
+    return "hint: you return std::nullopt, but this triangle is not degenerate: n.n = |n|^2 = " +
+           num(glm::dot(n, n)) +
+           " > 0 with n = (b - a) x (c - a); std::nullopt only when n.n is 0 (or not finite): "
+           "is what you test n.n itself?" +
+           k_ex1;
   }
   const std::string looks =
       got && right ? test::looks_like(*got, *right, "weights (alpha, beta, gamma)") : "";
@@ -543,9 +785,6 @@ std::string describe_weights(const vec3& p, const Triangle& t, const vec3& expec
 
 // A tilted triangle: no side along an axis, no corner at the origin, all sides different.
 const Triangle k_tilted{{0.3, -0.2, 1.1}, {2.1, 0.4, 0.2}, {0.9, 1.8, -0.4}};
-
-// Points with weights w (summing to 1), on the plane of t.
-vec3 at_weights(const Triangle& t, const vec3& w) { return w.x * t.a + w.y * t.b + w.z * t.c; }
 
 }  // namespace
 
@@ -807,15 +1046,36 @@ TEST_CASE(
       "only "
       "when two w's have opposite signs" +
       k_expanded;
+  bool modelled = false;
   for (Slip s : k_slips) {
     bool all = true;
     for (std::size_t i = 0; i < rays.size() && all; ++i)
       all = same_hit(model(rays[i], t, Interval::in_front(), s), got_all[i], k_model_tolerance);
     if (all) {
       hint = hint_of(s);
+      modelled = true;
       break;
     }
   }
+  // Else: do the misses come from one side only (a w of 0 counted with the wrong sign)?
+  int front_missed = 0, back_missed = 0, front = 0, back = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const bool from_front = ws_of(rays[i], t).sum < 0;
+    (from_front ? front : back) += 1;
+    if (!got_all[i]) (from_front ? front_missed : back_missed) += 1;
+  }
+  if (!modelled && back_missed > 0 && front_missed == 0 && front > 0)
+    hint =
+        "hint: only rays from the back miss (n.d > 0, where the other w's are positive); from "
+        "the front every one hits: your test counts a w of exactly 0 as negative (w <= 0 where "
+        "w < 0 belongs)" +
+        k_expanded;
+  else if (!modelled && front_missed > 0 && back_missed == 0 && back > 0)
+    hint =
+        "hint: only rays from the front miss (n.d < 0, where the other w's are negative); from "
+        "the back every one hits: your test counts a w of exactly 0 as positive (w >= 0 where "
+        "w > 0 belongs)" +
+        k_expanded;
   for (std::size_t i = 0; i < rays.size(); ++i) {
     const HitResult expected = model(rays[i], t, Interval::in_front(), Slip::none);
     const bool ok = same_hit(got_all[i], expected, k_same_tolerance);
@@ -832,18 +1092,47 @@ TEST_CASE("the interval decides whether the hit counts", "[exercise][ch05]") {
   const Triangle t{{-1, -1.5, -2}, {1.25, -1, -2}, {0.25, 1.5, -2}};
   const Ray ray{{0, 0, 0}, {0.125, 0.25, -1}};
   test::Failures failures("the hit at t = 2 counts only when interval.contains(2)");
-  for (const Interval& i : {Interval::closed(0, 2), Interval::open(0, 2), Interval::open(2, 5),
-                            Interval::closed(2, 5), Interval::open(-5, 0)}) {
+  const std::vector<Interval> intervals = {Interval::closed(0, 2),
+                                           Interval::open(0, 2),
+                                           Interval::open(2, 5),
+                                           Interval::closed(2, 5),
+                                           Interval::open(-5, 0),
+                                           Interval::closed(0.5, 1.5),
+                                           Interval::closed(2.5, 5),
+                                           Interval::open(1.5, 2.5),
+                                           Interval::closed(-k_infinity, k_infinity)};
+  // Which kinds of interval your code gets wrong: an end at t = 2, open or closed, or t = 2
+  // beyond an end, or inside.
+  std::vector<std::string> wrong_kinds;
+  const auto kind_of = [](const Interval& i) {
+    const bool at_min = i.min == 2, at_max = i.max == 2;
+    if (at_min || at_max) {
+      const bool open = (at_min ? i.min_end : i.max_end) == End::open;
+      return std::string(open ? "includes t = 2 at an open end"
+                              : "excludes t = 2 at a closed end") +
+             (at_min ? " (the min)" : " (the max)");
+    }
+    if (2 > i.max) return std::string("accepts t = 2 beyond interval.max");
+    if (2 < i.min) return std::string("accepts t = 2 below interval.min");
+    return std::string("refuses t = 2 inside the interval");
+  };
+  for (const Interval& i : intervals)
+    if (intersect(ray, t, i).has_value() != i.contains(2)) {
+      const std::string kind = kind_of(i) + " " + text(i);
+      wrong_kinds.push_back(kind);
+    }
+  const std::string hint = "hint: your code " + test::ch05::list_of(wrong_kinds) +
+                           "; every other interval is right. The hit counts only when "
+                           "interval.contains(t): an open end excludes t = 2, a closed one "
+                           "includes it, and t beyond either end is a miss" +
+                           k_ex2;
+  for (const Interval& i : intervals) {
     const HitResult got = intersect(ray, t, i);
     const bool expected = i.contains(2);
     failures.record(got.has_value() == expected, 1, [&] {
       return "  ray " + text(ray) + ", triangle " + text(t) + ": the hit is at t = 2, interval " +
              text(i) + "\n  expected " + (expected ? "a hit" : "a miss") + "\n  got      " +
-             text(got) +
-             "\nhint: the hit counts only when interval.contains(t): an open end excludes t = 2, a "
-             "closed one "
-             "includes it" +
-             k_ex2;
+             text(got) + "\n" + hint;
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
@@ -1256,6 +1545,43 @@ TEST_CASE(
                               << ", triangle " << str(t.a) << ", " << str(t.b) << ", " << str(t.c)
                               << "\n  expected " << str(expected) << "\n  got      "
                               << (got ? str(*got) : std::string("std::nullopt")) << "\n";
+                          // Each weight an exact power of two times the right one: the
+                          // scaled areas are right, their scale-back exponent is not.
+                          std::string powers;
+                          bool all_powers = got.has_value(), some_off = false;
+                          for (int i = 0; i < 3 && all_powers; ++i) {
+                            if (expected[i] == 0) continue;
+                            const real e = std::log2(std::abs((*got)[i] / expected[i]));
+                            all_powers = std::isfinite(e) && std::abs(e - std::round(e)) < 1e-6 &&
+                                         ((*got)[i] < 0) == (expected[i] < 0);
+                            some_off = some_off || (all_powers && std::round(e) != 0);
+                            powers += (powers.empty() ? "2^" : ", 2^") +
+                                      std::to_string(int(std::round(all_powers ? e : 0)));
+                          }
+                          if (all_powers && some_off) {
+                            out << "hint: your weights are exact powers of two times the right "
+                                   "ones ("
+                                << powers
+                                << "): the scaled areas are right, the exponent they are scaled "
+                                   "back by is not: weight = [n'.(x' x y') / n'.n'] 2^(f + g - "
+                                   "2e), with 2^f, 2^g the sizes of v - u and w - u and 2^e that "
+                                   "of the edges (n' from edges scaled by 2^-e is 2^-2e times "
+                                   "n); see docs/05_triangle_barycentric.md#the-whole-range-of-"
+                                   "double";
+                            return out.str();
+                          }
+                          // A std::nullopt where n.n = 2^4m is a normal double: not an
+                          // underflow, a threshold.
+                          if (!got && std::abs(4 * m) < 1000) {
+                            out << "hint: you return std::nullopt for a triangle 2^" << m
+                                << " large, whose n.n (about 2^" << 4 * m
+                                << ") is still a normal double (2^-1022 to 2^1024): it is not "
+                                   "degenerate; refuse only n.n = 0 (or not finite), never a "
+                                   "small n.n (an epsilon refuses small triangles); see "
+                                   "docs/05_triangle_barycentric.md#exercise-1-barycentric-"
+                                   "coordinates";
+                            return out.str();
+                          }
                           out << "hint: n.n is about |edge|^4 = 2^" << 4 * m
                               << ", beyond double's range (2^-1074 to 2^1024) for "
                               << "edges beyond about 1e77 or below 1e-81: scale the edges and each "
