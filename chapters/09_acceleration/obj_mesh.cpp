@@ -46,6 +46,8 @@ class ObjChecker {
       const std::string_view s = w[0];
       if (s == "v") {
         check_numbers(w, 3, 7, "a vertex v x y z (an optional w or colour after it)", true);
+        for (std::size_t i = 1; i <= 3; ++i) coordinates_.push_back(number(w[i]));
+        vertex_lines_.push_back(line_);
         ++v;
       } else if (s == "vn") {
         check_numbers(w, 3, 3, "a normal vn x y z", false);
@@ -97,6 +99,8 @@ class ObjChecker {
   }
 
   real number(std::string_view word) const {
+    // from_chars takes no '+', which OBJ writers sometimes put before a number.
+    if (word.size() > 1 && word[0] == '+' && word[1] != '-') word.remove_prefix(1);
     real x = 0;
     const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), x);
     if (error != std::errc() || end != word.data() + word.size()) {
@@ -161,6 +165,13 @@ class ObjChecker {
  public:
   std::size_t vertices() const { return vertices_; }
   std::size_t normals() const { return normals_; }
+  // Each vertex's x, y, z as read here, and the line of each vertex.
+  const std::vector<real>& coordinates() const { return coordinates_; }
+  std::size_t vertex_line(std::size_t vertex) const { return vertex_lines_[vertex]; }
+
+ private:
+  std::vector<real> coordinates_;
+  std::vector<std::size_t> vertex_lines_;
 };
 
 // The unit normal of a triangle, from its edges scaled by a power of two first (exact), so
@@ -204,6 +215,13 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
                         " normals where its lines have " + std::to_string(checked.vertices()) +
                         " and " + std::to_string(checked.normals()) +
                         "; expected a plain OBJ file (one statement per line)");
+  // And each vertex the same numbers, to the bit.
+  for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
+    if (real(attrib.vertices[i]) != checked.coordinates()[i])
+      throw invalid_input(name + ":" + std::to_string(checked.vertex_line(i / 3)) +
+                          ": tinyobjloader reads " + number_text(real(attrib.vertices[i])) +
+                          " where the line says " + number_text(checked.coordinates()[i]) +
+                          "; expected numbers written the usual way (such as -0.25 or 1e3)");
   ObjMesh mesh;
   bool any_normals = false;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
@@ -289,7 +307,7 @@ TriangleMesh read_obj_mesh(const SceneReader& m, std::size_t max_triangles) {
   const std::string path = (folder / relative).string();
   const Transform transform = read_transform(m);
   m.no_other_keys("obj, scale, rotate or translate");
-  const ObjMesh obj = parse_obj(read_file(path, "OBJ file"), path, max_triangles);
+  const ObjMesh obj = parse_obj(read_file(path, "OBJ file", k_max_obj_bytes), path, max_triangles);
   TriangleMesh mesh;
   for (std::size_t i = 0; i < obj.triangles.size(); ++i) {
     const Triangle& t = obj.triangles[i];

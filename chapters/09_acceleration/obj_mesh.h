@@ -26,6 +26,10 @@
 
 namespace rt {
 
+// The largest OBJ file read: a model of the scene's 2^20 triangles with normals and texture
+// coordinates is some 100 MB of text; a file five times that is refused before it is read.
+inline constexpr std::size_t k_max_obj_bytes = std::size_t(512) << 20;
+
 // An OBJ file's triangles, and each corner's normal where the file gives all three (else the
 // triangle's own, flat).
 struct ObjMesh {

@@ -17,6 +17,19 @@ using rt::test::str;
 
 namespace {
 
+// A normalized vector has length 1, and equals another computation of it, to a few ulps
+// (2.2e-16 each): 1e-15 is about 4 of them.
+constexpr real k_unit_tolerance = 1e-15;
+// A corner moved by an exact scale, a rotation by 90 degrees (cos and sin to an ulp) and a
+// translation lands within an ulp or two (4.4e-16 each near 3.5) of where it belongs.
+constexpr real k_moved_corner_tolerance = 1e-15;
+// A transformed normal and its face's own normal, each rounded its own way, agree to this in
+// 1 - n.own: a few ulps, with room for the rotation's roundings.
+constexpr real k_normal_alignment = 1e-12;
+// The normal at a hit is the blend of the corners' normals by the hit's weights to a few ulps,
+// with room for the weights' own roundings.
+constexpr real k_blend_tolerance = 1e-12;
+
 const std::string k_models = std::string(RT_CH09_SCENE_DIR) + "/models/";
 const std::string k_bad = std::string(RT_TEST_SOURCE_DIR) + "/ch09/bad_objs/";
 
@@ -45,7 +58,7 @@ TEST_CASE("a cube of six quads with a normal per face is twelve triangles with t
     const Triangle& t = cube.triangles[i];
     const vec3 own = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
     for (const vec3& n : cube.normals[i])
-      RT_EXPECT(glm::length(n - own) < 1e-15, [&] {
+      RT_EXPECT(glm::length(n - own) < k_unit_tolerance, [&] {
         return "triangle " + std::to_string(i) + ": the file's normal " + str(n) +
                " is not the face's own " + str(own) + " (wound outward, counter-clockwise)";
       });
@@ -82,14 +95,15 @@ TEST_CASE("a mesh is scaled, then rotated, then translated; its normals stay uni
   bool found = false;
   for (const Triangle& t : mesh.triangles)
     for (const vec3& p : {t.a, t.b, t.c})
-      found = found || glm::length(p - vec3(0.5, 3.5, -1)) < 1e-15;
+      found = found || glm::length(p - vec3(0.5, 3.5, -1)) < k_moved_corner_tolerance;
   CHECK(found);
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
     const Triangle& t = mesh.triangles[i];
     const vec3 own = glm::normalize(glm::cross(t.b - t.a, t.c - t.a));
     for (const vec3& n : mesh.normals[i]) {
-      CHECK(std::abs(glm::length(n) - 1) < 1e-15);
-      CHECK(glm::dot(n, own) > 1 - 1e-12);  // a box's face normals move with their faces
+      CHECK(std::abs(glm::length(n) - 1) < k_unit_tolerance);
+      CHECK(glm::dot(n, own) >
+            1 - k_normal_alignment);  // a box's face normals move with their faces
     }
   }
 }
@@ -118,7 +132,7 @@ TEST_CASE("a smooth mesh's normal at a hit is its corners' normals blended by th
     const vec3 w = hit->barycentric;
     const vec3 expected = glm::normalize(w.x * mesh.normals[i][0] + w.y * mesh.normals[i][1] +
                                          w.z * mesh.normals[i][2]);
-    failures.record(glm::length(hit->normal - expected) < 1e-12, 1, [&] {
+    failures.record(glm::length(hit->normal - expected) < k_blend_tolerance, 1, [&] {
       return "triangle " + std::to_string(i) + ", weights " + str(w) + ": normal " +
              str(hit->normal) + ", expected the blend " + str(expected);
     });
@@ -193,7 +207,7 @@ TEST_CASE("a huge or tiny triangle's flat normal is a unit vector (its cross pro
     const HitResult hit = intersect(Ray{(t.a + t.b + t.c) / real(3) + vec3(0, 0, 1), {0, 0, -1}}, t,
                                     Interval::in_front());
     CHECK(mesh.normals.empty());
-    if (hit) CHECK(std::abs(glm::length(hit->normal) - 1) < 1e-15);
+    if (hit) CHECK(std::abs(glm::length(hit->normal) - 1) < k_unit_tolerance);
   }
   const ObjMesh with_normals = parse_obj(
       "v 3e103 1 -1\nv -2 8.8e103 -1\nv -1 -1 1\nvn 1e300 0 0\nvn 0 1 0\n"
@@ -201,7 +215,7 @@ TEST_CASE("a huge or tiny triangle's flat normal is a unit vector (its cross pro
       "scaled.obj", 10);
   REQUIRE(with_normals.normals.size() == 2);
   for (const auto& corners : with_normals.normals)
-    for (const vec3& n : corners) CHECK(std::abs(glm::length(n) - 1) < 1e-15);
+    for (const vec3& n : corners) CHECK(std::abs(glm::length(n) - 1) < k_unit_tolerance);
 }
 
 TEST_CASE("a file with CRLF line ends is read; a control character inside a line is refused",
@@ -216,4 +230,12 @@ TEST_CASE("a file with CRLF line ends is read; a control character inside a line
       test::contains("cr.obj:4: a control character (byte 13) in the line"));
   CHECK_THROWS_WITH(parse_obj("v 0 0 0 \\\n1\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "cont.obj", 10),
                     test::contains("cont.obj:1: a line that ends in \\"));
+}
+
+TEST_CASE("numbers with a '+' or without a leading digit are read as written", "[ch09]") {
+  const ObjMesh mesh = parse_obj("v +0.5 0 0\nv 1 .25 0\nv 0 1 -.5e1\nf 1 2 3\n", "signs.obj", 10);
+  REQUIRE(mesh.triangles.size() == 1);
+  CHECK(mesh.triangles[0].a == vec3(0.5, 0, 0));
+  CHECK(mesh.triangles[0].b == vec3(1, 0.25, 0));
+  CHECK(mesh.triangles[0].c == vec3(0, 1, -5));
 }
