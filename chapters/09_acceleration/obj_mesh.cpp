@@ -47,10 +47,10 @@ class ObjChecker {
       if (s == "v") {
         check_numbers(w, 3, 7, "a vertex v x y z (an optional w or colour after it)", true);
         for (std::size_t i = 1; i <= 3; ++i) coordinates_.push_back(number(w[i]));
-        vertex_lines_.push_back(line_);
         ++v;
       } else if (s == "vn") {
         check_numbers(w, 3, 3, "a normal vn x y z", false);
+        for (std::size_t i = 1; i <= 3; ++i) normal_values_.push_back(number(w[i]));
         real length = 0;
         for (int i = 1; i <= 3; ++i) length = std::max(length, std::abs(number(w[std::size_t(i)])));
         if (length == 0) fail("the normal has length 0; expected a direction");
@@ -165,13 +165,17 @@ class ObjChecker {
  public:
   std::size_t vertices() const { return vertices_; }
   std::size_t normals() const { return normals_; }
-  // Each vertex's x, y, z as read here, and the line of each vertex.
-  const std::vector<real>& coordinates() const { return coordinates_; }
-  std::size_t vertex_line(std::size_t vertex) const { return vertex_lines_[vertex]; }
+  // Vertex or normal i as its line writes it, correctly rounded (tinyobjloader's own reading
+  // of a number can be an ulp off, so the mesh takes only its faces from it).
+  vec3 vertex(std::size_t i) const {
+    return {coordinates_[3 * i], coordinates_[3 * i + 1], coordinates_[3 * i + 2]};
+  }
+  vec3 normal(std::size_t i) const {
+    return {normal_values_[3 * i], normal_values_[3 * i + 1], normal_values_[3 * i + 2]};
+  }
 
  private:
-  std::vector<real> coordinates_;
-  std::vector<std::size_t> vertex_lines_;
+  std::vector<real> coordinates_, normal_values_;
 };
 
 // The unit normal of a triangle, from its edges scaled by a power of two first (exact), so
@@ -184,15 +188,6 @@ vec3 own_normal(const Triangle& t) {
   const int e = std::ilogb(size);
   return unit_vector_of(
       glm::cross(scale_by_power_of_two(edge_b, -e), scale_by_power_of_two(edge_c, -e)));
-}
-
-vec3 vertex(const tinyobj::attrib_t& attrib, int index) {
-  const std::size_t i = 3 * std::size_t(index);
-  return {attrib.vertices[i], attrib.vertices[i + 1], attrib.vertices[i + 2]};
-}
-vec3 normal(const tinyobj::attrib_t& attrib, int index) {
-  const std::size_t i = 3 * std::size_t(index);
-  return {attrib.normals[i], attrib.normals[i + 1], attrib.normals[i + 2]};
 }
 
 }  // namespace
@@ -215,21 +210,20 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
                         " normals where its lines have " + std::to_string(checked.vertices()) +
                         " and " + std::to_string(checked.normals()) +
                         "; expected a plain OBJ file (one statement per line)");
-  // And each vertex the same numbers, to the bit.
-  for (std::size_t i = 0; i < attrib.vertices.size(); ++i)
-    if (real(attrib.vertices[i]) != checked.coordinates()[i])
-      throw invalid_input(name + ":" + std::to_string(checked.vertex_line(i / 3)) +
-                          ": tinyobjloader reads " + number_text(real(attrib.vertices[i])) +
-                          " where the line says " + number_text(checked.coordinates()[i]) +
-                          "; expected numbers written the usual way (such as -0.25 or 1e3)");
   ObjMesh mesh;
   bool any_normals = false;
   for (const tinyobj::shape_t& shape : reader.GetShapes()) {
     const std::vector<tinyobj::index_t>& corners = shape.mesh.indices;
+    for (const tinyobj::index_t& corner : corners)
+      if (corner.vertex_index < 0 || std::size_t(corner.vertex_index) >= checked.vertices() ||
+          corner.normal_index >= int(checked.normals()))
+        throw invalid_input(name +
+                            ": a face refers to a vertex or normal the file does not have; "
+                            "expected a plain OBJ file (one statement per line)");
     for (std::size_t f = 0; f + 2 < corners.size(); f += 3) {
-      const Triangle t{vertex(attrib, corners[f].vertex_index),
-                       vertex(attrib, corners[f + 1].vertex_index),
-                       vertex(attrib, corners[f + 2].vertex_index)};
+      const Triangle t{checked.vertex(std::size_t(corners[f].vertex_index)),
+                       checked.vertex(std::size_t(corners[f + 1].vertex_index)),
+                       checked.vertex(std::size_t(corners[f + 2].vertex_index))};
       // A triangle without an area can never be hit: left out (models have some).
       const vec3 own = own_normal(t);
       if (!is_finite(own)) continue;
@@ -241,7 +235,8 @@ ObjMesh parse_obj(const std::string& text, const std::string& name, std::size_t 
       bool has_normals = true;
       for (std::size_t k = 0; k < 3; ++k) {
         has_normals = has_normals && corners[f + k].normal_index >= 0;
-        if (has_normals) n[k] = unit_vector_of(normal(attrib, corners[f + k].normal_index));
+        if (has_normals)
+          n[k] = unit_vector_of(checked.normal(std::size_t(corners[f + k].normal_index)));
       }
       any_normals = any_normals || has_normals;
       if (!has_normals) n = {own, own, own};
