@@ -1,12 +1,14 @@
 #pragma once
 // Chapter 07's primitives in the course tracer: as rt::Shape for a Scene, and as kinds of
 // object in JSON scene files (docs/07_more_primitives.md#in-the-course-tracer):
-//   { "cylinder": { "base": [x,y,z], "top": [x,y,z], "radius": r, "capped": true }, "material": "m"
-//   } { "cone": { "apex": [x,y,z], "base": [x,y,z], "radius": r, "capped": true }, "material": "m"
-//   } { "torus": { "centre": [x,y,z], "axis": [x,y,z], "major_radius": R, "minor_radius": r },
-//   "material": "m" } { "paraboloid": { "vertex": [x,y,z], "top": [x,y,z], "radius": r, "capped":
-//   true }, "material": "m" } { "hyperboloid": { "centre": [x,y,z], "end": [x,y,z], "waist_radius":
-//   w, "end_radius": e, "capped": true }, "material": "m" }
+// clang-format off
+//   { "cylinder": { "base": [x,y,z], "top": [x,y,z], "radius": r, "capped": true }, "material": "m" }
+//   { "cone": { "apex": [x,y,z], "base": [x,y,z], "radius": r, "capped": true }, "material": "m" }
+//   { "torus": { "centre": [x,y,z], "axis": [x,y,z], "major_radius": R, "minor_radius": r }, "material": "m" }
+//   { "paraboloid": { "vertex": [x,y,z], "top": [x,y,z], "radius": r, "capped": true }, "material": "m" }
+//   { "hyperboloid": { "centre": [x,y,z], "end": [x,y,z], "waist_radius": w, "end_radius": e,
+//                      "capped": true }, "material": "m" }
+// clang-format on
 #include <memory>
 
 #include "cone.h"
