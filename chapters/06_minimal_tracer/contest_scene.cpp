@@ -1,6 +1,7 @@
 #include "contest_scene.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -322,6 +323,9 @@ vec3 contest_primary_direction(int size, real aov, int x, int y) {
 
 std::string to_ascii_picture(const ContestPicture& picture) {
   std::string out = std::to_string(picture.size) + " " + std::to_string(picture.size) + "\n";
+  // std::to_chars with a precision formats as printf's "%.0f" does (the standard says so), to
+  // the byte, without printf's per-call parsing and locale: one buffer for the whole picture.
+  out.reserve(out.size() + picture.values.size() * 12);  // "255 255 255\n" is 12 bytes
   char line[1024];  // room for three values up to DBL_MAX (309 digits each)
   for (std::size_t i = 0; i < picture.values.size(); ++i) {
     const vec3& v = picture.values[i];
@@ -330,8 +334,12 @@ std::string to_ascii_picture(const ContestPicture& picture) {
       throw invalid_input("pixel (" + std::to_string(i % size) + ", " + std::to_string(i / size) +
                           ") is not a finite colour; refusing to print a broken picture");
     }
-    std::snprintf(line, sizeof line, "%.0f %.0f %.0f\n", v.x, v.y, v.z);
-    out += line;
+    char* end = line;
+    for (int c = 0; c < 3; ++c) {
+      end = std::to_chars(end, line + sizeof line, v[c], std::chars_format::fixed, 0).ptr;
+      *end++ = c < 2 ? ' ' : '\n';
+    }
+    out.append(line, std::size_t(end - line));
   }
   return out;
 }
