@@ -42,6 +42,18 @@ constexpr real k_model_tolerance = 1e-9;
 // Angles come from atan2 and atan of the test's own formulas; a correct ray agrees to about
 // 1e-15 rad. 1e-9 rad is far below any mistake (half a pixel is more than 1e-3 rad here).
 constexpr real k_angle_tolerance = 1e-9;
+// A pixel width is the difference of two neighbouring rays on the image plane: that
+// subtraction cancels up to 3 digits, so k_same_tolerance is widened by 1e3.
+constexpr real k_pixel_size_tolerance = k_same_tolerance * 1e3;
+// A pixel index read back from a wrong ray is a whole or half number to within the rounding
+// of its u, v (about 1e-13 pixel); 1e-6 pixel is far below the half-pixel slips it names.
+constexpr real k_pixel_shift_tolerance = 1e-6;
+// o and d are too close to parallel to write a point as a o + b d when sin^2 of their angle
+// (det / (o.o d.d)) is below this: 1 / det would amplify rounding past k_model_tolerance.
+constexpr real k_parallel_sin2 = 1e-6;
+// Random cameras keep |up x forward| (unit vectors) above this, so that the models' frames
+// are well conditioned (their error grows as 1 / sin of the angle of up to the view).
+constexpr real k_random_up_view_sine = 0.1;
 
 bool close(real a, real b, real tolerance) {
   return std::abs(a - b) <= tolerance * std::max(real(1), std::abs(b));
@@ -788,9 +800,9 @@ std::string ray_shape(const std::vector<PixelCase>& cases, const std::vector<Ray
     // The column (row) whose centre the ray passes: u = 2 (x' + 0.5) / width - 1.
     const auto off = [](real got_index, int index, const char* unit) -> std::string {
       const real shift = got_index - real(index);
-      if (std::abs(shift) < real(1e-6)) return "";
+      if (std::abs(shift) < k_pixel_shift_tolerance) return "";
       const real halves = 2 * shift;
-      if (std::abs(halves - std::round(halves)) < real(1e-6)) {
+      if (std::abs(halves - std::round(halves)) < k_pixel_shift_tolerance) {
         const real n = std::round(std::abs(halves)) / 2;
         const std::string amount = n == real(0.5) ? std::string("half a ")
                                    : n == 1       ? std::string("one ")
@@ -880,7 +892,7 @@ std::string as_combination(const PointCase& c, const vec3& got) {
   const vec3 o = c.ray.origin, d = c.ray.direction;
   const real oo = glm::dot(o, o), od = glm::dot(o, d), dd = glm::dot(d, d);
   const real det = oo * dd - od * od;
-  if (!(det > 1e-6 * oo * dd) || !is_finite(got)) return "";
+  if (!(det > k_parallel_sin2 * oo * dd) || !is_finite(got)) return "";
   const real a = (dd * glm::dot(o, got) - od * glm::dot(d, got)) / det;
   const real b = (oo * glm::dot(d, got) - od * glm::dot(o, got)) / det;
   if (!close(a * o + b * d, got, k_model_tolerance)) return "";
@@ -1161,7 +1173,7 @@ TEST_CASE("the camera frame is orthonormal and right-handed for 200 random camer
     spec.up = rng.unit_vector() * rng.uniform(0.1, 3);
     // Keep up away from the view, so that the models' frames are well conditioned.
     if (glm::length(glm::cross(glm::normalize(spec.up), glm::normalize(spec.look_at - spec.eye))) <
-        0.1)
+        k_random_up_view_sine)
       continue;
     specs.push_back(spec);
   }
@@ -1554,8 +1566,8 @@ TEST_CASE("a wide image sees more sideways than upwards: pixels are square", "[e
     const real height = glm::dot(on_plane(i) - on_plane(i + 2), reference_frame(cases[i].spec).up);
     const real expected = 2 * reference_frame(cases[i].spec).half_height / cases[i].spec.height;
     const real badness =
-        std::max(beyond(test::relative_distance(width, expected), k_same_tolerance * 1e3),
-                 beyond(test::relative_distance(height, expected), k_same_tolerance * 1e3));
+        std::max(beyond(test::relative_distance(width, expected), k_pixel_size_tolerance),
+                 beyond(test::relative_distance(height, expected), k_pixel_size_tolerance));
     failures.record(badness == 0, badness, [&] {
       return describe(cases[i], FrameFrom::your_camera_frame) +
              "  expected a pixel 2 h / height = " + num(expected) + " wide and high\n  got " +

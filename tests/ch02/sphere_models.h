@@ -456,6 +456,8 @@ inline std::string show(const Ray& ray, const Sphere& sphere, const Interval& in
 // by much less than got is from the right answer (or both a miss, or both the same flag):
 // within k_explains of that error, or 8 ulps (a model's operations may round differently).
 constexpr real k_explains = 1e-3;
+// Those 8 ulps: a model's few operations, in another order, round by a few ulps of the output.
+constexpr real k_explains_rounding = 8 * k_epsilon;
 inline bool reproduces(const HitResult& model_answer, const HitResult& got,
                        const HitResult& expected, Output o) {
   if (model_answer.has_value() != got.has_value()) return false;
@@ -465,17 +467,17 @@ inline bool reproduces(const HitResult& model_answer, const HitResult& got,
     case Output::t: {
       const real error = expected ? std::abs(got->t - expected->t) : std::abs(got->t);
       return std::abs(model_answer->t - got->t) <=
-             std::max(k_explains * error, 8 * k_epsilon * std::abs(got->t));
+             std::max(k_explains * error, k_explains_rounding * std::abs(got->t));
     }
     case Output::point: {
       const real error = expected ? glm::length(got->point - expected->point) : 0;
       return glm::length(model_answer->point - got->point) <=
-             std::max(k_explains * error, 8 * k_epsilon * glm::length(got->point));
+             std::max(k_explains * error, k_explains_rounding * glm::length(got->point));
     }
     case Output::normal: {
       const real error = expected ? glm::length(got->normal - expected->normal) : 0;
       return glm::length(model_answer->normal - got->normal) <=
-             std::max(k_explains * error, 8 * k_epsilon);
+             std::max(k_explains * error, k_explains_rounding);
     }
     case Output::front_face:
       return model_answer->front_face == got->front_face;
@@ -600,7 +602,7 @@ inline std::optional<std::string> roots_say(const Ray& ray, const Sphere& sphere
   const real t2 = std::max(first->t, second ? second->t : first->t);
   const real close = k_probe_agreement;
   const auto same = [close](real x, real y) {
-    return std::abs(x - y) <= close * std::max(std::abs(y), real(1e-300));
+    return std::abs(x - y) <= close * std::max(std::abs(y), k_tiny_size);
   };
   if (same(t1, right.t_near) && same(t2, right.t_far)) return std::nullopt;
   const real sum = right.t_near + right.t_far, product = right.t_near * right.t_far;

@@ -306,10 +306,23 @@ TEST_CASE("a small sphere far away: hit or miss is decided right over the whole 
   }
 }
 
+namespace {
+// At the silhouette (impact parameter 1, in radii) t itself is ill-conditioned: the far set
+// keeps only rays with an impact below this, 1% of a radius inside it.
+constexpr real k_max_far_impact = 0.99;
+// The textbook formula must fail each hard set by at least this much (its measured errors are
+// 1e-7 to 1e+2, docs/02_sphere.md#precision), so that the set is known to be hard: errors in
+// radii far away, relative errors of t near the surface, on it, and on a huge ground sphere.
+constexpr real k_textbook_far_error = 1e-2;
+constexpr real k_textbook_near_error = 1e-6;
+constexpr real k_textbook_surface_error = 1e-2;
+constexpr real k_textbook_ground_error = 1e-9;
+}  // namespace
+
 TEST_CASE("a small sphere far away: t is accurate relative to the radius", "[exercise][ch02]") {
   std::vector<SphereCase> cases;
   for (const SphereCase& c : far_sphere_cases(1e6, 1e-3, 4000, 0x02f4b))
-    if (c.impact < 0.99) cases.push_back(c);  // at the silhouette t itself is ill-conditioned
+    if (c.impact < k_max_far_impact) cases.push_back(c);
   // t is about 1e6: one ulp of it is 1.2e-10, that is 1.2e-7 of the radius; the textbook
   // formula's error is some 1e-2 of it.
   constexpr real k_t_tolerance = 1e-5;
@@ -336,7 +349,8 @@ TEST_CASE("a small sphere far away: t is accurate relative to the radius", "[exe
                            "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels");
     });
   }
-  expect_textbook_fails(worst_textbook > 1e-2, "its error " + num(worst_textbook) + " radii");
+  expect_textbook_fails(worst_textbook > k_textbook_far_error,
+                        "its error " + num(worst_textbook) + " radii");
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }
 
@@ -366,7 +380,7 @@ TEST_CASE("a ray that starts a hair off the surface hits it at the right tiny di
       cases.insert(cases.end(), some.begin(), some.end());
     }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  expect_textbook_fails(textbook > 1e-6, "its relative error " + num(textbook));
+  expect_textbook_fails(textbook > k_textbook_near_error, "its relative error " + num(textbook));
   const Failures near =
       check_t(cases, false, k_near_t_tolerance,
               "relative error of the near t from 1e-6 to 1e-12 radii off the surface",
@@ -380,7 +394,7 @@ TEST_CASE(
   // The rounded origin is a little inside or outside; the reference knows which.
   const auto cases = near_surface_cases(10, 0, 1000, 0x02ba2);
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  expect_textbook_fails(textbook > 1e-2, "its relative error " + num(textbook));
+  expect_textbook_fails(textbook > k_textbook_surface_error, "its relative error " + num(textbook));
   const Failures near = check_t(cases, false, k_tiny_t_tolerance,
                                 "relative error of the tiny near t", k_near_surface_fallback);
   const Failures far = check_t(
@@ -398,7 +412,7 @@ TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right 
     cases.insert(cases.end(), some.begin(), some.end());
   }
   const real textbook = worst_relative_error(cases, false, intersect_textbook);
-  expect_textbook_fails(textbook > 1e-9, "its relative error " + num(textbook));
+  expect_textbook_fails(textbook > k_textbook_ground_error, "its relative error " + num(textbook));
   const Failures ground = check_t(cases, false, k_ground_t_tolerance,
                                   "relative error of the distance to a ground of radius 1e6 to 1e9",
                                   k_near_surface_fallback);
@@ -469,6 +483,12 @@ namespace {
 constexpr real k_surface_ulps = 64;
 constexpr real k_normal_length_tolerance = 4 * k_epsilon;
 constexpr real k_t_radii = 1e-6;
+// Rays whose impact parameter is within this of 1 (radius) graze the silhouette: hit or miss
+// there is decided by rounding, so the random test skips them.
+constexpr real k_silhouette_margin = 1e-9;
+// A normal (p - c) / r left unnormalized equals the page's, from the answer's own t, to a few
+// roundings of p - c and of the division: 8 ulps.
+constexpr real k_unprojected_tolerance = 8 * k_epsilon;
 }  // namespace
 
 TEST_CASE("random rays at every scale: hits lie on the surface, normals face out, t is the nearest",
@@ -488,7 +508,7 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
     const Ray ray = ray_with_impact(origin, sphere, sphere.radius * rng.uniform(0, 1.3), rng);
     const Ray scaled{ray.origin, ray.direction * std::pow(10.0, rng.uniform(-3, 3))};
     const SphereCase exact = reference_case(scaled, sphere);
-    if (std::abs(exact.impact - 1) < 1e-9) continue;  // too close to the silhouette to call
+    if (std::abs(exact.impact - 1) < k_silhouette_margin) continue;
     const Interval in_front = Interval::in_front();
     const HitResult got = intersect(scaled, sphere, in_front);
     const HitResult expected = expected_hit(scaled, sphere, in_front);
@@ -519,7 +539,7 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
       // Diagnosed from the answer's own t: the normal (p - c) / r from p = o + t d, as rounded.
       const vec3 p = scaled.origin + got->t * scaled.direction;
       const bool unprojected =
-          glm::length(got->normal - (p - sphere.center) / sphere.radius) <= 8 * k_epsilon;
+          glm::length(got->normal - (p - sphere.center) / sphere.radius) <= k_unprojected_tolerance;
       std::string hint =
           unprojected
               ? hint_of(Slip::normal_unprojected)
@@ -768,8 +788,8 @@ TEST_CASE("a hit farther than the largest double is a miss, and a short directio
   // |d| = 1e-200: t = 2.5e200 is a double, and the hit is the same point.
   const Ray short_ray{towards.origin, 1e-200 * towards.direction};
   const HitResult short_direction = intersect(short_ray, sphere, Interval::in_front());
-  const bool short_ok =
-      short_direction && std::abs(short_direction->t * 1e-200 - unit->t) <= 1e-12 * unit->t;
+  const bool short_ok = short_direction && std::abs(short_direction->t * 1e-200 - unit->t) <=
+                                               k_range_t_tolerance * unit->t;
   RT_EXPECT(short_ok, [&] {
     const real power = short_direction ? std::log2(short_direction->t / (unit->t / 1e-200)) : 0;
     const std::string hint =

@@ -132,6 +132,19 @@ struct Fitted {
 // section (d) and the reference solution say).
 constexpr real k_min_unscaled = 1e-100;
 constexpr real k_max_unscaled = 1e100;
+// The floor of a relative comparison's size, so that 0 compares with 0 and nothing divides by 0.
+constexpr real k_size_floor = 1e-300;
+// A model reproduces your output to this share of your output's error: a model rounds
+// differently from your code by far less, a different mistake differs by about all of it.
+constexpr real k_model_error_share = 0.01;
+// A ratio is an exact power of two when its mantissa is 1 to rounding (a few ulps) with room.
+constexpr real k_power_of_two_tolerance = 1e-12;
+// |n| or |dir| counts as 1 within a few ulps of normalize (2.2e-16 each), with room.
+constexpr real k_not_unit_length = 1e-12;
+// Unit vectors a, b are along each other when |a x b| is below this: a few ulps, with room.
+constexpr real k_along_tolerance = 1e-12;
+// Origins up to this size are regular: o.o (up to 3e300) still stays below the largest double.
+constexpr real k_max_regular_origin = 1e150;
 
 // The answer of the contract: t from the double-double reference (plane_variants.h), so it is
 // right to the last bit for the tests' scenes.
@@ -575,10 +588,10 @@ inline real apart(const HitResult& a, const HitResult& b, const Ray& ray, Output
   };
   switch (o) {
     case Output::t:
-      return one(a->t, b->t, std::max({std::abs(a->t), std::abs(b->t), real(1e-300)}));
+      return one(a->t, b->t, std::max({std::abs(a->t), std::abs(b->t), k_size_floor}));
     case Output::point: {
       const real size = std::max({largest_coordinate(a->point), largest_coordinate(b->point),
-                                  largest_coordinate(ray.origin), real(1e-300)});
+                                  largest_coordinate(ray.origin), k_size_floor});
       real worst = 0;
       for (int i = 0; i < 3; ++i) worst = std::max(worst, one(a->point[i], b->point[i], size));
       return worst;
@@ -612,7 +625,7 @@ inline bool reproduces(const HitResult& got, const HitResult& modelled, const Hi
   const real error = apart(got, expected, ray, o);
   constexpr real k_gross = 1e-9;  // next to a miss or a NaN, models differ by rounding only
   return apart(got, modelled, ray, o) <=
-         std::max(tolerance, std::isfinite(error) ? 0.01 * error : k_gross);
+         std::max(tolerance, std::isfinite(error) ? k_model_error_share * error : k_gross);
 }
 
 inline std::string interval_text(const Interval& i) {
@@ -688,7 +701,7 @@ inline std::string power_of_two_hint(real got, real expected, const std::string&
   const real ratio = got / expected;
   if (!(ratio > 0)) return "";
   const int e = std::ilogb(ratio);
-  if (std::abs(e) < 3 || std::abs(std::ldexp(ratio, -e) - 1) > 1e-12) return "";
+  if (std::abs(e) < 3 || std::abs(std::ldexp(ratio, -e) - 1) > k_power_of_two_tolerance) return "";
   return "your " + what + " is exactly 2^" + std::to_string(e) +
          " times the right one: a power of two of the scaling (dir' = dir 2^-k, t = t' 2^-k; "
          "n and d by 2^-e) applied the wrong way or not undone";
@@ -782,10 +795,14 @@ inline const std::vector<CaseKind>& case_kinds() {
        [](const SeenCase& c) { return c.scene.plane.distance == 0; }},
       {"on a normal that is not unit length (|n| != 1)", "every place |n| enters (n / |n|)",
        k_sec_lengths,
-       [](const SeenCase& c) { return std::abs(glm::length(c.scene.plane.normal) - 1) > 1e-12; }},
+       [](const SeenCase& c) {
+         return std::abs(glm::length(c.scene.plane.normal) - 1) > k_not_unit_length;
+       }},
       {"with a direction that is not unit length (|dir| != 1)",
        "every place |dir| enters: t counts lengths of dir as given", k_sec_lengths,
-       [](const SeenCase& c) { return std::abs(glm::length(c.scene.ray.direction) - 1) > 1e-12; }},
+       [](const SeenCase& c) {
+         return std::abs(glm::length(c.scene.ray.direction) - 1) > k_not_unit_length;
+       }},
   };
   return kinds;
 }
@@ -870,7 +887,7 @@ inline std::string point_relation(const Scene& s, const Hit& got, const Hit& exp
   const vec3& o = s.ray.origin;
   const vec3& dir = s.ray.direction;
   const vec3 off = got.point - o;
-  const real size = std::max({largest_coordinate(got.point), largest_coordinate(o), real(1e-300)});
+  const real size = std::max({largest_coordinate(got.point), largest_coordinate(o), k_size_floor});
   constexpr real k_on = 1e-9;  // on a line or the plane, to far more than the check's tolerance
   const auto along = [&](const vec3& v, real& k) {
     if (!(glm::dot(v, v) > 0) || !is_finite(v)) return false;
@@ -969,7 +986,7 @@ inline std::string property_hint(const Scene& s, const HitResult& expected, cons
     // Where dir is along n, o + s dir and o + s n are the same line: explain another case.
     const auto along_normal = [](const Scene& c) {
       const vec3 a = unit_vector_of(c.ray.direction), b = unit_vector_of(c.plane.normal);
-      return largest_coordinate(glm::cross(a, b)) <= 1e-12;
+      return largest_coordinate(glm::cross(a, b)) <= k_along_tolerance;
     };
     const SeenCase* shown = nullptr;
     if (along_normal(s))
@@ -1008,8 +1025,10 @@ inline std::vector<Regular> regular_cases(const std::vector<SeenCase>& all) {
     const Ray& r = c.scene.ray;
     const Plane& p = c.scene.plane;
     const real a = largest_coordinate(p.normal), b = largest_coordinate(r.direction);
-    if (!is_finite(r.origin) || !std::isfinite(p.distance) || !(a > 1e-100 && a < 1e100) ||
-        !(b > 1e-100 && b < 1e100) || largest_coordinate(r.origin) > 1e150)
+    if (!is_finite(r.origin) || !std::isfinite(p.distance) ||
+        !(a > k_min_unscaled && a < k_max_unscaled) ||
+        !(b > k_min_unscaled && b < k_max_unscaled) ||
+        largest_coordinate(r.origin) > k_max_regular_origin)
       continue;
     const auto exact = reference_plane_t(r, p);
     if (!exact) continue;
@@ -1025,7 +1044,7 @@ inline std::vector<Regular> regular_cases(const std::vector<SeenCase>& all) {
 inline bool same_t(real got, real fitted) {
   constexpr real k_fit = 1e-9;  // the fitted formula and your code round differently
   return got == fitted ||
-         std::abs(got - fitted) <= k_fit * std::max(std::abs(fitted), real(1e-300));
+         std::abs(got - fitted) <= k_fit * std::max(std::abs(fitted), k_size_floor);
 }
 
 // Your hits, misses and t are those of t = formula (with the interval test as it should be),

@@ -28,6 +28,17 @@ const Plane k_floor{{0, 1, 0}, -1};  // y = -1, front side up
 
 // Regular scenes: t, the point and the normal to a few ulps of the double-double reference.
 constexpr real k_regular = 1e-13;
+// A model of d = n.p reproduces your d when they agree relative to |n.x p.x| + ...: rounding
+// of those terms is some 1e-16; every slip changes d by 1e-3 of them or more.
+constexpr real k_model_agreement = 1e-12;
+// A slipped term of n.p explains nothing if it gives the right d anyway: it must differ from
+// d by more than this (relative to the terms), far above rounding, far below any slip.
+constexpr real k_slip_differs = 1e-9;
+// glm::normalize of a regular vector has length 1 to a few ulps (2.2e-16 each), with room.
+constexpr real k_unit_length_tolerance = 1e-12;
+// Random unit-size rays keep |cos| of their angle with the plane's normal above this: grazing
+// rays have an ill-conditioned t, which scaling would then move by more than the tolerance.
+constexpr real k_min_not_grazing_cosine = 0.05;
 
 }  // namespace
 
@@ -55,7 +66,7 @@ TEST_CASE("a plane through a point contains that point and keeps its normal", "[
     failures.record(badness <= k_tolerance, badness, [&] {
       const auto same = [&](const Plane& model) {
         return model.normal == got.normal &&
-               std::abs(model.distance - got.distance) <= 1e-12 * terms;
+               std::abs(model.distance - got.distance) <= k_model_agreement * terms;
       };
       const vec3 unit = glm::normalize(g.normal);
       const std::string hint = rt::test::diagnose<Plane>(
@@ -142,8 +153,8 @@ TEST_CASE("a plane through a point contains that point and keeps its normal", "[
             real slipped = 0;
             for (int m = 0; m < 3; ++m)
               slipped += m != i ? g.normal[m] * g.point[m] : j < 0 ? 0 : g.normal[m] * g.point[j];
-            if (std::abs(slipped - d) <= 1e-9 * terms ||
-                std::abs(slipped - got.distance) > 1e-12 * terms)
+            if (std::abs(slipped - d) <= k_slip_differs * terms ||
+                std::abs(slipped - got.distance) > k_model_agreement * terms)
               continue;
             const std::string term = std::string("n.") + axis[i] + " p." + axis[i];
             term_slip = j < 0 ? "hint: your d leaves out the term " + term +
@@ -363,7 +374,8 @@ TEST_CASE("tiny and huge plane normals still give the right hit and a unit norma
                    k_hard);
   for (const PlaneCase& c : cases) {
     const HitResult plain = intersect_plain(c.ray, c.plane, Interval::in_front());
-    plain_bad_normals += !plain || !(std::abs(glm::length(plain->normal) - 1) < 1e-12);
+    plain_bad_normals +=
+        !plain || !(std::abs(glm::length(plain->normal) - 1) < k_unit_length_tolerance);
     check.check(c.ray, c.plane);
   }
   // By hand: the plane y = 2 with normals of length 1e-170 and 1e-310 (a subnormal number),
@@ -482,7 +494,8 @@ TEST_CASE(
     const vec3 normal = rng.unit_vector() * rng.uniform(0.4, 2.5);
     const Plane plane{normal, glm::dot(normal, rng.in_cube(3))};
     const Ray ray{rng.in_cube(6), rng.unit_vector() * rng.uniform(0.3, 3)};
-    if (std::abs(glm::dot(glm::normalize(normal), glm::normalize(ray.direction))) < 0.05)
+    if (std::abs(glm::dot(glm::normalize(normal), glm::normalize(ray.direction))) <
+        k_min_not_grazing_cosine)
       continue;  // not grazing
     const auto exact = reference_plane_t(ray, plane);
     unit_cases.push_back({ray, plane, exact && real(*exact) > 0 ? real(*exact) : 0});

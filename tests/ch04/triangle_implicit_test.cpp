@@ -41,6 +41,17 @@ constexpr real k_value_tolerance = 1e-12;
 // A mistake's model "reproduces" your answer when they agree to this, relative: loose against
 // the order of operations, tight against the other mistakes.
 constexpr real k_model_tolerance = 1e-9;
+// Random triangles may be thin, and their weights carry that conditioning: a weights model
+// reproduces yours to this, where the slips of the weights differ by a whole weight.
+constexpr real k_weights_model_tolerance = 1e-6;
+// w.x a + w.y b + w.z c rebuilds the hit point to this, relative to 1 + |point|: the weights of
+// a thin random triangle lose some digits, a wrong weight misses by a fraction of an edge.
+constexpr real k_rebuild_tolerance = 1e-9;
+// A measured margin, in units of the contract's, matches a prediction to this share of it plus
+// this absolute amount (so that a predicted 0 can match): well above the point's rounding, 1/32
+// of a margin at most, below the differences between the margin slips.
+constexpr real k_margin_ratio_share = 0.15;
+constexpr real k_margin_ratio_slack = 0.01;
 
 bool same(const vec3& a, const vec3& b, real tolerance = k_model_tolerance) {
   return test::relative_distance(a, b) <= tolerance;
@@ -1006,7 +1017,8 @@ std::string margin_diagnosis() {
         }
   // Rounding moves the point by an ulp or so of its coordinates, 1/32 of a margin at most.
   const auto close = [](real got, real predicted) {
-    return std::abs(got - predicted) <= 0.15 * std::abs(predicted) + 0.01;
+    return std::abs(got - predicted) <=
+           k_margin_ratio_share * std::abs(predicted) + k_margin_ratio_slack;
   };
   bool right = true;
   for (const Measure& m : measures) right = right && close(m.ratio, 1);
@@ -1173,9 +1185,10 @@ TEST_CASE("barycentric weights sum to 1 and rebuild the hit point", "[exercise][
     const real sum_error = std::abs(w.x + w.y + w.z - 1);
     const real rebuild_error =
         glm::length(point_of(t, w) - hit->point) / (1 + glm::length(hit->point));
-    const real badness = std::isnan(sum_error + rebuild_error)
-                             ? k_infinity
-                             : std::max(sum_error / 1e-12, rebuild_error / 1e-9);
+    const real badness =
+        std::isnan(sum_error + rebuild_error)
+            ? k_infinity
+            : std::max(sum_error / k_value_tolerance, rebuild_error / k_rebuild_tolerance);
     failures.record(badness <= 1, badness, [&] {
       return "  ray " + str(ray.origin) + " + t " + str(ray.direction) + ", triangle " +
              str_triangle(t) + "\n  got " + str_hit(hit) +
@@ -1189,7 +1202,7 @@ TEST_CASE("barycentric weights sum to 1 and rebuild the hit point", "[exercise][
                          Slip::weights_negated},
                         [&](Slip s) {
                           const HitResult m = test::model_intersect(ray, t, all, s);
-                          return m && same(m->barycentric, w, 1e-6);
+                          return m && same(m->barycentric, w, k_weights_model_tolerance);
                         },
                         "hint: alpha = E_bc(p) / E_ab(c), beta = E_ca(p) / E_ab(c), gamma = "
                         "E_ab(p) / E_ab(c); see "
@@ -1510,7 +1523,7 @@ TEST_CASE(
           const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
           const bool same_as_model =
               model.has_value() == hit.has_value() &&
-              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+              (!hit || std::abs(model->t - hit->t) <= k_model_tolerance * std::abs(hit->t));
           if (const int power = test::power_of_two_off(scaled, hit))
             out += "hint: your t is 2^" + std::to_string(power) +
                    " times the right one: a t' solved with a scaled "

@@ -432,6 +432,10 @@ inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const v
           (s == Slip::inside_reversed_ca ? within(a, c) : within(c, a)));
 }
 
+// The fixed margin of Slip::margin_absolute: a student's absolute epsilon, of a typical size,
+// which is far too wide for tiny triangles and drowns in the ulps of far ones.
+constexpr real k_absolute_margin_slip = 1e-9;
+
 // implicit::intersect with one slip, the plane's hit computed here (plain double, as chapter
 // 03 computes it for unit-sized scenes).
 // `margin_factor` multiplies the margin (a margin not scaled with the points, 2^m too wide).
@@ -473,7 +477,7 @@ inline HitResult model_intersect(const Ray& ray, const Triangle& t, const Interv
   const real margin =
       (s == Slip::margin_zero ? 0 : margin_factor) *
       (s == Slip::margin_absolute
-           ? 1e-9
+           ? k_absolute_margin_slip
            : (s == Slip::margin_no_ulps ? 1 : k_seam_margin_ulps) * epsilon * magnitude * grazing);
   if (!model_inside_2d(p, a, b, c, margin, s)) return std::nullopt;
   const real area = edge_function(a, b, c);

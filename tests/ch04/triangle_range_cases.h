@@ -27,6 +27,10 @@ struct UnitTriangleCase {
 // length 0.3 to 3 from 0.5 to 3 away (|cos| >= 0.3 with the normal, from either side) aimed
 // at a point inside it (weights >= 0.05), a hair inside an edge (1e-6), a hair outside it
 // (-1e-6) or well outside (-0.2); every fifth ray points away (t < 0, a miss).
+// The unit cases are well conditioned: no thin triangle (|(b - a) x (c - a)| at least this
+// times the longest edge squared) and no grazing ray (|cos| to the normal at least this).
+inline constexpr real k_range_min_fatness = 0.3;
+inline constexpr real k_range_min_cosine = 0.3;
 inline std::vector<UnitTriangleCase> unit_triangle_cases(std::uint64_t seed, int count) {
   Random rng(seed);
   std::vector<UnitTriangleCase> cases;
@@ -35,7 +39,7 @@ inline std::vector<UnitTriangleCase> unit_triangle_cases(std::uint64_t seed, int
     const vec3 area_normal = glm::cross(t.b - t.a, t.c - t.a);
     const real edge =
         std::max({glm::length(t.b - t.a), glm::length(t.c - t.a), glm::length(t.c - t.b)});
-    if (glm::length(area_normal) < 0.3 * edge * edge) continue;  // thin
+    if (glm::length(area_normal) < k_range_min_fatness * edge * edge) continue;
     const vec3 n = glm::normalize(area_normal);
     const int kind = static_cast<int>(cases.size()) % 4;
     const real off_edge[4] = {0, 1e-6, -1e-6, -0.2};
@@ -51,7 +55,7 @@ inline std::vector<UnitTriangleCase> unit_triangle_cases(std::uint64_t seed, int
     const vec3 target = w.x * t.a + w.y * t.b + w.z * t.c;
     const real side = rng.uniform() < 0.5 ? 1 : -1;
     const vec3 towards = glm::normalize(-side * n + 0.8 * rng.unit_vector());
-    if (std::abs(glm::dot(towards, n)) < 0.3) continue;  // grazing
+    if (std::abs(glm::dot(towards, n)) < k_range_min_cosine) continue;
     const vec3 origin = target - rng.uniform(0.5, 3) * towards;
     vec3 direction = rng.uniform(0.3, 3) * towards;
     if (cases.size() % 5 == 4) direction = -direction;  // pointing away
@@ -132,11 +136,16 @@ inline std::string describe_range_case(const UnitTriangleCase& unit,
   return out.str();
 }
 
+// A log2 of a ratio of two t is whole when it is within this of an integer: its rounding is
+// some 1e-16, and ratios that are not powers of two are off by far more.
+inline constexpr real k_range_whole_power = 1e-9;
+
 // 2^p when hit's t is a power of two (other than 1) times the right one, else 0.
 inline int power_of_two_off(const ScaledTriangleCase& scaled, const HitResult& hit) {
   if (!hit || !(scaled.t > 0)) return 0;
   const real power = std::log2(hit->t / scaled.t);
-  if (!std::isfinite(power) || std::abs(power) < 1 || std::abs(power - std::round(power)) > 1e-9)
+  if (!std::isfinite(power) || std::abs(power) < 1 ||
+      std::abs(power - std::round(power)) > k_range_whole_power)
     return 0;
   return static_cast<int>(std::round(power));
 }

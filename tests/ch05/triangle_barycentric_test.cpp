@@ -213,6 +213,10 @@ std::string hint_of(Slip s) {
   return "";
 }
 
+// The determinant threshold of Slip::absolute_epsilon, as in Moller-Trumbore: a fixed size
+// that refuses small triangles, whose determinant scales as the cube of their size.
+constexpr real k_absolute_epsilon_slip = 1e-6;
+
 // Intersect at unit size, as the page writes it, with the slip s.
 HitResult model(const Ray& ray, const Triangle& tri, const Interval& interval, Slip s) {
   const vec3& d = ray.direction;
@@ -235,7 +239,8 @@ HitResult model(const Ray& ray, const Triangle& tri, const Interval& interval, S
   }
   if (some_negative && some_positive) return std::nullopt;
   if (!(determinant != 0) || !std::isfinite(determinant)) return std::nullopt;
-  if (s == Slip::absolute_epsilon && !(std::abs(determinant) > 1e-6)) return std::nullopt;
+  if (s == Slip::absolute_epsilon && !(std::abs(determinant) > k_absolute_epsilon_slip))
+    return std::nullopt;
   const vec3 n = s == Slip::cross_reversed ? glm::cross(tri.c - tri.a, tri.b - tri.a)
                                            : glm::cross(tri.b - tri.a, tri.c - tri.a);
   const bool plain = s == Slip::t_plain_dot;
@@ -1178,6 +1183,9 @@ TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[e
   // t to 1e-12 relative; the weights to 1e-9: random triangles may be thin, and the implicit
   // method's weights come from its projection, which loses digits in proportion.
   constexpr real k_weights_tolerance = 1e-9;
+  // Lines within this of an edge (in weights) are skipped: there the two methods' roundings
+  // and a one-ulp seam margin may decide differently, both rightly.
+  constexpr real k_seam_skip = 1e-9;
   for (int i = 0; i < 20000; ++i) {
     const Triangle t{rng.in_cube(5), rng.in_cube(5), rng.in_cube(5)};
     const vec3 origin = rng.in_cube(20);
@@ -1187,8 +1195,9 @@ TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[e
     const HitResult implicit = implicit::intersect(ray, t, Interval::in_front());
     const auto exact = reference_triangle_hit(ray, t);
     // Where the reference puts the line within 1e-9 of an edge, a one-ulp seam margin may decide.
-    if (exact && std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) > -1e-9 &&
-        std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) < 1e-9)
+    if (exact &&
+        std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) > -k_seam_skip &&
+        std::min({real(exact->alpha), real(exact->beta), real(exact->gamma)}) < k_seam_skip)
       continue;
     hits += cramer.has_value();
     real badness = 0;
@@ -1458,6 +1467,10 @@ HitResult unscaled_model(const Ray& ray, const Triangle& t) {
              vec3(w_a, w_b, w_c) / determinant};
 }
 
+// The badness shown for a wrong hit is capped here, below the infinity that puts a t off by a
+// power of two first, and above any error of t that is a finite number.
+constexpr real k_shown_badness_cap = 1e300;
+
 }  // namespace
 
 TEST_CASE(
@@ -1476,14 +1489,15 @@ TEST_CASE(
         // A t off by a power of two says most: such a case is the one shown (where the scales
         // differ a lot, so that the power tells t' 2^(k - m) from t' alone).
         const int power = test::power_of_two_off(scaled, hit);
-        const real shown =
-            power != 0 && std::abs(m - k) > 32 ? k_infinity : std::min(badness, real(1e300));
+        const real shown = power != 0 && std::abs(m - k) > 32
+                               ? k_infinity
+                               : std::min(badness, k_shown_badness_cap);
         failures.record(badness <= test::k_range_tolerance, shown, [&] {
           std::string out = test::describe_range_case(unit, scaled, m, k, hit);
           const HitResult model = unscaled_model(scaled.ray, scaled.triangle);
           const bool same_as_model =
               model.has_value() == hit.has_value() &&
-              (!hit || std::abs(model->t - hit->t) <= 1e-9 * std::abs(hit->t));
+              (!hit || std::abs(model->t - hit->t) <= k_model_tolerance * std::abs(hit->t));
           // Your own exponents are about the test's m and k (within a few): t' alone is
           // 2^(k - m) times t, and t' 2^(k - m) is 2^(2 (k - m)) times t.
           constexpr int k_exponent_slack = 8;
@@ -1525,6 +1539,9 @@ TEST_CASE(
     "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size",
     "[exercise][ch05]") {
   const std::vector<test::UnitTriangleCase> unit_cases = test::unit_triangle_cases(0x05b11, 60);
+  // A log2 of a weight ratio is a whole exponent when it is within this of one: its rounding
+  // is some 1e-16, a ratio that is not a power of two is off by far more.
+  constexpr real k_whole_exponent = 1e-6;
   test::Failures failures("the same point and triangle at another scale have the same weights");
   for (const int m : test::k_range_scene_exponents)
     for (const test::UnitTriangleCase& unit : unit_cases) {
@@ -1538,59 +1555,59 @@ TEST_CASE(
                          scale_by_power_of_two(u.c, m)};
         const auto got = barycentric(p, t);
         const real badness = got ? glm::length(*got - expected) : k_infinity;
-        failures.record(badness <= test::k_range_tolerance,
-                        std::isnan(badness) ? k_infinity : badness, [&] {
-                          std::ostringstream out;
-                          out << "  scene scaled by 2^" << m << ": point " << str(p)
-                              << ", triangle " << str(t.a) << ", " << str(t.b) << ", " << str(t.c)
-                              << "\n  expected " << str(expected) << "\n  got      "
-                              << (got ? str(*got) : std::string("std::nullopt")) << "\n";
-                          // Each weight an exact power of two times the right one: the
-                          // scaled areas are right, their scale-back exponent is not.
-                          std::string powers;
-                          bool all_powers = got.has_value(), some_off = false;
-                          for (int i = 0; i < 3 && all_powers; ++i) {
-                            if (expected[i] == 0) continue;
-                            const real e = std::log2(std::abs((*got)[i] / expected[i]));
-                            all_powers = std::isfinite(e) && std::abs(e - std::round(e)) < 1e-6 &&
-                                         ((*got)[i] < 0) == (expected[i] < 0);
-                            some_off = some_off || (all_powers && std::round(e) != 0);
-                            powers += (powers.empty() ? "2^" : ", 2^") +
-                                      std::to_string(int(std::round(all_powers ? e : 0)));
-                          }
-                          if (all_powers && some_off) {
-                            out << "hint: your weights are exact powers of two times the right "
-                                   "ones ("
-                                << powers
-                                << "): the scaled areas are right, the exponent they are scaled "
-                                   "back by is not: weight = [n'.(x' x y') / n'.n'] 2^(f + g - "
-                                   "2e), with 2^f, 2^g the sizes of v - u and w - u and 2^e that "
-                                   "of the edges (n' from edges scaled by 2^-e is 2^-2e times "
-                                   "n); see docs/05_triangle_barycentric.md#the-whole-range-of-"
-                                   "double";
-                            return out.str();
-                          }
-                          // A std::nullopt where n.n = 2^4m is a normal double: not an
-                          // underflow, a threshold.
-                          if (!got && std::abs(4 * m) < 1000) {
-                            out << "hint: you return std::nullopt for a triangle 2^" << m
-                                << " large, whose n.n (about 2^" << 4 * m
-                                << ") is still a normal double (2^-1022 to 2^1024): it is not "
-                                   "degenerate; refuse only n.n = 0 (or not finite), never a "
-                                   "small n.n (an epsilon refuses small triangles); see "
-                                   "docs/05_triangle_barycentric.md#exercise-1-barycentric-"
-                                   "coordinates";
-                            return out.str();
-                          }
-                          out << "hint: n.n is about |edge|^4 = 2^" << 4 * m
-                              << ", beyond double's range (2^-1074 to 2^1024) for "
-                              << "edges beyond about 1e77 or below 1e-81: scale the edges and each "
-                                 "pair of vectors of a signed area "
-                              << "by powers of two (exact), and the weights back by the difference "
-                                 "of the exponents; see "
-                              << "docs/05_triangle_barycentric.md#the-whole-range-of-double";
-                          return out.str();
-                        });
+        failures.record(
+            badness <= test::k_range_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
+              std::ostringstream out;
+              out << "  scene scaled by 2^" << m << ": point " << str(p) << ", triangle "
+                  << str(t.a) << ", " << str(t.b) << ", " << str(t.c) << "\n  expected "
+                  << str(expected) << "\n  got      "
+                  << (got ? str(*got) : std::string("std::nullopt")) << "\n";
+              // Each weight an exact power of two times the right one: the
+              // scaled areas are right, their scale-back exponent is not.
+              std::string powers;
+              bool all_powers = got.has_value(), some_off = false;
+              for (int i = 0; i < 3 && all_powers; ++i) {
+                if (expected[i] == 0) continue;
+                const real e = std::log2(std::abs((*got)[i] / expected[i]));
+                all_powers = std::isfinite(e) && std::abs(e - std::round(e)) < k_whole_exponent &&
+                             ((*got)[i] < 0) == (expected[i] < 0);
+                some_off = some_off || (all_powers && std::round(e) != 0);
+                powers += (powers.empty() ? "2^" : ", 2^") +
+                          std::to_string(int(std::round(all_powers ? e : 0)));
+              }
+              if (all_powers && some_off) {
+                out << "hint: your weights are exact powers of two times the right "
+                       "ones ("
+                    << powers
+                    << "): the scaled areas are right, the exponent they are scaled "
+                       "back by is not: weight = [n'.(x' x y') / n'.n'] 2^(f + g - "
+                       "2e), with 2^f, 2^g the sizes of v - u and w - u and 2^e that "
+                       "of the edges (n' from edges scaled by 2^-e is 2^-2e times "
+                       "n); see docs/05_triangle_barycentric.md#the-whole-range-of-"
+                       "double";
+                return out.str();
+              }
+              // A std::nullopt where n.n = 2^4m is a normal double: not an
+              // underflow, a threshold.
+              if (!got && std::abs(4 * m) < 1000) {
+                out << "hint: you return std::nullopt for a triangle 2^" << m
+                    << " large, whose n.n (about 2^" << 4 * m
+                    << ") is still a normal double (2^-1022 to 2^1024): it is not "
+                       "degenerate; refuse only n.n = 0 (or not finite), never a "
+                       "small n.n (an epsilon refuses small triangles); see "
+                       "docs/05_triangle_barycentric.md#exercise-1-barycentric-"
+                       "coordinates";
+                return out.str();
+              }
+              out << "hint: n.n is about |edge|^4 = 2^" << 4 * m
+                  << ", beyond double's range (2^-1074 to 2^1024) for "
+                  << "edges beyond about 1e77 or below 1e-81: scale the edges and each "
+                     "pair of vectors of a signed area "
+                  << "by powers of two (exact), and the weights back by the difference "
+                     "of the exponents; see "
+                  << "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+              return out.str();
+            });
       }
     }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });

@@ -363,7 +363,8 @@ TEST_CASE("the largest values a header may give still print in full and read bac
     CHECK(std::isfinite(v));
     largest = std::max(largest, v);
   }
-  CHECK(largest > 1e30);  // far beyond a long, and still read back
+  constexpr double k_beyond_long = 1e30;  // far beyond a long (9.2e18), and still read back
+  CHECK(largest > k_beyond_long);
 }
 
 TEST_CASE("a whole number may be written as 8.0 or 8e0 in a JSON scene, as in a contest header",

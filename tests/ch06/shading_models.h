@@ -539,10 +539,13 @@ inline bool same(const std::optional<vec3>& a, const std::optional<vec3>& b) {
 struct InPlane {
   real a, b;
 };
+// x and y count as parallel when sin^2 of their angle (det / (x.x y.y)) is below this: the
+// fit's 1 / det would amplify rounding past k_model_tolerance.
+constexpr real k_parallel_sin2 = 1e-6;
 inline std::optional<InPlane> in_plane(const vec3& v, const vec3& x, const vec3& y) {
   const real xx = glm::dot(x, x), xy = glm::dot(x, y), yy = glm::dot(y, y);
   const real det = xx * yy - xy * xy;
-  if (!(det > 1e-6 * xx * yy) || std::isnan(v.x + v.y + v.z)) return std::nullopt;
+  if (!(det > k_parallel_sin2 * xx * yy) || std::isnan(v.x + v.y + v.z)) return std::nullopt;
   const InPlane p{(yy * glm::dot(x, v) - xy * glm::dot(y, v)) / det,
                   (xx * glm::dot(y, v) - xy * glm::dot(x, v)) / det};
   if (rt::test::relative_distance(p.a * x + p.b * y, v) > k_model_tolerance) return std::nullopt;
@@ -596,6 +599,12 @@ struct ShadeInputs {
   Surface surface;
   radiance incoming, cs, ct;
 };
+// A pivot of the normal equations below this is taken for a singular system (terms that are
+// not independent over the cases): their entries are of unit size, sums of many products.
+constexpr real k_singular_pivot = 1e-12;
+// A fitted coefficient below this is a term left out: far above the fit's rounding on an
+// absent term, far below the formula's coefficients (the surfaces' k's are 0.05 or more).
+constexpr real k_absent_coefficient = 1e-7;
 inline std::string shade_terms(const std::vector<ShadeInputs>& in,
                                const std::vector<radiance>& got) {
   struct Factor {
@@ -647,7 +656,7 @@ inline std::string shade_terms(const std::vector<ShadeInputs>& in,
     for (std::size_t q = p + 1; q < m; ++q)
       if (std::abs(a[q][p]) > std::abs(a[best][p])) best = q;
     std::swap(a[p], a[best]);
-    if (!(std::abs(a[p][p]) > 1e-12)) return "";
+    if (!(std::abs(a[p][p]) > k_singular_pivot)) return "";
     for (std::size_t q = 0; q < m; ++q)
       if (q != p) {
         const real f = a[q][p] / a[p][p];
@@ -664,7 +673,7 @@ inline std::string shade_terms(const std::vector<ShadeInputs>& in,
   const std::vector<std::string> formula = {"kd S incoming", "ks CS", "kt CT", "kl S"};
   std::string yours, missing, extra;
   for (std::size_t p = 0; p < m; ++p) {
-    const real k = std::abs(coefficient[p]) < 1e-7 ? 0 : coefficient[p];
+    const real k = std::abs(coefficient[p]) < k_absent_coefficient ? 0 : coefficient[p];
     const bool in_formula = std::find(formula.begin(), formula.end(), names[p]) != formula.end();
     if (k != 0) {
       const std::string term = (near_value(k, 1) ? "" : num(k) + " ") + names[p];

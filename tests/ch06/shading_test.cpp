@@ -48,12 +48,15 @@ constexpr real k_value_tolerance = 1e-13;
 constexpr real k_refract_tolerance = 1e-11;
 // The contest's TOL: a hit nearer than this along the shadow ray does not count.
 constexpr real k_contest_tol = 1e-7;
+// A random u = n x r shorter than this is redrawn: r was nearly along n, and normalize(u)
+// would carry the rounding of the cross product, amplified.
+constexpr real k_min_cross_length = 0.1;
 
 // A unit vector perpendicular to the unit n, in no particular direction.
 vec3 along_surface(const vec3& n, Random& rng) {
   vec3 u;
   do u = glm::cross(n, rng.unit_vector());
-  while (glm::length(u) < 0.1);
+  while (glm::length(u) < k_min_cross_length);
   return glm::normalize(u);
 }
 

@@ -291,6 +291,9 @@ Scene matte_scene_moved(double offset) {
       at(3, 6, 4) + R"(, "radius": 1 }, "material": "lamp" } ] })";
   return parse_json_scene(text, "matte_moved.json");
 }
+// A pixel darker than at home by more than this (|colour|) is a visible speckle of acne; moving
+// the scene by 1e9 changes a right pixel by rounding only, far less.
+constexpr double k_visibly_darker = 0.02;
 }  // namespace
 
 TEST_CASE("a JSON scene moved 1e9 from the origin renders as at the origin: no shadow acne",
@@ -304,7 +307,7 @@ TEST_CASE("a JSON scene moved 1e9 from the origin renders as at the origin: no s
     REQUIRE(away.pixels.size() == home.pixels.size());
     int darker = 0;  // pixels visibly darker than at home (a speckle of acne)
     for (std::size_t i = 0; i < home.pixels.size(); ++i)
-      darker += glm::length(home.pixels[i]) - glm::length(away.pixels[i]) > 0.02;
+      darker += glm::length(home.pixels[i]) - glm::length(away.pixels[i]) > k_visibly_darker;
     INFO("offset " << offset << ": " << darker << " pixels darker than at the origin");
     CHECK(darker == 0);
     CHECK(away.counts.shadow == home.counts.shadow);

@@ -461,9 +461,12 @@ inline std::string show(const Ray& ray, const Cylinder& c, const Interval& inter
 // by much less than got is from the right answer (or both a miss), within k_explains of that
 // error or 8 ulps (the model's operations may round differently from the code's).
 constexpr real k_explains = 1e-3;
+// Those 8 ulps: a model's few operations, in another order, round by a few ulps of the output.
+constexpr real k_explains_rounding = 8 * k_eps;
 inline bool same_t(const HitResult& m, const HitResult& got, const HitResult& expected) {
   const real error = expected ? std::abs(got->t - expected->t) : std::abs(got->t);
-  return std::abs(m->t - got->t) <= std::max(k_explains * error, 8 * k_eps * std::abs(got->t));
+  return std::abs(m->t - got->t) <=
+         std::max(k_explains * error, k_explains_rounding * std::abs(got->t));
 }
 inline bool reproduces(const HitResult& m, const HitResult& got, const HitResult& expected,
                        Output o) {
@@ -477,11 +480,12 @@ inline bool reproduces(const HitResult& m, const HitResult& got, const HitResult
     case Output::point: {
       const real error = expected ? glm::length(got->point - expected->point) : 0;
       return glm::length(m->point - got->point) <=
-             std::max(k_explains * error, 8 * k_eps * glm::length(got->point));
+             std::max(k_explains * error, k_explains_rounding * glm::length(got->point));
     }
     case Output::normal: {
       const real error = expected ? glm::length(got->normal - expected->normal) : 0;
-      return glm::length(m->normal - got->normal) <= std::max(k_explains * error, 8 * k_eps);
+      return glm::length(m->normal - got->normal) <=
+             std::max(k_explains * error, k_explains_rounding);
     }
     case Output::front_face:
       return m->front_face == got->front_face;
@@ -680,10 +684,14 @@ inline Place place_of(const vec3& p, const Cylinder& c, const Frame& w) {
   return {s, glm::length(q - s * w.u)};
 }
 
+// A point is on a part of the cylinder (a cap's plane, the side) to this, relative to the
+// sizes around it: far below what a slip moves it, far above rounding (some 1e-16 of them).
+constexpr real k_place_tolerance = 1e-9;
+
 // What the right hit is: "the side", "the base cap", "the top cap".
 inline std::string kind_of(const Hit& hit, const Cylinder& c, const Frame& w) {
   const Place at = place_of(hit.point, c, w);
-  const real near = 1e-9 * (w.h + c.radius);
+  const real near = k_place_tolerance * (w.h + c.radius);
   if (std::abs(at.s) <= near && at.rho <= c.radius + near) return "the base cap";
   if (std::abs(at.s - w.h) <= near && at.rho <= c.radius + near) return "the top cap";
   return "the side";
@@ -758,7 +766,7 @@ inline std::string side_battery(const Cylinder& c, const Frame& w, real toleranc
   const Interval line = Interval::open(-k_infinity, k_infinity);
   const HitResult yours = intersect(ray, c, line), t1 = model(ray, c, line, Slip::none);
   const HitResult t2 = t1 ? model(ray, c, Interval::open(t1->t, k_infinity), Slip::none) : t1;
-  if (yours && t2 && std::abs(yours->t + t2->t) <= 1e-9 * t2->t)
+  if (yours && t2 && std::abs(yours->t + t2->t) <= k_probe_agreement * t2->t)
     return "even a ray across the axis (d.u = 0) at s = h / 2 is wrong, and on the whole line "
            "(-inf, inf) your t is -t2 = " +
            about(yours->t) +
@@ -804,7 +812,7 @@ inline std::string localise(const Ray& ray, const Cylinder& c, const Interval& i
   // below what a slip moves it, far above rounding).
   const auto where = [&](real t) {
     const Place at = place_of(ray.origin + t * ray.direction, c, w);
-    const real near = 1e-9 * size;
+    const real near = k_place_tolerance * size;
     std::string text = "|f_across + t d_across| = " + about(at.rho) + ", s(t) = " + about(at.s);
     if (std::abs(at.rho - r) <= near)
       text += at.s < -near ? ": on the infinite side below base (s < 0), a root that fails the "

@@ -303,7 +303,8 @@ TEST_CASE("rays aimed at a cap's rim never slip through", "[exercise][ch07]") {
       const Ray ray{origin, rim - origin};
       const HitResult h = intersect(ray, c, Interval::in_front());
       // It must hit at the rim (t = 1) or before; 1e-9 is far above t's rounding here.
-      const bool ok = h && h->t <= 1 + 1e-9;
+      constexpr real k_rim_t_slack = 1e-9;
+      const bool ok = h && h->t <= 1 + k_rim_t_slack;
       failures.record(ok, 1, [&] {
         const HitResult expected = expected_hit(ray, c, Interval::in_front());
         return "  " + show(ray, c, Interval::in_front()) + ", aimed at the rim point " + str(rim) +
@@ -358,6 +359,8 @@ TEST_CASE("degenerate cylinders and rays are a miss, never a NaN", "[exercise][c
 TEST_CASE("seeded: every hit lies on the cylinder within a bound that scales with the magnitudes",
           "[exercise][ch07]") {
   Random random(0x07b0);
+  // A hit lies on the surface within 64 ulps of the sizes around it (base, eye, cylinder).
+  constexpr real k_surface_ulps = 64;
   int hits = 0;
   Failures failures("every hit's point lies on the cylinder to 64 eps of the magnitudes");
   for (int i = 0; i < 3000; ++i) {
@@ -372,7 +375,8 @@ TEST_CASE("seeded: every hit lies on the cylinder within a bound that scales wit
     const HitResult h = intersect(ray, c, Interval::in_front());
     if (!h) continue;
     ++hits;
-    const real bound = 64 * k_eps * (glm::length(base) + glm::length(origin - base) + scale);
+    const real bound =
+        k_surface_ulps * k_eps * (glm::length(base) + glm::length(origin - base) + scale);
     const real distance = std::isfinite(h->t) ? distance_to_cylinder(h->point, c) : k_infinity;
     failures.record(distance <= bound, std::isnan(distance) ? k_infinity : distance / bound, [&] {
       const HitResult expected = expected_hit(ray, c, Interval::in_front());
@@ -440,8 +444,12 @@ TEST_CASE("a thin tube far from the origin: lines that pass inside it hit, lines
     const vec3 direction = std::cos(angle) * u + std::sin(angle) * across.bitangent;
     const Ray ray{closest - 1e-3 * direction, direction};
     const Approach exact = closest_to_axis(ray, c);
-    if (std::fabs(exact.distance / r - 1) < 0.02L || exact.along < 0.05L * height ||
-        exact.along > 0.95L * height)
+    // Lines within 2% of r of the surface are left out, too close to call for points rounded at
+    // 1e8 from the origin; and so are those within 5% of the height of an end, where a cap decides.
+    constexpr long double k_too_close_to_call = 0.02L;
+    constexpr long double k_first_along = 0.05L, k_last_along = 0.95L;
+    if (std::fabs(exact.distance / r - 1) < k_too_close_to_call ||
+        exact.along < k_first_along * height || exact.along > k_last_along * height)
       continue;  // too close to call, or near an end: not this test's question
     ++checked;
     const bool inside = exact.distance < r;
@@ -601,11 +609,16 @@ TEST_CASE(
     return std::string(c.capped ? "capped" : "open") + " cylinder " + str(c.base) + " to " +
            str(c.top) + " r " + num(c.radius);
   };
+  // The unscaled model reproduces your t to this, relative: far above rounding (some 1e-15),
+  // far below a t that depends on the scale.
+  constexpr real k_unscaled_agreement = 1e-9;
+  // Below this size |top - base|^2 and r^2 are below 1e-300: subnormal or 0 (2.2e-308).
+  constexpr real k_squares_underflow = 1e-150;
   const auto hint = [](const ScaledRun<Cylinder>& run) {
     const HitResult model = unscaled_model(run.ray, run.shape);
     const bool same_as_model =
         model.has_value() == run.got.has_value() &&
-        (!model || std::abs(model->t - run.got->t) <= 1e-9 * std::abs(run.got->t));
+        (!model || std::abs(model->t - run.got->t) <= k_unscaled_agreement * std::abs(run.got->t));
     if (!same_as_model)
       return std::string(
           "hint: at unit size this case passes; something in your computation depends on the "
@@ -614,16 +627,17 @@ TEST_CASE(
     const real size =
         std::min(largest_coordinate(run.shape.top - run.shape.base), run.shape.radius);
     std::string why =
-        size < 1e-150 ? "|top - base|^2 and r^2 are subnormal or 0 at this size (the square of a "
-                        "length below "
-                        "1.5e-154 is below the smallest normal double, 2.2e-308): take the unit "
-                        "axis with unit_vector_of (rt/basis.h) and the "
-                        "height as dot(axis, u), and test the cap's radius in units of 2^ilogb(r)"
-                      : "the projected ray's coordinates sum to more than k_max_coordinate, which "
-                        "chapter 02's "
-                        "sphere refuses: scale f_across, d_across and r by one power of two before "
-                        "calling it "
-                        "(std::ilogb, std::ldexp: exact, and t stays as it is)";
+        size < k_squares_underflow
+            ? "|top - base|^2 and r^2 are subnormal or 0 at this size (the square of a "
+              "length below "
+              "1.5e-154 is below the smallest normal double, 2.2e-308): take the unit "
+              "axis with unit_vector_of (rt/basis.h) and the "
+              "height as dot(axis, u), and test the cap's radius in units of 2^ilogb(r)"
+            : "the projected ray's coordinates sum to more than k_max_coordinate, which "
+              "chapter 02's "
+              "sphere refuses: scale f_across, d_across and r by one power of two before "
+              "calling it "
+              "(std::ilogb, std::ldexp: exact, and t stays as it is)";
     return "hint: your answer is what the page's cylinder gives unscaled: " + why +
            "; see docs/07_more_primitives.md#the-whole-range-of-double";
   };

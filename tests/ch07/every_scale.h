@@ -31,6 +31,8 @@ inline constexpr int k_longest_direction_exponent = 496;
 // room (the scaled solve rounds as the unit one does, so the answers agree to the last bits).
 inline constexpr real k_every_scale_t_tolerance = 1e-12;
 inline constexpr real k_every_scale_normal_tolerance = 1e-12;
+// A ratio of two t that is an exact power of two has a whole log2, to its rounding.
+inline constexpr real k_every_scale_whole_power = 1e-9;
 
 template <class Shape>
 struct UnitCase {
@@ -98,7 +100,7 @@ void check_every_scale(Failures& failures, const std::vector<UnitCase<Shape>>& u
               << " (the unit-sized answer, scaled)\n  got      " << text(run.got) << "\n";
           const real power = run.got && run.expected ? std::log2(run.got->t / run.expected->t) : 0;
           if (std::isfinite(power) && std::abs(power) >= 1 &&
-              std::abs(power - std::round(power)) < 1e-9)
+              std::abs(power - std::round(power)) < k_every_scale_whole_power)
             out << "hint: your t is 2^" << std::round(power)
                 << " times the right one: after solving scaled, t = t' 2^(m - k)";
           else

@@ -34,6 +34,44 @@ namespace {
 constexpr real k_eps = std::numeric_limits<real>::epsilon();
 const real k_nan = std::numeric_limits<real>::quiet_NaN();
 
+// --- Tolerances ------------------------------------------------------------------------------
+// The bracketing solver refines a simple root to the last bits: within 4 ulps of its size.
+constexpr real k_root_tolerance = 4 * k_eps;
+// sqrt(2), in [1, 2) where an ulp is eps, from the quadratic: within 2 ulps.
+constexpr real k_quadratic_root_tolerance = 2 * k_eps;
+// A double root is known to about half the digits (sqrt(eps), 1.5e-8), with room.
+constexpr real k_double_root_tolerance = 1e-7;
+// Ferrari's closed form cancels a few digits even where the roots are well apart.
+constexpr real k_ferrari_tolerance = 1e-12;
+// Hand-made unit-size cases: t, the point and the normal to a few ulps (2.2e-16) of them.
+constexpr real k_exact_tolerance = 1e-14;
+// The same where t takes more roundings to reach (not a short binary number, 6.6 or 2.96, or
+// the rim of an open end): some ulps more.
+constexpr real k_rounded_tolerance = 1e-13;
+// A grazing t is a double root, known to about half the digits, with room; the point still
+// lies on the surface to a few ulps.
+constexpr real k_graze_t_tolerance = 1e-6;
+constexpr real k_graze_surface_tolerance = 1e-12;
+// The careful torus's hits lie within this many tube radii of the surface on every hard case:
+// far above its rounding, far below the closed form's misses.
+constexpr real k_careful_distance = 1e-11;
+// A hit lies on the surface within 64 ulps of the sizes around it (centre, eye, the shape),
+// 256 for the quadrics, whose coefficients carry the roundings of their construction.
+constexpr real k_surface_ulps = 64;
+constexpr real k_quadric_surface_ulps = 256;
+// A normalized normal has length 1 to a few ulps, with room.
+constexpr real k_unit_normal_tolerance = 1e-14;
+// Scaled by powers of 10 (not exact), the torus and the ray round: t and the normal are those
+// at unit size to 16 ulps.
+constexpr real k_scaled_ulps = 16;
+// A scale / length ratio outside these leaves t outside the normal doubles, with room.
+constexpr real k_smallest_t_ratio = 1e-290, k_largest_t_ratio = 1e290;
+// Lines within 5% of r of the tube's surface are too close to call in double.
+constexpr real k_too_close_to_call = 0.05;
+// The thinnest tube (r = 1e-6 R): the point's rounding at the scale of R is a larger share of
+// r, so its hits lie within this share of r of the surface.
+constexpr real k_thin_surface_share = 1e-3;
+
 bool near(const vec3& a, const vec3& b, real tolerance) { return glm::length(a - b) <= tolerance; }
 
 // (x - a)(x - b)(x - c)(x - d) expanded.
@@ -51,16 +89,17 @@ const Torus k_ring{{0, 0, 0}, {0, 0, 1}, 1, 0.25};
 TEST_CASE("the bracketing solver finds four separate roots to the last bits", "[ch07]") {
   const PolynomialRoots r = polynomial_roots_in(with_roots(-2, 0.5, 1, 3), -10, 10);
   REQUIRE(r.count == 4);
-  CHECK(std::abs(r.roots[0] + 2) <= 4 * k_eps * 2);
-  CHECK(std::abs(r.roots[1] - 0.5) <= 4 * k_eps);
-  CHECK(std::abs(r.roots[2] - 1) <= 4 * k_eps);
-  CHECK(std::abs(r.roots[3] - 3) <= 4 * k_eps * 3);
+  CHECK(std::abs(r.roots[0] + 2) <= k_root_tolerance * 2);
+  CHECK(std::abs(r.roots[1] - 0.5) <= k_root_tolerance);
+  CHECK(std::abs(r.roots[2] - 1) <= k_root_tolerance);
+  CHECK(std::abs(r.roots[3] - 3) <= k_root_tolerance * 3);
 }
 
 TEST_CASE("a double root (a grazing ray) is reported once", "[ch07]") {
   const PolynomialRoots r = polynomial_roots_in(with_roots(-1, 2, 2, 5), -10, 10);
   REQUIRE(r.count == 3);
-  CHECK(std::abs(r.roots[1] - 2) < 1e-7);  // a double root is known to about half the digits
+  CHECK(std::abs(r.roots[1] - 2) <
+        k_double_root_tolerance);  // a double root is known to about half the digits
 }
 
 TEST_CASE("only the roots inside [lo, hi] are reported, lower degrees and bad input work",
@@ -69,7 +108,7 @@ TEST_CASE("only the roots inside [lo, hi] are reported, lower degrees and bad in
   CHECK(polynomial_roots_in(with_roots(-2, 0.5, 1, 3), 4, 5).count == 0);
   const PolynomialRoots quadratic = polynomial_roots_in({-2, 0, 1, 0, 0}, -5, 5);  // x^2 - 2
   REQUIRE(quadratic.count == 2);
-  CHECK(std::abs(quadratic.roots[1] - std::sqrt(2.0)) <= 2 * k_eps);
+  CHECK(std::abs(quadratic.roots[1] - std::sqrt(2.0)) <= k_quadratic_root_tolerance);
   CHECK(polynomial_roots_in({1, 0, 1, 0, 0}, -5, 5).count == 0);  // x^2 + 1
   CHECK(polynomial_roots_in({3, 0, 0, 0, 0}, -5, 5).count == 0);
   CHECK(polynomial_roots_in({0, 0, 0, 0, 0}, -5, 5).count == 0);
@@ -80,8 +119,8 @@ TEST_CASE("only the roots inside [lo, hi] are reported, lower degrees and bad in
 TEST_CASE("Ferrari's closed form agrees where the roots are well apart", "[ch07]") {
   const PolynomialRoots r = quartic_roots_ferrari(with_roots(-2, 0.5, 1, 3));
   REQUIRE(r.count == 4);
-  CHECK(std::abs(r.roots[0] + 2) < 1e-12);
-  CHECK(std::abs(r.roots[3] - 3) < 1e-12);
+  CHECK(std::abs(r.roots[0] + 2) < k_ferrari_tolerance);
+  CHECK(std::abs(r.roots[3] - 3) < k_ferrari_tolerance);
 }
 
 // --- The torus ---------------------------------------------------------------------------------
@@ -89,8 +128,8 @@ TEST_CASE("Ferrari's closed form agrees where the roots are well apart", "[ch07]
 TEST_CASE("a ray straight down the middle of the tube hits its top at R", "[ch07]") {
   const HitResult hit = intersect({{1, 0, 5}, {0, 0, -1}}, k_ring, Interval::in_front());
   REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 4.75) < 1e-14);
-  CHECK(near(hit->normal, {0, 0, 1}, 1e-14));
+  CHECK(std::abs(hit->t - 4.75) < k_exact_tolerance);
+  CHECK(near(hit->normal, {0, 0, 1}, k_exact_tolerance));
   CHECK(hit->front_face);
 }
 
@@ -103,20 +142,21 @@ TEST_CASE("a ray in the torus's plane hits the outside first, and from the hole 
           "[ch07]") {
   const HitResult outside = intersect({{5, 0, 0}, {-1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(outside.has_value());
-  CHECK(std::abs(outside->t - 3.75) < 1e-14);
-  CHECK(near(outside->normal, {1, 0, 0}, 1e-14));
+  CHECK(std::abs(outside->t - 3.75) < k_exact_tolerance);
+  CHECK(near(outside->normal, {1, 0, 0}, k_exact_tolerance));
   const HitResult from_hole = intersect({{0, 0, 0}, {0, 1, 0}}, k_ring, Interval::in_front());
   REQUIRE(from_hole.has_value());
-  CHECK(std::abs(from_hole->t - 0.75) < 1e-14);
-  CHECK(near(from_hole->normal, {0, -1, 0}, 1e-14));  // outward from the tube, into the hole
+  CHECK(std::abs(from_hole->t - 0.75) < k_exact_tolerance);
+  CHECK(near(from_hole->normal, {0, -1, 0},
+             k_exact_tolerance));  // outward from the tube, into the hole
   CHECK(from_hole->front_face);
 }
 
 TEST_CASE("a ray that starts inside the tube hits its wall from within", "[ch07]") {
   const HitResult hit = intersect({{1, 0, 0}, {0, 0, 1}}, k_ring, Interval::in_front());
   REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 0.25) < 1e-14);
-  CHECK(near(hit->normal, {0, 0, 1}, 1e-14));
+  CHECK(std::abs(hit->t - 0.25) < k_exact_tolerance);
+  CHECK(near(hit->normal, {0, 0, 1}, k_exact_tolerance));
   CHECK_FALSE(hit->front_face);
 }
 
@@ -124,13 +164,13 @@ TEST_CASE("grazing the top of the tube touches it; a hair above misses, a hair b
           "[ch07]") {
   const HitResult graze = intersect({{-5, 0, 0.25}, {1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(graze.has_value());
-  CHECK(std::abs(graze->t - 4) < 1e-6);
-  CHECK(std::abs(distance_to_surface(graze->point, k_ring)) < 1e-12);
+  CHECK(std::abs(graze->t - 4) < k_graze_t_tolerance);
+  CHECK(std::abs(distance_to_surface(graze->point, k_ring)) < k_graze_surface_tolerance);
   CHECK_FALSE(intersect({{-5, 0, 0.25 + 1e-6}, {1, 0, 0}}, k_ring, Interval::in_front()));
   const HitResult below =
       intersect({{-5, 0, 0.25 - 1e-6}, {1, 0, 0}}, k_ring, Interval::in_front());
   REQUIRE(below.has_value());
-  CHECK(std::abs(distance_to_surface(below->point, k_ring)) < 1e-14);
+  CHECK(std::abs(distance_to_surface(below->point, k_ring)) < k_exact_tolerance);
 }
 
 TEST_CASE("the careful torus hits every aimed ray, thin or edge-on from far, on the surface",
@@ -140,7 +180,7 @@ TEST_CASE("the careful torus hits every aimed ray, thin or edge-on from far, on 
     INFO(c.name << ": " << s.wrong << " of " << s.rays << " wrong, largest distance "
                 << s.max_distance << " r");
     CHECK(s.wrong == 0);
-    CHECK(s.max_distance < 1e-11);
+    CHECK(s.max_distance < k_careful_distance);
   }
 }
 
@@ -171,12 +211,12 @@ TEST_CASE(
     ++hits;
     REQUIRE(std::isfinite(h->t));
     REQUIRE(h->t > 0);
-    const real bound = 64 * k_eps * (glm::length(torus.center) + R) +
-                       64 * k_eps * glm::length(origin - torus.center);
+    const real bound = k_surface_ulps * k_eps * (glm::length(torus.center) + R) +
+                       k_surface_ulps * k_eps * glm::length(origin - torus.center);
     INFO("case " << i << ": R " << R << ", r " << r << ", distance "
                  << distance_to_surface(h->point, torus) << ", bound " << bound);
     CHECK(std::abs(distance_to_surface(h->point, torus)) <= bound);
-    CHECK(std::abs(glm::length(h->normal) - 1) < 1e-14);
+    CHECK(std::abs(glm::length(h->normal) - 1) < k_unit_normal_tolerance);
   }
   CHECK(hits > 200);
 }
@@ -204,8 +244,8 @@ TEST_CASE("a ray at the cone's side hits it where the radius has shrunk linearly
           "[exercise][ch07]") {
   const HitResult hit = intersect({{5, 0, 1}, {-1, 0, 0}}, k_cone, Interval::in_front());
   REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 4.5) < 1e-14);
-  CHECK(near(hit->normal, glm::normalize(vec3(2, 0, 1)), 1e-14));
+  CHECK(std::abs(hit->t - 4.5) < k_exact_tolerance);
+  CHECK(near(hit->normal, glm::normalize(vec3(2, 0, 1)), k_exact_tolerance));
   CHECK(hit->front_face);
 }
 
@@ -214,23 +254,23 @@ TEST_CASE(
     "[exercise][ch07]") {
   const HitResult up = intersect({{0.2, 0, -5}, {0, 0, 1}}, k_cone, Interval::in_front());
   REQUIRE(up.has_value());
-  CHECK(std::abs(up->t - 5) < 1e-14);
-  CHECK(near(up->normal, {0, 0, -1}, 1e-14));
+  CHECK(std::abs(up->t - 5) < k_exact_tolerance);
+  CHECK(near(up->normal, {0, 0, -1}, k_exact_tolerance));
   CHECK_FALSE(intersect({{5, 0, 3}, {-1, 0, 0}}, k_cone, Interval::in_front()));
   Cone open = k_cone;
   open.capped = false;
   const HitResult inside = intersect({{0.2, 0, -5}, {0, 0, 1}}, open, Interval::in_front());
   REQUIRE(inside.has_value());
   CHECK_FALSE(inside->front_face);
-  CHECK(std::abs(inside->t - 6.6) < 1e-13);  // radius 0.2 at height 1.6
+  CHECK(std::abs(inside->t - 6.6) < k_rounded_tolerance);  // radius 0.2 at height 1.6
 }
 
 TEST_CASE("a ray parallel to a line of the cone meets it once", "[exercise][ch07]") {
   const vec3 d = glm::normalize(vec3(1, 0, -2));
   const HitResult hit = intersect({{-1, 0, 2}, d}, k_cone, Interval::in_front());
   REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - std::sqrt(5.0) / 2) < 1e-14);
-  CHECK(near(hit->point, {-0.5, 0, 1}, 1e-14));
+  CHECK(std::abs(hit->t - std::sqrt(5.0) / 2) < k_exact_tolerance);
+  CHECK(near(hit->point, {-0.5, 0, 1}, k_exact_tolerance));
 }
 
 TEST_CASE("degenerate cones and rays are a miss, never a NaN", "[ch07]") {
@@ -357,7 +397,8 @@ TEST_CASE("seeded: every cone hit lies on the cone within a bound that scales wi
     const real k = cone.radius / height;
     const real to_side = std::abs(rho - k * s) / std::sqrt(1 + k * k),
                to_cap = std::abs(s - height);
-    const real bound = 64 * k_eps * (glm::length(base) + glm::length(origin - base) + scale);
+    const real bound =
+        k_surface_ulps * k_eps * (glm::length(base) + glm::length(origin - base) + scale);
     INFO("case " << i << ": side " << to_side << ", cap " << to_cap << ", bound " << bound);
     CHECK(std::min(to_side, cone.capped ? to_cap : k_infinity) <= bound);
   }
@@ -371,18 +412,18 @@ TEST_CASE("a ray across a paraboloid hits it where rho^2 grows with the height",
   const Quadric bowl = paraboloid({0, 0, 0}, {0, 0, 1}, 1, true);  // rho^2 = z
   const HitResult side = intersect({{5, 0, 0.25}, {-1, 0, 0}}, bowl, Interval::in_front());
   REQUIRE(side.has_value());
-  CHECK(std::abs(side->t - 4.5) < 1e-14);
-  CHECK(near(side->normal, glm::normalize(vec3(1, 0, -1)), 1e-14));
+  CHECK(std::abs(side->t - 4.5) < k_exact_tolerance);
+  CHECK(near(side->normal, glm::normalize(vec3(1, 0, -1)), k_exact_tolerance));
   CHECK(side->front_face);
   const HitResult lid = intersect({{0.2, 0, 3}, {0, 0, -1}}, bowl, Interval::in_front());
   REQUIRE(lid.has_value());
-  CHECK(std::abs(lid->t - 2) < 1e-14);
-  CHECK(near(lid->normal, {0, 0, 1}, 1e-14));
+  CHECK(std::abs(lid->t - 2) < k_exact_tolerance);
+  CHECK(near(lid->normal, {0, 0, 1}, k_exact_tolerance));
   // Open, the same ray goes in and meets the bowl from inside, at rho^2 = 0.04 = z.
   const HitResult inside = intersect(
       {{0.2, 0, 3}, {0, 0, -1}}, paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
   REQUIRE(inside.has_value());
-  CHECK(std::abs(inside->t - 2.96) < 1e-13);
+  CHECK(std::abs(inside->t - 2.96) < k_rounded_tolerance);
   CHECK_FALSE(inside->front_face);
 }
 
@@ -391,8 +432,8 @@ TEST_CASE("a ray down a paraboloid's axis meets its vertex, parallel to the axis
   const HitResult hit = intersect({{0, 0, 3}, {0, 0, -1}},
                                   paraboloid({0, 0, 0}, {0, 0, 1}, 1, false), Interval::in_front());
   REQUIRE(hit.has_value());
-  CHECK(std::abs(hit->t - 3) < 1e-14);
-  CHECK(near(hit->normal, {0, 0, -1}, 1e-14));
+  CHECK(std::abs(hit->t - 3) < k_exact_tolerance);
+  CHECK(near(hit->normal, {0, 0, -1}, k_exact_tolerance));
 }
 
 TEST_CASE("a hyperboloid is narrowest at its waist and hit from inside through an open end",
@@ -401,11 +442,11 @@ TEST_CASE("a hyperboloid is narrowest at its waist and hit from inside through a
       hyperboloid({0, 0, 0}, {0, 0, 1}, 0.5, 1, false);  // rho^2 = 0.75 z^2 + 0.25
   const HitResult middle = intersect({{5, 0, 0}, {-1, 0, 0}}, waist, Interval::in_front());
   REQUIRE(middle.has_value());
-  CHECK(std::abs(middle->t - 4.5) < 1e-14);
-  CHECK(near(middle->normal, {1, 0, 0}, 1e-14));
+  CHECK(std::abs(middle->t - 4.5) < k_exact_tolerance);
+  CHECK(near(middle->normal, {1, 0, 0}, k_exact_tolerance));
   const HitResult end = intersect({{5, 0, 1}, {-1, 0, 0}}, waist, Interval::in_front());
   REQUIRE(end.has_value());
-  CHECK(std::abs(end->t - 4) < 1e-13);
+  CHECK(std::abs(end->t - 4) < k_rounded_tolerance);
   const HitResult through = intersect({{0, 0, 3}, {0.4, 0, -1}}, waist, Interval::in_front());
   REQUIRE(through.has_value());
   CHECK_FALSE(through->front_face);
@@ -434,7 +475,8 @@ TEST_CASE("seeded: every paraboloid and hyperboloid hit lies on its surface with
     const real z = glm::dot(h->point - q.origin, u), rho = glm::length(h->point - q.origin - z * u);
     const real r = std::sqrt(std::max(real(0), q.a * z * z + q.b * z + q.c));
     const real to_cap = std::min(std::abs(z - q.z_min), std::abs(z - q.z_max));
-    const real bound = 256 * k_eps * (glm::length(centre) + glm::length(origin - centre) + scale);
+    const real bound = k_quadric_surface_ulps * k_eps *
+                       (glm::length(centre) + glm::length(origin - centre) + scale);
     INFO("case " << i << ": |rho - r| " << std::abs(rho - r) << ", cap " << to_cap << ", bound "
                  << bound);
     CHECK(std::min(std::abs(rho - r), q.capped ? to_cap : k_infinity) <= bound);
@@ -482,7 +524,7 @@ TEST_CASE("cones, paraboloids and hyperboloids seen from 1e4 to 1e8 away are hit
       worst = std::max(worst, gap_to_quadric(h->point, q));
     }
     // The origin itself is only known to a few ulps of the distance: that much, no more.
-    const real bound = 64 * k_eps * distance;
+    const real bound = k_surface_ulps * k_eps * distance;
     INFO("eye at " << distance << ": " << wrong << " of 600 missed, farthest hit " << worst
                    << " off, bound " << bound);
     INFO(
@@ -501,7 +543,7 @@ TEST_CASE(
   REQUIRE(unit.has_value());
   for (const real size : {1e-150, 1e-100, 1e-30, 1e30, 1e77, 1e100, 1e150}) {
     for (const real length : {1e-170, 1.0, 1e160}) {
-      if (!(size / length > 1e-290 && size / length < 1e290))
+      if (!(size / length > k_smallest_t_ratio && size / length < k_largest_t_ratio))
         continue;  // t itself would not be a normal double
       const Torus torus{
           {0, 0, 0}, {0, 0, 1}, size * k_ring.major_radius, size * k_ring.minor_radius};
@@ -509,9 +551,9 @@ TEST_CASE(
       const HitResult h = intersect(ray, torus, Interval::in_front());
       INFO("size " << size << ", direction length " << length);
       REQUIRE(h.has_value());
-      CHECK(std::abs(h->t * length / size - unit->t) <= 16 * k_eps * unit->t);
-      CHECK(glm::length(h->normal - unit->normal) <= 16 * k_eps);
-      CHECK(std::abs(distance_to_surface(h->point, torus)) <= 64 * k_eps * size);
+      CHECK(std::abs(h->t * length / size - unit->t) <= k_scaled_ulps * k_eps * unit->t);
+      CHECK(glm::length(h->normal - unit->normal) <= k_scaled_ulps * k_eps);
+      CHECK(std::abs(distance_to_surface(h->point, torus)) <= k_surface_ulps * k_eps * size);
     }
   }
 }
@@ -536,13 +578,15 @@ TEST_CASE(
     // Its distance from the other circle's centre, at -R.
     const real other = std::abs((2 * torus.major_radius + a) * std::cos(phi) + b * std::sin(phi));
     const real nearest = std::min(rho * torus.minor_radius, other) / torus.minor_radius;
-    if (std::abs(nearest - 1) < 0.05) continue;  // too close to call in double
+    if (std::abs(nearest - 1) < k_too_close_to_call) continue;
     ++checked;
     const Ray ray{closest - real(3) * direction, direction};
     const HitResult h = intersect(ray, torus, Interval::in_front());
     INFO("case " << i << ": the line passes " << nearest << " r from the tube's centre circle");
     REQUIRE(h.has_value() == (nearest < 1));
-    if (h) CHECK(std::abs(distance_to_surface(h->point, torus)) <= 1e-3 * torus.minor_radius);
+    if (h)
+      CHECK(std::abs(distance_to_surface(h->point, torus)) <=
+            k_thin_surface_share * torus.minor_radius);
   }
   CHECK(checked > 900);
 }

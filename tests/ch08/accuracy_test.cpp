@@ -159,6 +159,9 @@ TEST_CASE("the offset is how far the error box reaches along the normal", "[exer
   const glm::dvec3 n2 = glm::normalize(glm::dvec3(-0.36, 0.8, -0.48)), error2(4e-5, 1e-5, 3e-5);
   // Each coordinate's rounding and last step add at most an ulp of p (4: 8.9e-16) on top.
   static constexpr double k_step_room = 4e-15;
+  // The reach dot(|n|, error) itself rounds to some 1e-16 of it: 1e-9 of it is room, far below
+  // a reach doubled or a term left out.
+  static constexpr double k_reach_share = 1e-9;
   check_spawns<double>(
       "the origin moves by dot(|n|, error) along n (to d's side), and only along n",
       {{{0.5, -0.25, 4}, error, n, n},
@@ -169,7 +172,8 @@ TEST_CASE("the offset is how far the error box reaches along the normal", "[exer
         const double along = glm::dot(o - s.p, s.n);
         const double across = glm::length((o - s.p) - along * s.n);
         if (std::isnan(moved) || std::isnan(across)) return std::nan("");
-        const bool ok = moved >= expected && moved <= expected * (1 + 1e-9) + k_step_room &&
+        const bool ok = moved >= expected &&
+                        moved <= expected * (1 + k_reach_share) + k_step_room &&
                         across < k_step_room;
         return ok ? 0.0 : 1 + std::abs(moved - expected) / expected + across / expected;
       },
@@ -293,6 +297,8 @@ TEST_CASE("the watertight test leaks nothing; Moller-Trumbore leaks at vertices"
 
 TEST_CASE("in double the study's templates answer as the chapters' solutions do",
           "[exercise][ch08]") {
+  // The same formula in the same precision: t agrees to a few roundings, 4 ulps of t.
+  constexpr double k_same_t_tolerance = 4 * std::numeric_limits<double>::epsilon();
   const auto spheres = sphere_regular_cases(1000, 0x08a5);
   for (const SphereCase& c : spheres) {
     const Ray ray{c.in.origin, c.in.direction};
@@ -300,9 +306,7 @@ TEST_CASE("in double the study's templates answer as the chapters' solutions do"
         intersect(ray, Sphere{c.in.center, c.in.radius}, Interval::in_front());
     const Answer mine = sphere_stable<double>(c.in, 0.0);
     REQUIRE(mine.hit == chapter.has_value());
-    if (mine.hit)
-      CHECK(std::abs(mine.t - chapter->t) <=
-            4 * std::numeric_limits<double>::epsilon() * chapter->t);
+    if (mine.hit) CHECK(std::abs(mine.t - chapter->t) <= k_same_t_tolerance * chapter->t);
   }
   const auto planes = plane_cases(1000, 0x08a6);
   for (const PlaneCase& c : planes) {
@@ -310,9 +314,7 @@ TEST_CASE("in double the study's templates answer as the chapters' solutions do"
                                         Plane{c.in.normal, c.in.distance}, Interval::in_front());
     const Answer mine = plane_guarded<double>(c.in, 0.0);
     REQUIRE(mine.hit == chapter.has_value());
-    if (mine.hit)
-      CHECK(std::abs(mine.t - chapter->t) <=
-            4 * std::numeric_limits<double>::epsilon() * std::abs(chapter->t));
+    if (mine.hit) CHECK(std::abs(mine.t - chapter->t) <= k_same_t_tolerance * std::abs(chapter->t));
   }
   const auto triangles = triangle_cases(1000, 0x08a7, false);
   for (const TriangleCase& c : triangles) {
@@ -333,12 +335,15 @@ TEST_CASE("every variant agrees with the __float128 reference on ordinary rays",
   const auto spheres = sphere_regular_cases(500, 0x08a8);
   const auto planes = plane_cases(500, 0x08a9);
   const auto triangles = triangle_cases(500, 0x08aa, false);
+  // On ordinary rays every variant's t is within a few roundings of the reference: its median
+  // error is 4 ulps at most.
+  constexpr int k_max_median_ulps = 4;
   for (const Variant& v : all_variants()) {
     const Accuracy a = v.primitive == Primitive::sphere  ? measure_sphere(v, spheres)
                        : v.primitive == Primitive::plane ? measure_plane(v, planes)
                                                          : measure_triangle(v, triangles);
     INFO(v.name << " in " << v.precision);
     CHECK(a.wrong_decisions == 0);
-    CHECK(a.median_ulps <= 4);
+    CHECK(a.median_ulps <= k_max_median_ulps);
   }
 }

@@ -378,6 +378,13 @@ int steps_from(T a, T b) {
   return 99;
 }
 
+// The room for the last step and the rounding: 4 steps of p's coordinates, a few more than
+// the one or two a right origin takes.
+constexpr double k_room_steps = 4;
+// An origin that moved across n by more than this share of its move along n left the normal's
+// line: far more than rounding moves it sideways.
+constexpr double k_across_share = 1e-3;
+
 // What the origin shows by itself when no model reproduces it; empty when nothing does.
 template <class T>
 std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
@@ -393,10 +400,10 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
   for (int i = 0; i < 3; ++i)
     step += double(std::nextafter(std::abs(s.p[i]), std::numeric_limits<T>::infinity()) -
                    std::abs(s.p[i]));
-  const double room = 4 * step;
+  const double room = k_room_steps * step;
   if (reach > room) {
     const double across = glm::length(moved - along * n);
-    if (across > room && across > 1e-3 * std::abs(along))
+    if (across > room && across > k_across_share * std::abs(along))
       return "hint: your origin moved off the normal's line: got - p = " + text(moved) + " has " +
              text(across) + " across n; the offset is +-dot(|n|, error) n, along n only" + see;
     const bool wants_n = dn > 0;

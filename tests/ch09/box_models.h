@@ -65,6 +65,8 @@ enum class Slip {
   empty_before_clip,     // t_enter <= t_exit tested before clipping, the clipped span returned
 };
 
+// The models enlarge each end by 2 gamma(3) |t|, gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2)): the
+// bound on the three roundings of (lo_i - o_i) * (1 / d_i), as the reference does (box.h).
 inline constexpr real k_model_slack = 2 * (3 * k_epsilon / 2) / (1 - 3 * k_epsilon / 2);
 
 // The page's slab test with one slip.
@@ -146,13 +148,15 @@ inline std::string interval_text(const Interval& i) {
 // Two answers agree: both misses, or both spans with ends equal to a few roundings.
 inline bool same_answer(const std::optional<BoxSpan>& a, const std::optional<BoxSpan>& b) {
   if (!a || !b) return !a && !b;
+  // A quarter of the reference's slack: about one rounding, so that a span with and one
+  // without the enlargement are told apart.
+  constexpr real k_same_end_share = k_model_slack / 4;
+  // Or both within a few of the smallest normal doubles of 0: a start at 0 or at
+  // numeric_limits<real>::min() is the same slip.
+  constexpr real k_same_end_near_zero = 4 * std::numeric_limits<real>::min();
   const auto close = [](real x, real y) {
-    // A quarter of the reference's slack: about one rounding, so that a span with and one
-    // without the enlargement are told apart.
-    // Or both within a few of the smallest normal doubles of 0: a start at 0 or at
-    // numeric_limits<real>::min() is the same slip.
-    return x == y || std::abs(x - y) <= k_model_slack / 4 * std::max(std::abs(x), std::abs(y)) ||
-           std::abs(x - y) <= 4 * std::numeric_limits<real>::min();
+    return x == y || std::abs(x - y) <= k_same_end_share * std::max(std::abs(x), std::abs(y)) ||
+           std::abs(x - y) <= k_same_end_near_zero;
   };
   return close(a->t_enter, b->t_enter) && close(a->t_exit, b->t_exit);
 }
