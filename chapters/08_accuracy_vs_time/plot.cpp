@@ -80,7 +80,8 @@ std::string frame(const Axes& a, const std::string& title, const std::string& x_
     svg += "<line x1=\"" + number(k_left) + "\" y1=\"" + number(y) + "\" x2=\"" +
            number(k_left + plot_w) + "\" y2=\"" + number(y) + "\" stroke=\"#ddd\"/>\n";
     svg += "<text x=\"" + number(k_left - 6) + "\" y=\"" + number(y + 4) +
-           "\" text-anchor=\"end\">" + (d == y_lo && a.zeros ? std::string("0 / 1e") : std::string("1e")) +
+           "\" text-anchor=\"end\">" +
+           (d == y_lo && a.zeros ? std::string("0 / 1e") : std::string("1e")) +
            std::to_string(int(d)) + "</text>\n";
   }
   svg += "<rect x=\"" + number(k_left) + "\" y=\"" + number(k_top) + "\" width=\"" +
