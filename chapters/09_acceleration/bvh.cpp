@@ -64,7 +64,7 @@ class Builder {
     // A split is taken when the heuristic says it is cheaper than testing every primitive
     // here, and always for a leaf larger than four times the largest allowed (while depth
     // allows): a leaf of thousands of primitives with one centroid is still split in halves.
-    const bool must_split = count > std::size_t(4 * k_bvh_max_leaf) && depth < k_bvh_max_depth;
+    const bool must_split = count > 4 * std::size_t(k_bvh_max_leaf) && depth < k_bvh_max_depth;
     const bool split_pays = split && k_bvh_cost_node * area + split->cost < leaf_cost * area;
     if (!(split_pays || (must_split && may_split))) return make_leaf(at, first, count, area);
 
