@@ -45,18 +45,16 @@ class ObjChecker {
     for_each_line(text, [&](const std::vector<std::string_view>& w) {
       const std::string_view s = w[0];
       if (s == "v") {
-        check_numbers(w, 3, 7, "a vertex v x y z (an optional w or colour after it)", true);
-        for (std::size_t i = 1; i <= 3; ++i) coordinates_.push_back(number(w[i]));
+        vertex_list_.push_back(
+            numbers(w, 3, 7, "a vertex v x y z (an optional w or colour after it)", true));
         ++v;
       } else if (s == "vn") {
-        check_numbers(w, 3, 3, "a normal vn x y z", false);
-        for (std::size_t i = 1; i <= 3; ++i) normal_values_.push_back(number(w[i]));
-        real length = 0;
-        for (int i = 1; i <= 3; ++i) length = std::max(length, std::abs(number(w[std::size_t(i)])));
-        if (length == 0) fail("the normal has length 0; expected a direction");
+        normal_list_.push_back(numbers(w, 3, 3, "a normal vn x y z", false));
+        if (largest_coordinate(normal_list_.back()) == 0)
+          fail("the normal has length 0; expected a direction");
         ++vn;
       } else if (s == "vt") {
-        check_numbers(w, 1, 3, "texture coordinates vt u [v [w]]", false);
+        numbers(w, 1, 3, "texture coordinates vt u [v [w]]", false);
         ++vt;
       } else if (s == "f") {
         if (w.size() < 4)
@@ -69,6 +67,13 @@ class ObjChecker {
       }
     });
   }
+
+  std::size_t vertices() const { return vertices_; }
+  std::size_t normals() const { return normals_; }
+  // Vertex or normal i as its line writes it, correctly rounded (tinyobjloader's own reading
+  // of a number can be an ulp off, so the mesh takes only its faces from it).
+  const vec3& vertex(std::size_t i) const { return vertex_list_[i]; }
+  const vec3& normal(std::size_t i) const { return normal_list_[i]; }
 
  private:
   template <class Each>
@@ -112,18 +117,23 @@ class ObjChecker {
     return x;
   }
 
-  void check_numbers(const std::vector<std::string_view>& w, std::size_t least, std::size_t most,
-                     const std::string& expected, bool coordinates) const {
+  // The line's numbers after its statement, checked (least to most of them, finite, the first
+  // three within +-k_max_coordinate for coordinates); returns the first three (0 for absent).
+  vec3 numbers(const std::vector<std::string_view>& w, std::size_t least, std::size_t most,
+               const std::string& expected, bool coordinates) const {
     if (w.size() - 1 < least || w.size() - 1 > most)
       fail(std::to_string(w.size() - 1) + " numbers; expected " + expected);
+    vec3 first{0, 0, 0};
     for (std::size_t i = 1; i < w.size(); ++i) {
       const real x = number(w[i]);
+      if (i <= 3) first[int(i - 1)] = x;
       if (!std::isfinite(x))
         fail("'" + std::string(w[i]) + "' is not finite; expected finite numbers");
       if (coordinates && i <= 3 && !(std::abs(x) <= k_max_coordinate))
         fail("'" + std::string(w[i]) + "' is out of range; expected coordinates within +-" +
              number_text(k_max_coordinate));
     }
+    return first;
   }
 
   // One index of a corner: 1-based, or negative (from the last one so far); never 0. `what`
@@ -160,22 +170,8 @@ class ObjChecker {
 
   const std::string& name_;
   std::size_t line_ = 0;
-  std::size_t vertices_ = 0, normals_ = 0, texture_ = 0;
-
- public:
-  std::size_t vertices() const { return vertices_; }
-  std::size_t normals() const { return normals_; }
-  // Vertex or normal i as its line writes it, correctly rounded (tinyobjloader's own reading
-  // of a number can be an ulp off, so the mesh takes only its faces from it).
-  vec3 vertex(std::size_t i) const {
-    return {coordinates_[3 * i], coordinates_[3 * i + 1], coordinates_[3 * i + 2]};
-  }
-  vec3 normal(std::size_t i) const {
-    return {normal_values_[3 * i], normal_values_[3 * i + 1], normal_values_[3 * i + 2]};
-  }
-
- private:
-  std::vector<real> coordinates_, normal_values_;
+  std::size_t vertices_ = 0, normals_ = 0, texture_ = 0;  // in the whole file
+  std::vector<vec3> vertex_list_, normal_list_;
 };
 
 // The unit normal of a triangle, from its edges scaled by a power of two first (exact), so

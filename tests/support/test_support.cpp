@@ -161,7 +161,7 @@ namespace {
 
 // The first input quantity q (or q^2) that turns the right value into the answer, in words.
 template <class Value, class Near>
-std::string quantity_factor(const Value& got, const Value& expected, const std::string& yours,
+std::string quantity_factor(const Value& expected, const std::string& yours,
                             const std::vector<Quantity>& inputs, Near&& near) {
   for (const Quantity& q : inputs) {
     if (!std::isfinite(q.value) || q.value == 0 ||
@@ -181,7 +181,6 @@ std::string quantity_factor(const Value& got, const Value& expected, const std::
       return yours + "the right one divided by (" + named + ")^2: " + q.name +
              "^2 is divided out once too often";
   }
-  (void)got;
   return "";
 }
 
@@ -191,7 +190,7 @@ std::string looks_like(real got, real expected, const std::string& what,
                        const std::vector<Quantity>& inputs) {
   if (std::isfinite(got) && std::isfinite(expected) && expected != 0) {
     const std::string by =
-        quantity_factor(got, expected, "your " + what + " (" + num(got) + ") is ", inputs,
+        quantity_factor(expected, "your " + what + " (" + num(got) + ") is ", inputs,
                         [&](real v) { return std::abs(got - v) <= k_factor_match * std::abs(v); });
     if (!by.empty()) return by;
   }
@@ -202,7 +201,7 @@ std::string looks_like(const vec3& got, const vec3& expected, const std::string&
                        const std::vector<Quantity>& inputs) {
   if (is_finite(got) && is_finite(expected) && expected != vec3(0)) {
     const std::string by = quantity_factor(
-        got, expected, "your " + what + " " + str(got) + " is ", inputs,
+        expected, "your " + what + " " + str(got) + " is ", inputs,
         [&](const vec3& v) { return glm::length(got - v) <= k_factor_match * glm::length(v); });
     if (!by.empty()) return by;
   }
