@@ -54,13 +54,15 @@ function(rt_chapter)
 
   list(TRANSFORM ch_SOURCES PREPEND "${code_dir}/" OUTPUT_VARIABLE lib_sources)
   add_library(${lib} STATIC ${lib_sources})
-  target_include_directories(${lib} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  # One include root for all chapters: an include says which chapter a header lives in
+  # (#include "02_sphere/sphere.h").
+  target_include_directories(${lib} PUBLIC "${PROJECT_SOURCE_DIR}/chapters")
   target_link_libraries(${lib} PUBLIC rt_common ${ch_DEPENDS})
   # The chapter's own code that is no exercise, compiled once: the chapter library and every
   # typical-mistake library (rt_mistake) link the same objects.
   if(ch_FRAMEWORK)
     add_library(${lib}_framework OBJECT ${ch_FRAMEWORK})
-    target_include_directories(${lib}_framework PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_include_directories(${lib}_framework PUBLIC "${PROJECT_SOURCE_DIR}/chapters")
     target_link_libraries(${lib}_framework PUBLIC rt_common ${ch_DEPENDS})
     target_sources(${lib} PRIVATE $<TARGET_OBJECTS:${lib}_framework>)
   endif()

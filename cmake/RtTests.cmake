@@ -9,7 +9,7 @@ set(RT_WAITING_FOR_EXERCISE "\\[rt-progress\\] NOT IMPLEMENTED")
 # all others check the framework and get LABEL;framework. tools/progress reads the labels.
 
 add_library(rt_test_support STATIC "${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp")
-target_include_directories(rt_test_support PUBLIC "${PROJECT_SOURCE_DIR}/tests/support")
+target_include_directories(rt_test_support PUBLIC "${PROJECT_SOURCE_DIR}/tests")  # "support/rt_test.h", "ch02/..."
 target_link_libraries(rt_test_support PUBLIC rt_common Catch2::Catch2WithMain)
 target_compile_definitions(rt_test_support PUBLIC RT_CATCH2_MAJOR=${RT_CATCH2_MAJOR})
 
@@ -103,7 +103,7 @@ function(rt_mistake)
   set(lib rt_ch${m_CHAPTER}_mistake_${m_NAME})
   add_library(${lib} STATIC EXCLUDE_FROM_ALL ${lib_sources} ${framework})
   target_compile_options(${lib} PRIVATE -w)  # a mistake may well leave a variable unused
-  target_include_directories(${lib} PUBLIC "${dir}")
+  target_include_directories(${lib} PUBLIC "${PROJECT_SOURCE_DIR}/chapters")
   target_link_libraries(${lib} PUBLIC rt_common ${depends})
   add_executable(test_ch${m_CHAPTER}_mistake_${m_NAME} EXCLUDE_FROM_ALL $<TARGET_OBJECTS:test_ch${m_CHAPTER}_objects>)
   add_dependencies(mistakes test_ch${m_CHAPTER}_mistake_${m_NAME})

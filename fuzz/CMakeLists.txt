@@ -3,7 +3,7 @@
 # runs them all for a bounded time, the way CI does.
 function(rt_fuzz_target name)
   add_executable(${name} ${name}.cpp)
-  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}")  # "fuzz/fuzz_support.h"
   target_link_libraries(${name} PRIVATE ${ARGN})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()

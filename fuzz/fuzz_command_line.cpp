@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "command_lines.h"  // chapter 06's
-#include "fuzz_support.h"
+#include "06_minimal_tracer/command_lines.h"  // chapter 06's
+#include "fuzz/fuzz_support.h"
 #include "rt/camera.h"
 #include "rt/error.h"
-#include "tool_command_lines.h"  // the tools'
+#include "tools/tool_command_lines.h"  // the tools'
 
 namespace {
 

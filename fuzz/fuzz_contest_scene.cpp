@@ -8,12 +8,12 @@
 #include <cstdint>
 #include <string>
 
-#include "contest_scene.h"
-#include "fuzz_support.h"
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/contest_scene.h"
+#include "06_minimal_tracer/minimal_tracer.h"
+#include "06_minimal_tracer/tracer/scene.h"
+#include "fuzz/fuzz_support.h"
 #include "rt/camera.h"
 #include "rt/error.h"
-#include "scene.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using rt::fuzz::require;

@@ -8,11 +8,11 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz_support.h"
-#include "more_primitives.h"  // chapter 07: cylinder, cone and torus objects
+#include "06_minimal_tracer/tracer/scene.h"
+#include "07_more_primitives/more_primitives.h"  // chapter 07: cylinder, cone and torus objects
+#include "fuzz/fuzz_support.h"
 #include "rt/camera.h"
 #include "rt/error.h"
-#include "scene.h"
 
 namespace {
 
@@ -47,7 +47,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const rt::SceneObject& o : scene.objects) {
     require(o.material < scene.materials.size(), "an object with a material that does not exist");
     if (const auto* s = std::get_if<rt::Sphere>(&o.shape))
-      require(rt::is_finite(s->center) && std::isfinite(s->radius) && s->radius > 0,
+      require(rt::is_finite(s->centre) && std::isfinite(s->radius) && s->radius > 0,
               "a bad sphere");
     if (const auto* p = std::get_if<rt::Plane>(&o.shape))
       require(rt::is_finite(p->normal) && glm::length(p->normal) > 0 && std::isfinite(p->distance),

@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <string>
 
-#include "fuzz_support.h"
-#include "obj_mesh.h"
+#include "09_acceleration/obj_mesh.h"
+#include "09_acceleration/scene_bvh.h"
+#include "fuzz/fuzz_support.h"
 #include "rt/error.h"
-#include "scene_bvh.h"
 
 namespace {
 // Few triangles: the fuzzer's time goes to the reader, not to building meshes.

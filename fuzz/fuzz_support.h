@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 
 namespace rt::fuzz {
 

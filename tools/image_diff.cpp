@@ -7,7 +7,7 @@
 #include "rt/error.h"
 #include "rt/file.h"
 #include "rt/image.h"
-#include "tool_command_lines.h"
+#include "tools/tool_command_lines.h"
 
 int main(int argc, char** argv) {
   return rt::run_main("rt_image_diff", [&] {

@@ -15,10 +15,10 @@
 #include <sstream>
 #include <string>
 
-#include "progress_report.h"
 #include "rt/cli.h"
 #include "rt/error.h"
-#include "tool_command_lines.h"
+#include "tools/progress_report.h"
+#include "tools/tool_command_lines.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "progress_report.h"
+#include "tools/progress_report.h"
 
 #include <algorithm>
 

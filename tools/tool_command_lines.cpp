@@ -1,4 +1,4 @@
-#include "tool_command_lines.h"
+#include "tools/tool_command_lines.h"
 
 namespace rt {
 

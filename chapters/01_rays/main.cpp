@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "rays.h"
-#include "render.h"
+#include "01_rays/rays.h"
+#include "01_rays/render.h"
 #include "rt/cli.h"
 #include "rt/image.h"
 #include "rt/timer.h"
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     rt::Timer timer;
     const rt::CameraFrame camera = rt::camera_frame(spec);
     const rt::Image image = rt::render(
-        camera, [](const rt::Ray& ray) { return rt::color(0.5 * (ray.direction + 1.0)); });
+        camera, [](const rt::Ray& ray) { return rt::colour(0.5 * (ray.direction + 1.0)); });
     const double ms = timer.milliseconds();
 
     // Precision: how far from unit length the normalized directions are, and why angles

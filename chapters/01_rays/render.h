@@ -3,7 +3,7 @@
 //
 // render(camera, shade) calls shade(primary_ray(camera, x, y)) for every pixel and returns
 // the picture. Rows are independent; this loop runs them in order, on one thread.
-#include "rays.h"
+#include "01_rays/rays.h"
 #include "rt/image.h"
 
 namespace rt {

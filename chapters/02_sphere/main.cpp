@@ -3,19 +3,19 @@
 #include <cstdio>
 #include <vector>
 
-#include "render.h"
+#include "01_rays/render.h"
+#include "02_sphere/sphere.h"
+#include "02_sphere/sphere_cases.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "sphere.h"
-#include "sphere_cases.h"
 
 namespace {
 
 struct ColouredSphere {
   rt::Sphere sphere;
-  rt::color colour;
+  rt::colour colour;
 };
 
 const std::vector<ColouredSphere> k_scene = {
@@ -24,12 +24,12 @@ const std::vector<ColouredSphere> k_scene = {
     {{{1.9, -0.6, 0.8}, 0.4}, {0.2f, 0.4f, 0.9f}},
     {{{0.3, -101.0, 0}, 100.0}, {0.8f, 0.8f, 0.6f}},  // a big sphere as the ground
 };
-const rt::color k_background{0.55f, 0.7f, 0.9f};
+const rt::colour k_background{0.55f, 0.7f, 0.9f};
 
 // The nearest hit over all spheres (rt::nearest, search.h: each sphere is asked only for a hit
 // nearer than the nearest so far) and that sphere's colour.
 template <class Intersect>
-std::optional<std::pair<rt::Hit, rt::color>> nearest(const rt::Ray& ray, Intersect&& intersect) {
+std::optional<std::pair<rt::Hit, rt::colour>> nearest(const rt::Ray& ray, Intersect&& intersect) {
   const std::optional<rt::NearestHit> found = rt::nearest(
       k_scene.size(), rt::Interval::in_front(), [&](std::size_t id, const rt::Interval& interval) {
         return intersect(ray, k_scene[id].sphere, interval);
@@ -83,7 +83,7 @@ struct FarSphere {
 FarSphere render_far_sphere() {
   const rt::Sphere far{{0, 0, -1e8}, 1.0};
   const rt::CameraFrame camera = rt::camera_frame({{0, 0, 0},
-                                                   far.center,
+                                                   far.centre,
                                                    {0, 1, 0},
                                                    2 * std::atan(1.5e-8) * 180 / rt::k_pi,
                                                    FarSphere::k_size,
@@ -93,8 +93,8 @@ FarSphere render_far_sphere() {
       const bool truth = rt::reference_sphere_roots(ray, far).real_roots;
       const bool hit = intersect_far(ray, far, rt::Interval::in_front()).has_value();
       wrong += hit != truth;
-      return hit == truth ? (hit ? rt::color(0.9f, 0.2f, 0.2f) : rt::color(0.1f))
-                          : (hit ? rt::color(1, 1, 0) : rt::color(0.2f, 0.4f, 1.0f));
+      return hit == truth ? (hit ? rt::colour(0.9f, 0.2f, 0.2f) : rt::colour(0.1f))
+                          : (hit ? rt::colour(1, 1, 0) : rt::colour(0.2f, 0.4f, 1.0f));
     });
   };
   FarSphere out;
@@ -152,7 +152,7 @@ int main(int argc, char** argv) {
     });
     const rt::Image normals = rt::render(camera, [&](const rt::Ray& ray) {
       const auto hit = nearest(ray, k_solution);
-      return hit ? rt::color(0.5 * (hit->first.normal + 1.0)) : rt::color(0);
+      return hit ? rt::colour(0.5 * (hit->first.normal + 1.0)) : rt::colour(0);
     });
     const FarSphere far = render_far_sphere();
     const double render_ms = timer.milliseconds();

@@ -14,7 +14,7 @@
 namespace rt {
 
 struct Sphere {
-  vec3 center{0, 0, 0};
+  vec3 centre{0, 0, 0};
   real radius = 1;
 };
 
@@ -31,10 +31,10 @@ struct Sphere {
 //    hits the far side from within).
 //  - In double, not only on paper: the normal has unit length to within rounding (the tests
 //    allow |n| - 1 up to 4 epsilon), and the point lies on the sphere to within the rounding
-//    of coordinates of size |center| + r + |origin| (64 of their ulps). (p - c) / r with
+//    of coordinates of size |centre| + r + |origin| (64 of their ulps). (p - c) / r with
 //    p = o + t d is unit only on paper: p carries the rounding error of |o| and |t d|, and
 //    |n| is off 1 by that error / r. Compute n = normalize(f + t d) and the point
-//    center + r n (docs/02_sphere.md, "The normal and front_face").
+//    centre + r n (docs/02_sphere.md, "The normal and front_face").
 //  - A ray tangent to the sphere hits it once, as its near root (front_face = true). That
 //    includes q = 0 (b' = 0 and D' = 0: the origin on the surface to within rounding, the ray
 //    along the tangent plane), where the other root c / q is infinite or NaN: take t2 = t1.

@@ -1,4 +1,4 @@
-#include "sphere_cases.h"
+#include "02_sphere/sphere_cases.h"
 
 #include <cmath>
 
@@ -10,7 +10,7 @@ SphereCase reference_case(const Ray& ray, const Sphere& sphere) {
   // The closest approach, in double-double: |f + t_c d| with t_c = -f.d / d.d.
   dd f[3], d[3];
   for (int i = 0; i < 3; ++i) {
-    f[i] = dd(ray.origin[i]) - dd(sphere.center[i]);
+    f[i] = dd(ray.origin[i]) - dd(sphere.centre[i]);
     d[i] = dd(ray.direction[i]);
   }
   const dd t_closest =
@@ -26,9 +26,9 @@ SphereCase reference_case(const Ray& ray, const Sphere& sphere) {
 }
 
 Ray ray_with_impact(const vec3& origin, const Sphere& sphere, real impact, Random& random) {
-  const vec3 view = glm::normalize(sphere.center - origin);
+  const vec3 view = glm::normalize(sphere.centre - origin);
   const vec3 side = glm::normalize(glm::cross(view, random.unit_vector()));
-  return {origin, sphere.center + impact * side - origin};
+  return {origin, sphere.centre + impact * side - origin};
 }
 
 std::vector<SphereCase> far_sphere_cases(real distance, real radius, int count,
@@ -54,7 +54,7 @@ std::vector<SphereCase> near_surface_cases(real scale, real hair, int count, std
     const vec3 n = random.unit_vector();
     vec3 d = random.unit_vector();
     if (glm::dot(d, n) > -0.2) d = glm::normalize(d - 1.2 * n);  // inward, and not grazing
-    cases.push_back(reference_case({sphere.center + n * (sphere.radius * (1 + hair)), d}, sphere));
+    cases.push_back(reference_case({sphere.centre + n * (sphere.radius * (1 + hair)), d}, sphere));
   }
   return cases;
 }
@@ -78,12 +78,12 @@ std::vector<SphereCase> grazing_cases(int count, std::uint64_t seed) {
   for (int i = 0; int(cases.size()) < count; ++i) {
     const Sphere sphere{random.in_cube(5), random.uniform(0.5, 2)};
     const vec3 origin =
-        sphere.center + random.uniform(1e4, 1e5) * sphere.radius * random.unit_vector();
+        sphere.centre + random.uniform(1e4, 1e5) * sphere.radius * random.unit_vector();
     const real offset = (i % 2 ? 1 : -1) * std::pow(10.0, random.uniform(-10, -7));
     const SphereCase c = reference_case(
         ray_with_impact(origin, sphere, sphere.radius * (1 + offset), random), sphere);
     if (std::abs(c.impact - 1) >=
-        16 * k_epsilon * glm::length(origin - sphere.center) / sphere.radius)
+        16 * k_epsilon * glm::length(origin - sphere.centre) / sphere.radius)
       cases.push_back(c);
   }
   return cases;

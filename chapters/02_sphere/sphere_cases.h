@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "02_sphere/sphere.h"
+#include "02_sphere/sphere_variants.h"
 #include "rt/random.h"
-#include "sphere.h"
-#include "sphere_variants.h"
 
 namespace rt {
 
@@ -42,7 +42,7 @@ std::vector<SphereCase> near_surface_cases(real scale, real hair, int count, std
 std::vector<SphereCase> ground_cases(real radius, int count, std::uint64_t seed);
 
 // Rays from 1e4 to 1e5 radii away that pass within a relative 1e-10 to 1e-7 of the
-// silhouette, inside and outside. Rays closer to it than 16 ulps of |o - center| are left
+// silhouette, inside and outside. Rays closer to it than 16 ulps of |o - centre| are left
 // out: the closest-approach vector itself is only that accurate in double.
 std::vector<SphereCase> grazing_cases(int count, std::uint64_t seed);
 

@@ -11,8 +11,8 @@
 #include <cmath>
 #include <limits>
 
+#include "02_sphere/sphere.h"
 #include "rt/double_double.h"
-#include "sphere.h"
 
 namespace rt {
 
@@ -36,8 +36,8 @@ struct Setup {
   T d[3], f[3];
   Setup(const Ray& ray, const Sphere& sphere)
       : d{T(ray.direction.x), T(ray.direction.y), T(ray.direction.z)},
-        f{T(ray.origin.x) - T(sphere.center.x), T(ray.origin.y) - T(sphere.center.y),
-          T(ray.origin.z) - T(sphere.center.z)} {}
+        f{T(ray.origin.x) - T(sphere.centre.x), T(ray.origin.y) - T(sphere.centre.y),
+          T(ray.origin.z) - T(sphere.centre.z)} {}
 };
 }  // namespace variant_detail
 
@@ -100,7 +100,7 @@ inline HitResult intersect_textbook(const Ray& ray, const Sphere& sphere,
   if (!near && !interval.contains(roots.t_far)) return std::nullopt;
   const real t = near ? roots.t_near : roots.t_far;
   const vec3 point = ray.origin + t * ray.direction;
-  return Hit{t, point, (point - sphere.center) / sphere.radius, near};
+  return Hit{t, point, (point - sphere.centre) / sphere.radius, near};
 }
 
 }  // namespace rt

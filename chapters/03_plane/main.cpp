@@ -4,29 +4,29 @@
 #include <cstdio>
 #include <vector>
 
-#include "plane.h"
-#include "plane_cases.h"
-#include "render.h"
+#include "01_rays/render.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
+#include "03_plane/plane_cases.h"
 #include "rt/basis.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "sphere.h"
 
 namespace {
 
 const rt::Plane k_ground{{0, 1, 0}, -1};  // y = -1
-const std::vector<std::pair<rt::Sphere, rt::color>> k_spheres = {
+const std::vector<std::pair<rt::Sphere, rt::colour>> k_spheres = {
     {{{0, 0, 0}, 1.0}, {0.9f, 0.2f, 0.2f}},
     {{{-2.2, -0.4, -1.0}, 0.6}, {0.2f, 0.7f, 0.3f}},
     {{{1.9, -0.6, 0.8}, 0.4}, {0.2f, 0.4f, 0.9f}},
 };
-const rt::color k_background{0.55f, 0.7f, 0.9f};
+const rt::colour k_background{0.55f, 0.7f, 0.9f};
 
 struct SceneHit {
   rt::Hit hit;
-  rt::color colour;
+  rt::colour colour;
 };
 
 // The nearest hit (rt::nearest, search.h) among the spheres, then the ground plane: ids
@@ -45,7 +45,7 @@ std::optional<SceneHit> nearest(const rt::Ray& ray) {
   const rt::Basis frame = rt::orthonormal_basis(hit.normal);
   const long u = long(std::floor(glm::dot(hit.point, frame.tangent)));
   const long v = long(std::floor(glm::dot(hit.point, frame.bitangent)));
-  return SceneHit{hit, (u + v) % 2 == 0 ? rt::color(0.85f) : rt::color(0.25f)};
+  return SceneHit{hit, (u + v) % 2 == 0 ? rt::colour(0.85f) : rt::colour(0.25f)};
 }
 
 }  // namespace
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
     // bright, far fades to black and a miss (infinitely far) is black.
     const rt::Image depth = rt::render(camera, [](const rt::Ray& ray) {
       const auto hit = nearest(ray);
-      return rt::color(hit ? float(1 / (1 + hit->hit.t / 4)) : 0.0f);
+      return rt::colour(hit ? float(1 / (1 + hit->hit.t / 4)) : 0.0f);
     });
     const double render_ms = timer.milliseconds();
     rt::write_png(colour_path, colour);

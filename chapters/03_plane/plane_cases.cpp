@@ -1,4 +1,4 @@
-#include "plane_cases.h"
+#include "03_plane/plane_cases.h"
 
 #include <cmath>
 

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "plane.h"
-#include "plane_variants.h"
+#include "03_plane/plane.h"
+#include "03_plane/plane_variants.h"
 #include "rt/random.h"
 
 namespace rt {

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <optional>
 
-#include "plane.h"
+#include "03_plane/plane.h"
 #include "rt/double_double.h"
 
 namespace rt {

@@ -3,14 +3,14 @@
 #include <cstdio>
 #include <vector>
 
-#include "render.h"
+#include "01_rays/render.h"
+#include "02_sphere/sphere.h"
+#include "04_triangle_implicit/triangle_cases.h"
+#include "04_triangle_implicit/triangle_implicit.h"
 #include "rt/cli.h"
 #include "rt/mesh.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "sphere.h"
-#include "triangle_cases.h"
-#include "triangle_implicit.h"
 
 int main(int argc, char** argv) {
   return rt::run_main("ch04_triangle_implicit", [&] {
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
                         tests += long(body.mesh.triangles.size());
                         return rt::intersect_mesh(ray, body.mesh, interval, implicit);
                       });
-      return nearest ? rt::color(0.5 * (nearest->hit.normal + 1.0)) : rt::color(0.08f);
+      return nearest ? rt::colour(0.5 * (nearest->hit.normal + 1.0)) : rt::colour(0.08f);
     });
     const double render_ms = timer.milliseconds();
     rt::write_png(path, image, rt::PngEncoding::linear);

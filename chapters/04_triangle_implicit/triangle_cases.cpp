@@ -1,9 +1,9 @@
-#include "triangle_cases.h"
+#include "04_triangle_implicit/triangle_cases.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "plane_variants.h"
+#include "03_plane/plane_variants.h"
 
 namespace rt {
 

@@ -6,11 +6,11 @@
 #include <optional>
 #include <vector>
 
+#include "04_triangle_implicit/triangle_implicit.h"
 #include "rt/double_double.h"
 #include "rt/mesh.h"
 #include "rt/random.h"
 #include "rt/search.h"
-#include "triangle_implicit.h"
 
 namespace rt {
 

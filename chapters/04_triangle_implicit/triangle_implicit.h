@@ -5,7 +5,7 @@
 // point on it is inside, decided in 2D after dropping the normal's dominant axis. This header
 // is the contract of the chapter's four exercises; exercise/triangle_implicit.cpp is where
 // you write them, solution/triangle_implicit.cpp the reference.
-#include "plane.h"
+#include "03_plane/plane.h"
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"

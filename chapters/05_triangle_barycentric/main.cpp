@@ -4,14 +4,14 @@
 #include <cstdio>
 #include <vector>
 
-#include "moller_trumbore.h"
-#include "render.h"
+#include "01_rays/render.h"
+#include "04_triangle_implicit/triangle_cases.h"
+#include "05_triangle_barycentric/moller_trumbore.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/mesh.h"
 #include "rt/timer.h"
-#include "triangle_barycentric.h"
-#include "triangle_cases.h"
 
 int main(int argc, char** argv) {
   return rt::run_main("ch05_triangle_barycentric", [&] {
@@ -29,8 +29,8 @@ int main(int argc, char** argv) {
         rt::camera_frame({{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 50, width, height});
     const rt::Image image = rt::render(camera, [&](const rt::Ray& ray) {
       const rt::HitResult hit = rt::intersect(ray, triangle, rt::Interval::in_front());
-      return hit ? rt::color(hit->barycentric)
-                 : rt::color(0.08f);  // alpha red, beta green, gamma blue
+      return hit ? rt::colour(hit->barycentric)
+                 : rt::colour(0.08f);  // alpha red, beta green, gamma blue
     });
     const double render_ms = timer.milliseconds();
     rt::write_png(path, image);

@@ -16,7 +16,7 @@
 // Chapter 05's intersect (triangle_barycentric.h) has none of these limits.
 #include <cmath>
 
-#include "triangle_implicit.h"
+#include "04_triangle_implicit/triangle_implicit.h"
 
 namespace rt {
 

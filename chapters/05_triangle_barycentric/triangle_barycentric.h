@@ -7,7 +7,7 @@
 // exercises; exercise/triangle_barycentric.cpp is where you write them.
 #include <optional>
 
-#include "triangle_implicit.h"  // rt::Triangle, from chapter 04
+#include "04_triangle_implicit/triangle_implicit.h"  // rt::Triangle, from chapter 04
 
 namespace rt {
 

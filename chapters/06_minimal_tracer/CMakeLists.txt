@@ -1,7 +1,6 @@
 rt_chapter(NUMBER 06 NAME minimal_tracer SOURCES shading.cpp
            FRAMEWORK command_lines.cpp contest_scene.cpp minimal_tracer.cpp tracer/scene.cpp tracer/scene_search.cpp tracer/tracer.cpp tracer/tracer_cli.cpp
            DEPENDS rt_ch05 nlohmann_json::nlohmann_json Threads::Threads)
-target_include_directories(rt_ch06 PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/tracer")
 
 # The contest's tracer on its own command line. The course's, `tracer`, is linked by chapter
 # 09, the last chapter it needs (tracer/tracer_cli.cpp is its command line).

@@ -4,12 +4,12 @@
 #include <cstdio>
 #include <thread>
 
-#include "command_lines.h"
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/command_lines.h"
+#include "06_minimal_tracer/minimal_tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/timer.h"
-#include "tracer.h"
 
 int main(int argc, char** argv) {
   return rt::run_main("ch06_benchmark", [&] {

@@ -1,4 +1,4 @@
-#include "command_lines.h"
+#include "06_minimal_tracer/command_lines.h"
 
 #include "rt/camera.h"
 #include "rt/error.h"

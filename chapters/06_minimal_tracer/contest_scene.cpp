@@ -1,4 +1,4 @@
-#include "contest_scene.h"
+#include "06_minimal_tracer/contest_scene.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,10 +7,10 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "02_sphere/sphere.h"  // k_max_coordinate
 #include "rt/camera.h"
 #include "rt/error.h"
 #include "rt/file.h"
-#include "sphere.h"  // k_max_coordinate
 
 namespace rt {
 namespace {

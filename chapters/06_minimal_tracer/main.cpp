@@ -2,11 +2,11 @@
 // shading preview, and the example scenes with the rays each effect costs.
 #include <cstdio>
 
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/minimal_tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 #include "rt/cli.h"
 #include "rt/file.h"
 #include "rt/image.h"
-#include "tracer.h"
 
 namespace {
 

@@ -3,7 +3,7 @@
 //   C = kd S (AMBIENT + sum_j lit(j) kl_j S_j max(0, N.L)) + ks CS + kt CT + kl S,
 // and the arithmetic comes in the order of Heckbert's minray.c, so that test1.double.ap is
 // reproduced to the last digit. Spheres are visited from last to first, as there.
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/minimal_tracer.h"
 
 #include <cmath>
 

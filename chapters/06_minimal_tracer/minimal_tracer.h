@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "contest_scene.h"
-#include "shading.h"
+#include "06_minimal_tracer/contest_scene.h"
+#include "06_minimal_tracer/shading.h"
 
 namespace rt {
 

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "command_lines.h"
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/command_lines.h"
+#include "06_minimal_tracer/minimal_tracer.h"
 #include "rt/camera.h"
 #include "rt/cli.h"
 #include "rt/error.h"
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     if (!png.empty()) {
       rt::Image image(picture.size, picture.size);
       for (std::size_t i = 0; i < picture.values.size(); ++i)
-        image.pixels()[i] = rt::to_color(picture.values[i] / 255.0);
+        image.pixels()[i] = rt::to_colour(picture.values[i] / 255.0);
       rt::write_png(png, image, rt::PngEncoding::linear);
     }
     return 0;

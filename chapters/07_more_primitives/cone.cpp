@@ -1,8 +1,8 @@
-#include "cone.h"
+#include "07_more_primitives/cone.h"
 
 #include <cmath>
 
-#include "quadric.h"
+#include "07_more_primitives/quadric.h"
 
 namespace rt {
 

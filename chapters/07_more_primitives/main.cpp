@@ -7,20 +7,20 @@
 #include <string>
 #include <vector>
 
-#include "more_primitives.h"
-#include "primitive_cases.h"
-#include "render.h"
+#include "01_rays/render.h"
+#include "06_minimal_tracer/tracer/tracer.h"
+#include "07_more_primitives/more_primitives.h"
+#include "07_more_primitives/primitive_cases.h"
 #include "rt/cli.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "tracer.h"
 
 namespace {
 
 // The normal as a colour; a back face (seen from inside an open tube) darker.
-rt::color normal_colour(const rt::HitResult& hit) {
-  if (!hit) return rt::color(0.08f);
-  const rt::color c = rt::color(0.5 * (hit->normal + rt::vec3(1)));
+rt::colour normal_colour(const rt::HitResult& hit) {
+  if (!hit) return rt::colour(0.08f);
+  const rt::colour c = rt::colour(0.5 * (hit->normal + rt::vec3(1)));
   return hit->front_face ? c : 0.45f * c;
 }
 

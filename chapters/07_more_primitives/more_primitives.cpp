@@ -1,9 +1,9 @@
-#include "more_primitives.h"
+#include "07_more_primitives/more_primitives.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "scene_reader.h"
+#include "06_minimal_tracer/tracer/scene_reader.h"
 
 namespace rt {
 namespace {
@@ -19,7 +19,7 @@ Box bounds_of(const Cylinder& c) { return disc_bounds(c.base, c.top, c.radius); 
 Box bounds_of(const Cone& c) { return disc_bounds(c.apex, c.base, c.radius); }
 Box bounds_of(const Torus& t) {
   const real reach = t.major_radius + t.minor_radius;
-  return {t.center - vec3(reach), t.center + vec3(reach)};
+  return {t.centre - vec3(reach), t.centre + vec3(reach)};
 }
 // rho^2 = a z^2 + b z + c is largest at an end of [z_min, z_max] (a >= 0: convex in z).
 Box bounds_of(const Quadric& q) {

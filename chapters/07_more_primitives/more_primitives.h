@@ -11,11 +11,11 @@
 // clang-format on
 #include <memory>
 
-#include "cone.h"
-#include "cylinder.h"
-#include "quadric.h"
-#include "scene.h"
-#include "torus.h"
+#include "06_minimal_tracer/tracer/scene.h"
+#include "07_more_primitives/cone.h"
+#include "07_more_primitives/cylinder.h"
+#include "07_more_primitives/quadric.h"
+#include "07_more_primitives/torus.h"
 
 namespace rt {
 

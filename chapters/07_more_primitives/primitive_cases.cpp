@@ -1,4 +1,4 @@
-#include "primitive_cases.h"
+#include "07_more_primitives/primitive_cases.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,7 +18,7 @@ std::vector<AimedRay> rays_at_torus(const Torus& torus, const vec3& eye, int cou
     const real around = random.uniform(0, 2 * k_pi), tube = random.uniform(0, 2 * k_pi);
     const vec3 radial = std::cos(around) * b.tangent + std::sin(around) * b.bitangent;
     const vec3 aim =
-        torus.center + (R + r * std::cos(tube)) * radial + r * std::sin(tube) * b.normal;
+        torus.centre + (R + r * std::cos(tube)) * radial + r * std::sin(tube) * b.normal;
     const vec3 outward = std::cos(tube) * radial + std::sin(tube) * b.normal;
     const vec3 to_aim = aim - eye;
     const real distance = glm::length(to_aim);

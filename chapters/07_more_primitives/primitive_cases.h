@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "torus.h"
+#include "07_more_primitives/torus.h"
 
 namespace rt {
 

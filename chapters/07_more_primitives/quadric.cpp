@@ -1,10 +1,10 @@
-#include "quadric.h"
+#include "07_more_primitives/quadric.h"
 
 #include <cmath>
 #include <limits>
 
-#include "cylinder.h"  // k_rim_ulps
-#include "plane.h"
+#include "03_plane/plane.h"
+#include "07_more_primitives/cylinder.h"  // k_rim_ulps
 #include "rt/basis.h"
 
 namespace rt {

@@ -10,7 +10,7 @@
 // a = k^2, the paraboloid b > 0, the hyperboloid of one sheet a > 0 with c > 0. Inserting the
 // ray gives a quadratic in t, solved as for the sphere: the discriminant by Kahan's difference
 // of products, the roots by the stable q-form.
-#include "cone.h"
+#include "07_more_primitives/cone.h"
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"

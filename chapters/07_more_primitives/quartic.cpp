@@ -1,4 +1,4 @@
-#include "quartic.h"
+#include "07_more_primitives/quartic.h"
 
 #include <algorithm>
 #include <cmath>

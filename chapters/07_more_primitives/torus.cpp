@@ -1,4 +1,4 @@
-#include "torus.h"
+#include "07_more_primitives/torus.h"
 
 #include <cmath>
 
@@ -9,7 +9,7 @@ namespace {
 
 // The torus's frame: origin at the centre, z along the axis.
 struct Frame {
-  vec3 center;
+  vec3 centre;
   Basis basis;
   vec3 to_local(const vec3& v) const {
     return {glm::dot(v, basis.tangent), glm::dot(v, basis.bitangent), glm::dot(v, basis.normal)};
@@ -22,13 +22,13 @@ struct Frame {
 bool valid(const Ray& ray, const Torus& torus) {
   const real R = torus.major_radius, r = torus.minor_radius;
   return R > 0 && r >= k_min_tube_ratio * R && r < R && std::isfinite(R) &&
-         is_finite(torus.center) && is_finite(torus.axis) && largest_coordinate(torus.axis) > 0 &&
+         is_finite(torus.centre) && is_finite(torus.axis) && largest_coordinate(torus.axis) > 0 &&
          is_finite(ray.origin) && is_finite(ray.direction) &&
          largest_coordinate(ray.direction) > 0;  // not |v|^2 > 0, which underflows for 1e-170
 }
 
 Frame frame_of(const Torus& torus) {
-  return {torus.center, orthonormal_basis(unit_vector_of(torus.axis))};
+  return {torus.centre, orthonormal_basis(unit_vector_of(torus.axis))};
 }
 
 // (|p|^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + y^2) for p = o + s d, as a quartic in s.
@@ -60,7 +60,7 @@ vec3 local_normal(const vec3& p, real R) {
 HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R,
                    int size) {
   const vec3 normal = frame.to_world(local_normal(local_point, R));
-  const vec3 point = frame.center + frame.to_world(scale_by_power_of_two(local_point, size));
+  const vec3 point = frame.centre + frame.to_world(scale_by_power_of_two(local_point, size));
   if (!std::isfinite(t) || !is_finite(point) || !is_finite(normal)) return std::nullopt;
   return Hit{t, point, normal, glm::dot(ray.direction, normal) < 0};
 }
@@ -69,7 +69,7 @@ HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local
 
 real distance_to_surface(const vec3& point, const Torus& torus) {
   const Frame frame = frame_of(torus);
-  return local_distance(frame.to_local(point - frame.center), torus.major_radius,
+  return local_distance(frame.to_local(point - frame.centre), torus.major_radius,
                         torus.minor_radius);
 }
 
@@ -82,7 +82,7 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
   const int size = std::ilogb(torus.major_radius),
             steep = std::ilogb(largest_coordinate(ray.direction));
   const real R = std::ldexp(torus.major_radius, -size), r = std::ldexp(torus.minor_radius, -size);
-  const vec3 o_local = scale_by_power_of_two(frame.to_local(ray.origin - frame.center), -size);
+  const vec3 o_local = scale_by_power_of_two(frame.to_local(ray.origin - frame.centre), -size);
   const vec3 d_local = frame.to_local(scale_by_power_of_two(ray.direction, -steep));
 
   // A unit direction and the origin moved to the point of the line nearest the centre: t =
@@ -127,7 +127,7 @@ HitResult intersect_closed_form(const Ray& ray, const Torus& torus, const Interv
   if (!valid(ray, torus)) return std::nullopt;
   const real R = torus.major_radius, r = torus.minor_radius;
   const Frame frame = frame_of(torus);
-  const vec3 o = frame.to_local(ray.origin - frame.center), d = frame.to_local(ray.direction);
+  const vec3 o = frame.to_local(ray.origin - frame.centre), d = frame.to_local(ray.direction);
   const PolynomialRoots roots = quartic_roots_ferrari(torus_quartic(o, d, R, r));
   for (int i = 0; i < roots.count; ++i) {
     const real t = roots.roots[std::size_t(i)];

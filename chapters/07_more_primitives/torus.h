@@ -6,7 +6,7 @@
 // a tube of radius r around a circle of radius R. Squared twice it becomes
 //   (|p|^2 + R^2 - r^2)^2 = 4 R^2 (x^2 + y^2),
 // and the ray p = o + t d turns it into a quartic in t.
-#include "quartic.h"
+#include "07_more_primitives/quartic.h"
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"
@@ -21,7 +21,7 @@ namespace rt {
 inline constexpr real k_min_tube_ratio = 1e-6;
 
 struct Torus {
-  vec3 center{0, 0, 0};
+  vec3 centre{0, 0, 0};
   vec3 axis{0, 0, 1};        // need not be unit length
   real major_radius = 1;     // R: from the centre to the middle of the tube
   real minor_radius = 0.25;  // r: of the tube, k_min_tube_ratio R <= r < R (a ring with a hole)

@@ -8,14 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "plot.h"
+#include "08_accuracy_vs_time/plot.h"
+#include "08_accuracy_vs_time/study.h"
+#include "08_accuracy_vs_time/whole_render.h"
 #include "rt/cli.h"
 #include "rt/file.h"
 #include "rt/image.h"
 #include "rt/machine.h"
 #include "rt/timer.h"
-#include "study.h"
-#include "whole_render.h"
 
 using namespace rt;
 using namespace rt::study;

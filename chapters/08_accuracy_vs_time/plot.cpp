@@ -1,4 +1,4 @@
-#include "plot.h"
+#include "08_accuracy_vs_time/plot.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 //  - an offset from a bound on the point's error (pbrt's OffsetRayOrigin): the origin is moved
 //    along the normal just past the box of all points the rounding could have meant, and
 //    then rounded away from the surface. It scales with the magnitudes by construction.
-#include "variants.h"
+#include "08_accuracy_vs_time/variants.h"
 
 namespace rt::study {
 

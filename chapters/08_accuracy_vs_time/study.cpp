@@ -1,21 +1,21 @@
-#include "study.h"
+#include "08_accuracy_vs_time/study.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
-#include "moller_trumbore.h"
-#include "plane.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
+#include "04_triangle_implicit/triangle_cases.h"
+#include "04_triangle_implicit/triangle_implicit.h"
+#include "05_triangle_barycentric/moller_trumbore.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
+#include "08_accuracy_vs_time/spawn.h"
 #include "rt/basis.h"
 #include "rt/mesh.h"
 #include "rt/random.h"
 #include "rt/timer.h"
-#include "spawn.h"
-#include "sphere.h"
-#include "triangle_barycentric.h"
-#include "triangle_cases.h"
-#include "triangle_implicit.h"
 
 namespace rt::study {
 namespace {
@@ -30,7 +30,7 @@ vec3 fl(const vec3& v) { return {fl(v.x), fl(v.y), fl(v.z)}; }
 using study::as;
 template <class T>
 SphereInput<T> as(const SphereInput<double>& s) {
-  return {as<T>(s.origin), as<T>(s.direction), as<T>(s.center), T(s.radius)};
+  return {as<T>(s.origin), as<T>(s.direction), as<T>(s.centre), T(s.radius)};
 }
 template <class T>
 PlaneInput<T> as(const PlaneInput<double>& p) {
@@ -53,7 +53,7 @@ Q3 cross(const Q3& a, const Q3& b) {
 }
 
 void reference(SphereCase& c) {
-  const Q3 f = q3(c.in.origin) - q3(c.in.center), d = q3(c.in.direction);
+  const Q3 f = q3(c.in.origin) - q3(c.in.centre), d = q3(c.in.direction);
   const quad a = dot(d, d), b = dot(f, d), r = c.in.radius, cc = dot(f, f) - r * r;
   const quad discriminant = b * b - a * cc;
   c.hit = false;
@@ -95,7 +95,7 @@ constexpr Interval after(double t_min) { return {t_min, k_infinity, End::open, E
 Answer from(const HitResult& h) { return h ? Answer{true, h->t} : Answer{}; }
 
 Answer chapter02(const SphereInput<double>& s, double t_min) {
-  return from(intersect(Ray{s.origin, s.direction}, Sphere{s.center, s.radius}, after(t_min)));
+  return from(intersect(Ray{s.origin, s.direction}, Sphere{s.centre, s.radius}, after(t_min)));
 }
 Answer chapter03(const PlaneInput<double>& p, double t_min) {
   return from(intersect(Ray{p.origin, p.direction}, Plane{p.normal, p.distance}, after(t_min)));
@@ -168,10 +168,10 @@ std::vector<SphereCase> sphere_regular_cases(int count, std::uint64_t seed) {
   std::vector<SphereCase> cases;
   for (int i = 0; i < count; ++i) {
     SphereCase c;
-    c.in.center = fl(random.in_cube(2));
+    c.in.centre = fl(random.in_cube(2));
     c.in.radius = fl(random.uniform(0.5, 1.5));
-    c.in.origin = fl(c.in.center + random.uniform(2, 6) * random.unit_vector());
-    const vec3 aim = c.in.center + random.uniform(0, 1.5) * c.in.radius * random.unit_vector();
+    c.in.origin = fl(c.in.centre + random.uniform(2, 6) * random.unit_vector());
+    const vec3 aim = c.in.centre + random.uniform(0, 1.5) * c.in.radius * random.unit_vector();
     c.in.direction = fl(glm::normalize(aim - c.in.origin));
     reference(c);
     cases.push_back(c);
@@ -185,15 +185,15 @@ std::vector<SphereCase> sphere_silhouette_cases(double distance, int count, std:
   std::vector<SphereCase> cases;
   while (int(cases.size()) < count) {
     SphereCase c;
-    c.in.center = fl(distance * random.unit_vector());
+    c.in.centre = fl(distance * random.unit_vector());
     c.in.radius = 1;
     c.in.origin = fl(random.in_cube(1));
-    const vec3 view = glm::normalize(c.in.center - c.in.origin);
+    const vec3 view = glm::normalize(c.in.centre - c.in.origin);
     const vec3 side = glm::normalize(glm::cross(view, random.unit_vector()));
-    const vec3 aim = c.in.center + random.uniform(0.98, 1.02) * side;
+    const vec3 aim = c.in.centre + random.uniform(0.98, 1.02) * side;
     c.in.direction = fl(glm::normalize(aim - c.in.origin));
     // The impact parameter of the rounded ray, in double-double's stead: quad.
-    const Q3 f = q3(c.in.origin) - q3(c.in.center), d = q3(c.in.direction);
+    const Q3 f = q3(c.in.origin) - q3(c.in.centre), d = q3(c.in.direction);
     const quad b = dot(f, d), a = dot(d, d);
     const quad closest_squared = dot(f, f) - b * b / a;
     if (std::abs(double(square_root(closest_squared > 0 ? closest_squared : 0)) - 1) <
@@ -466,18 +466,18 @@ const char* spawn_name(Spawn s) {
 }
 
 template <class T>
-V3<T> reprojected_point_error(const V3<T>& center, T radius) {
-  // center + radius * n: n carries about 3 ulps (normalize), the product and the sum one each;
-  // 8 ulps of |center| + radius per coordinate covers them with a margin.
+V3<T> reprojected_point_error(const V3<T>& centre, T radius) {
+  // centre + radius * n: n carries about 3 ulps (normalize), the product and the sum one each;
+  // 8 ulps of |centre| + radius per coordinate covers them with a margin.
   constexpr T k_ulps = 8;
-  return k_ulps * std::numeric_limits<T>::epsilon() * (glm::abs(center) + V3<T>(radius));
+  return k_ulps * std::numeric_limits<T>::epsilon() * (glm::abs(centre) + V3<T>(radius));
 }
 
 template <class T>
 SelfIntersection measure_self_intersection(double scale, Spawn spawn, bool grazing, int count,
                                            std::uint64_t seed) {
   Random random(seed);
-  const V3<T> center = as<T>(scale * vec3(1, 2, -3));
+  const V3<T> centre = as<T>(scale * vec3(1, 2, -3));
   const T radius = T(scale);
   const vec3 eye = scale * vec3(1, 2, -3) + 5 * scale * glm::normalize(vec3(1, 1, 1));
   SelfIntersection out;
@@ -487,13 +487,13 @@ SelfIntersection measure_self_intersection(double scale, Spawn spawn, bool grazi
     const vec3 aim =
         scale * vec3(1, 2, -3) +
         0.9 * scale * glm::normalize(glm::normalize(vec3(1, 1, 1)) + 0.8 * random.unit_vector());
-    const SphereInput<T> primary{as<T>(eye), as<T>(glm::normalize(aim - eye)), center, radius};
+    const SphereInput<T> primary{as<T>(eye), as<T>(glm::normalize(aim - eye)), centre, radius};
     const Answer hit = sphere_stable<T>(primary, T(0));
     if (!hit.hit) continue;
     // The hit point, put back on the surface as chapter 02 does, and its normal.
     const V3<T> on_line = primary.origin + T(hit.t) * primary.direction;
-    const V3<T> n = glm::normalize(on_line - center);
-    const V3<T> p = center + radius * n;
+    const V3<T> n = glm::normalize(on_line - centre);
+    const V3<T> p = centre + radius * n;
     // Outward: in the hemisphere, or grazing at 1e-3 to 1e-2 radians to the tangent plane.
     const Basis b = orthonormal_basis(glm::dvec3(n));
     glm::dvec3 d;
@@ -511,9 +511,9 @@ SelfIntersection measure_self_intersection(double scale, Spawn spawn, bool grazi
     if (spawn == Spawn::fixed_t_min) t_min = T(k_fixed_t_min);
     if (spawn == Spawn::fixed_offset) origin = p + T(k_fixed_offset) * n;
     if (spawn == Spawn::error_bound)
-      origin = offset_ray_origin(p, reprojected_point_error(center, radius), n, dir);
+      origin = offset_ray_origin(p, reprojected_point_error(centre, radius), n, dir);
     ++out.rays;
-    out.self_hits += sphere_stable<T>({origin, dir, center, radius}, t_min).hit;
+    out.self_hits += sphere_stable<T>({origin, dir, centre, radius}, t_min).hit;
     offsets.push_back(double(glm::length(origin - p)) / scale +
                       (spawn == Spawn::fixed_t_min ? k_fixed_t_min / scale : 0));
   }

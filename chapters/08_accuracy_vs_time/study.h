@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "variants.h"
+#include "08_accuracy_vs_time/variants.h"
 
 namespace rt::study {
 
@@ -132,9 +132,9 @@ template <class T>
 SelfIntersection measure_self_intersection(double scale, Spawn spawn, bool grazing, int count,
                                            std::uint64_t seed);
 
-// The error bound of a point put back on a sphere (center + radius * unit normal), per
-// coordinate: a few ulps of |center| + radius.
+// The error bound of a point put back on a sphere (centre + radius * unit normal), per
+// coordinate: a few ulps of |centre| + radius.
 template <class T>
-V3<T> reprojected_point_error(const V3<T>& center, T radius);
+V3<T> reprojected_point_error(const V3<T>& centre, T radius);
 
 }  // namespace rt::study

@@ -15,11 +15,11 @@
 #include <cmath>
 #include <limits>
 
-#include "moller_trumbore.h"
-#include "plane_variants.h"
+#include "02_sphere/sphere_variants.h"
+#include "03_plane/plane_variants.h"
+#include "05_triangle_barycentric/moller_trumbore.h"
 #include "rt/exact.h"
 #include "rt/real.h"
-#include "sphere_variants.h"
 
 namespace rt::study {
 
@@ -40,7 +40,7 @@ struct Answer {
 
 template <class T>
 struct SphereInput {
-  V3<T> origin, direction, center;
+  V3<T> origin, direction, centre;
   T radius;
 };
 template <class T>
@@ -72,14 +72,14 @@ int largest_axis(const V3<T>& v) {
 // The textbook quadratic and the geometric method: chapter 02's sphere_variants.h.
 template <class T>
 Answer sphere_textbook(const SphereInput<T>& s, T t_min) {
-  const SphereRoots<T> roots = textbook_sphere_roots<T>(s.origin - s.center, s.direction, s.radius);
+  const SphereRoots<T> roots = textbook_sphere_roots<T>(s.origin - s.centre, s.direction, s.radius);
   return roots.real_roots ? nearest_root<T>(roots.t_near, roots.t_far, t_min) : Answer{};
 }
 
 template <class T>
 Answer sphere_geometric(const SphereInput<T>& s, T t_min) {
   const SphereRoots<T> roots =
-      geometric_sphere_roots<T>(s.origin - s.center, s.direction, s.radius);
+      geometric_sphere_roots<T>(s.origin - s.centre, s.direction, s.radius);
   return roots.real_roots ? nearest_root<T>(roots.t_near, roots.t_far, t_min) : Answer{};
 }
 
@@ -88,12 +88,12 @@ Answer sphere_geometric(const SphereInput<T>& s, T t_min) {
 template <class T>
 T careful_power(const SphereInput<T>& s) {
   if constexpr (std::is_same_v<T, float>) {
-    const glm::dvec3 f = glm::dvec3(s.origin) - glm::dvec3(s.center);
+    const glm::dvec3 f = glm::dvec3(s.origin) - glm::dvec3(s.centre);
     return T(glm::dot(f, f) - double(s.radius) * double(s.radius));
   } else if constexpr (std::is_same_v<T, double>) {
-    return power_of_point(s.origin, s.center, s.radius);
+    return power_of_point(s.origin, s.centre, s.radius);
   } else {  // long double, the whole render's reference: its own 64 bits
-    const V3<T> f = s.origin - s.center;
+    const V3<T> f = s.origin - s.centre;
     return glm::dot(f, f) - s.radius * s.radius;
   }
 }
@@ -102,7 +102,7 @@ T careful_power(const SphereInput<T>& s) {
 // stable q-form, c recomputed carefully where it cancels.
 template <class T>
 Answer sphere_stable(const SphereInput<T>& s, T t_min) {
-  const V3<T> f = s.origin - s.center, &d = s.direction;
+  const V3<T> f = s.origin - s.centre, &d = s.direction;
   const T r = s.radius, a = glm::dot(d, d), b = glm::dot(f, d), ff = glm::dot(f, f);
   if (!(a > T(0))) return {};
   const V3<T> l = f - (b / a) * d;

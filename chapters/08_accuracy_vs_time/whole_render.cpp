@@ -1,19 +1,19 @@
-#include "whole_render.h"
+#include "08_accuracy_vs_time/whole_render.h"
 
 #include <cmath>
 #include <limits>
 #include <optional>
 
-#include "rays.h"
+#include "01_rays/rays.h"
+#include "08_accuracy_vs_time/spawn.h"
 #include "rt/search.h"
-#include "spawn.h"
 
 namespace rt::study {
 namespace {
 
 template <class T>
 struct Ball {
-  V3<T> center;
+  V3<T> centre;
   T radius;
 };
 
@@ -43,7 +43,7 @@ Image render_scene(const RenderSetup& setup) {
   };
   const auto hit_of = [&](int i, const V3<T>& o, const V3<T>& d,
                           T t_min) -> std::optional<Candidate> {
-    const Answer a = i < 3 ? sphere_stable<T>({o, d, balls[i].center, balls[i].radius}, t_min)
+    const Answer a = i < 3 ? sphere_stable<T>({o, d, balls[i].centre, balls[i].radius}, t_min)
                            : plane_guarded<T>({o, d, V3<T>(0, 1, 0), T(0)}, t_min);
     return a.hit ? std::optional<Candidate>(Candidate{T(a.t)}) : std::nullopt;
   };
@@ -61,9 +61,9 @@ Image render_scene(const RenderSetup& setup) {
     const V3<T> on_line = o + f.t * d;
     if (f.object < 3) {  // put back on the sphere, as chapter 02 does
       const Ball<T>& b = balls[f.object];
-      f.normal = glm::normalize(on_line - b.center);
-      f.point = b.center + b.radius * f.normal;
-      f.error = reprojected_point_error(b.center, b.radius);
+      f.normal = glm::normalize(on_line - b.centre);
+      f.point = b.centre + b.radius * f.normal;
+      f.error = reprojected_point_error(b.centre, b.radius);
     } else {  // o + t d: its rounding, a few ulps of |o| + |t d| (the plane is exact: y = 0)
       f.normal = V3<T>(0, 1, 0);
       f.point = V3<T>(on_line.x, T(0), on_line.z);
@@ -99,7 +99,7 @@ Image render_scene(const RenderSetup& setup) {
         }
         grey = float(0.1 + 0.85 * (lit ? double(cosine) : 0.0));
       }
-      image.at(x, y) = color(grey);
+      image.at(x, y) = colour(grey);
     }
   return image;
 }

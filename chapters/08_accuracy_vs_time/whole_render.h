@@ -5,8 +5,8 @@
 // every coordinate and length times `scale`, so that only the rounding changes with it.
 #include <string>
 
+#include "08_accuracy_vs_time/study.h"
 #include "rt/image.h"
-#include "study.h"
 
 namespace rt::study {
 

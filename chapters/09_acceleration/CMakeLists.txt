@@ -10,7 +10,7 @@ target_link_libraries(tracer PRIVATE rt_ch09_bvh)
 # The BVH (not an exercise): over boxes (bvh.cpp), and over a course scene for the tracer
 # (scene_bvh.cpp); and meshes from OBJ files in JSON scenes (obj_mesh.cpp).
 add_library(rt_ch09_bvh STATIC bvh.cpp scene_bvh.cpp obj_mesh.cpp)
-target_include_directories(rt_ch09_bvh PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(rt_ch09_bvh PUBLIC "${PROJECT_SOURCE_DIR}/chapters")
 target_link_libraries(rt_ch09_bvh PUBLIC rt_ch07 PRIVATE tinyobjloader::tinyobjloader_double)
 target_compile_definitions(rt_ch09_bvh PUBLIC RT_CH09_SCENE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
 

@@ -1,6 +1,6 @@
 // box_variants.cpp: the naive slab test, compiled apart like the exercise, so that the
 // measurement times two calls of the same kind (neither is inlined into the loop).
-#include "box_variants.h"
+#include "09_acceleration/box_variants.h"
 
 namespace rt {
 

@@ -14,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "box.h"
+#include "09_acceleration/box.h"
 #include "rt/double_double.h"
 #include "rt/random.h"
 

@@ -1,4 +1,4 @@
-#include "bvh.h"
+#include "09_acceleration/bvh.h"
 
 #include <algorithm>
 #include <array>

@@ -14,13 +14,13 @@
 #include <thread>
 #include <vector>
 
-#include "plot.h"
+#include "08_accuracy_vs_time/plot.h"
+#include "09_acceleration/scene_bvh.h"
 #include "rt/cli.h"
 #include "rt/file.h"
 #include "rt/image.h"
 #include "rt/machine.h"
 #include "rt/timer.h"
-#include "scene_bvh.h"
 
 #if RT_HAVE_EMBREE
 #include <embree3/rtcore.h>

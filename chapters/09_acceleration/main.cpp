@@ -5,21 +5,21 @@
 #include <cstdio>
 #include <vector>
 
-#include "box.h"
-#include "box_variants.h"
-#include "more_primitives.h"
-#include "obj_mesh.h"
-#include "render.h"
+#include "01_rays/render.h"
+#include "06_minimal_tracer/tracer/tracer.h"
+#include "07_more_primitives/more_primitives.h"
+#include "09_acceleration/box.h"
+#include "09_acceleration/box_variants.h"
+#include "09_acceleration/obj_mesh.h"
+#include "09_acceleration/scene_bvh.h"
 #include "rt/cli.h"
 #include "rt/machine.h"
 #include "rt/timer.h"
-#include "scene_bvh.h"
-#include "tracer.h"
 
 namespace {
 
 // A cube, a long flat slab and the box of a flat triangle (zero thickness in y).
-const std::vector<std::pair<rt::Box, rt::color>> k_boxes = {
+const std::vector<std::pair<rt::Box, rt::colour>> k_boxes = {
     {{{-1.6, -1, -0.8}, {-0.4, 0.2, 0.4}}, {0.9f, 0.35f, 0.2f}},
     {{{-0.2, -1, -1.5}, {2.2, -0.6, 0.3}}, {0.25f, 0.6f, 0.9f}},
     {{{-1.2, 0.6, -1.4}, {1.4, 0.6, -0.2}}, {0.3f, 0.8f, 0.35f}},
@@ -54,7 +54,7 @@ double render_boxes(const std::string& path, int width, int height) {
       rt::camera_frame({{2.5, 2.2, 4.5}, {0, -0.3, -0.5}, {0, 1, 0}, 40, width, height});
   const rt::Image image = rt::render(camera, [](const rt::Ray& ray) {
     rt::real nearest = rt::k_infinity;
-    rt::color colour{0.1f, 0.1f, 0.12f};
+    rt::colour colour{0.1f, 0.1f, 0.12f};
     for (const auto& [box, box_colour] : k_boxes)
       if (const auto span = rt::intersect(ray, box, rt::Interval::in_front());
           span && span->t_enter < nearest) {

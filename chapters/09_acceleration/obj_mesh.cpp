@@ -1,4 +1,4 @@
-#include "obj_mesh.h"
+#include "09_acceleration/obj_mesh.h"
 
 #include <tiny_obj_loader.h>
 

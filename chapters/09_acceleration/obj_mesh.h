@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
-#include "scene.h"
-#include "scene_reader.h"
+#include "06_minimal_tracer/tracer/scene.h"
+#include "06_minimal_tracer/tracer/scene_reader.h"
 
 namespace rt {
 

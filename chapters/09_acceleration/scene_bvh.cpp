@@ -1,10 +1,10 @@
-#include "scene_bvh.h"
+#include "09_acceleration/scene_bvh.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "scene_intersect.h"
+#include "06_minimal_tracer/tracer/scene_intersect.h"
 
 namespace rt {
 namespace {
@@ -14,7 +14,7 @@ Box box_of(const Triangle& t) { return united(united(Box{t.a, t.a}, t.b), t.c); 
 // The box of a scene object, unpadded, or std::nullopt for an unbounded one.
 std::optional<Box> bounds_of(const SceneObject& object) {
   if (const Sphere* s = std::get_if<Sphere>(&object.shape))
-    return Box{s->center - vec3(s->radius), s->center + vec3(s->radius)};
+    return Box{s->centre - vec3(s->radius), s->centre + vec3(s->radius)};
   if (const Triangle* t = std::get_if<Triangle>(&object.shape)) return box_of(*t);
   if (const ShapeHandle* shape = std::get_if<ShapeHandle>(&object.shape)) return (*shape)->bounds();
   return std::nullopt;  // a plane (a mesh is taken triangle by triangle)

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "bvh.h"
-#include "scene_search.h"
+#include "06_minimal_tracer/tracer/scene_search.h"
+#include "09_acceleration/bvh.h"
 
 namespace rt {
 

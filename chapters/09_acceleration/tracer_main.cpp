@@ -4,10 +4,10 @@
 // the default).
 #include <memory>
 
-#include "more_primitives.h"
-#include "obj_mesh.h"
-#include "scene_bvh.h"
-#include "tracer_cli.h"
+#include "06_minimal_tracer/tracer/tracer_cli.h"
+#include "07_more_primitives/more_primitives.h"
+#include "09_acceleration/obj_mesh.h"
+#include "09_acceleration/scene_bvh.h"
 
 int main(int argc, char** argv) {
   const rt::SceneSearches searches{

@@ -20,7 +20,7 @@
 
 namespace rt {
 
-Image::Image(int width, int height, color fill) : width_(width), height_(height) {
+Image::Image(int width, int height, colour fill) : width_(width), height_(height) {
   validate_image_size(width, height, "image");
   pixels_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
@@ -60,7 +60,7 @@ void write_png(const std::string& path, const Image& image, PngEncoding encoding
   bytes.reserve(image.pixels().size() * 3);
   for (int y = 0; y < image.height(); ++y)
     for (int x = 0; x < image.width(); ++x) {
-      const color& c = image.at(x, y);
+      const colour& c = image.at(x, y);
       if (!std::isfinite(c.r) || !std::isfinite(c.g) || !std::isfinite(c.b))
         throw invalid_input(path + ": pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                             ") is not a finite colour; refusing to write a broken picture");

@@ -14,12 +14,12 @@ Edge undirected(std::uint32_t a, std::uint32_t b) { return a < b ? Edge{a, b} : 
 
 }  // namespace
 
-Mesh icosphere(int subdivisions, const vec3& center, real radius) {
+Mesh icosphere(int subdivisions, const vec3& centre, real radius) {
   if (subdivisions < 0 || subdivisions > k_max_icosphere_subdivisions)
     throw invalid_input("icosphere: " + std::to_string(subdivisions) +
                         " subdivisions; expected 0 to " +
                         std::to_string(k_max_icosphere_subdivisions));
-  if (!(radius > 0) || !std::isfinite(radius) || !is_finite(center))
+  if (!(radius > 0) || !std::isfinite(radius) || !is_finite(centre))
     throw invalid_input("icosphere: radius " + std::to_string(radius) +
                         "; expected a positive finite radius");
 
@@ -58,7 +58,7 @@ Mesh icosphere(int subdivisions, const vec3& center, real radius) {
 
   Mesh mesh;
   mesh.vertices.reserve(unit.size());
-  for (const vec3& v : unit) mesh.vertices.push_back(center + radius * v);
+  for (const vec3& v : unit) mesh.vertices.push_back(centre + radius * v);
   mesh.triangles = std::move(faces);
   return mesh;
 }

@@ -8,7 +8,7 @@
 // purpose: not at the origin, not looking along an axis, up not perpendicular to the view,
 // fields of view other than 90 degrees, and sizes such as 320 x 180 and 37 x 23 whose aspect
 // ratio is not a whole number, so that no two mistakes give the same answer by coincidence.
-#include "rays.h"
+#include "01_rays/rays.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "rt/error.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::num;

@@ -2,8 +2,8 @@
 # The table in docs/02_sphere.md ("Testing your work") lists them with their tests and hints.
 set(ch02_centre "a ray aimed at the centre hits the near side at its distance minus the radius")
 set(ch02_range "a sphere 1e144 large or 1e-144 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size")
-set(ch02_hit "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, normal, entering};")
-set(ch02_problem "Problem problem{ray.origin - sphere.center, ray.direction, sphere.radius};")
+set(ch02_hit "Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, normal, entering};")
+set(ch02_problem "Problem problem{ray.origin - sphere.centre, ray.direction, sphere.radius};")
 
 # --- The quadratic: factors 2, the form, signs ------------------------------------------------
 rt_mistake(CHAPTER 02 NAME missing_factor_2 FILE sphere.cpp
@@ -20,7 +20,7 @@ rt_mistake(CHAPTER 02 NAME press_without_half FILE sphere.cpp
   TEST "${ch02_centre}"
   HINT "Press et al.'s q gives in the textbook form without its / 2")
 rt_mistake(CHAPTER 02 NAME f_reversed FILE sphere.cpp
-  REPLACE "${ch02_problem}" "Problem problem{sphere.center - ray.origin, ray.direction, sphere.radius};"
+  REPLACE "${ch02_problem}" "Problem problem{sphere.centre - ray.origin, ray.direction, sphere.radius};"
   TEST "${ch02_centre}"
   HINT "what f = c - o gives")
 rt_mistake(CHAPTER 02 NAME a_is_one FILE sphere.cpp
@@ -28,7 +28,7 @@ rt_mistake(CHAPTER 02 NAME a_is_one FILE sphere.cpp
   TEST "${ch02_centre}"
   HINT "what a = 1 gives")
 rt_mistake(CHAPTER 02 NAME direction_normalized FILE sphere.cpp
-  REPLACE "${ch02_problem}" "Problem problem{ray.origin - sphere.center, glm::normalize(ray.direction), sphere.radius};"
+  REPLACE "${ch02_problem}" "Problem problem{ray.origin - sphere.centre, glm::normalize(ray.direction), sphere.radius};"
   TEST "${ch02_centre}"
   HINT "measured along the normalized direction")
 
@@ -57,20 +57,20 @@ rt_mistake(CHAPTER 02 NAME interval_ignored FILE sphere.cpp
 
 # --- The normal and front_face ------------------------------------------------------------------
 rt_mistake(CHAPTER 02 NAME normal_not_normalized FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, f + t_solved * d, entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, f + t_solved * d, entering};"
   TEST "${ch02_centre}"
   HINT "the normal must have unit length")
 rt_mistake(CHAPTER 02 NAME normal_inward FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, -normal, entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, -normal, entering};"
   TEST "${ch02_centre}"
   HINT "your normal points inward")
 rt_mistake(CHAPTER 02 NAME normal_from_unprojected_point FILE sphere.cpp
   REPLACE "${ch02_hit}"
-          "Hit hit{to_world(t_solved), ray.origin + to_world(t_solved) * ray.direction, (ray.origin + to_world(t_solved) * ray.direction - sphere.center) / sphere.radius, entering};"
+          "Hit hit{to_world(t_solved), ray.origin + to_world(t_solved) * ray.direction, (ray.origin + to_world(t_solved) * ray.direction - sphere.centre) / sphere.radius, entering};"
   TEST "random rays at every scale: hits lie on the surface, normals face out, t is the nearest"
   HINT "p carries the rounding error")
 rt_mistake(CHAPTER 02 NAME front_face_flipped FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, normal, !entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, normal, !entering};"
   TEST "${ch02_centre}"
   HINT "your front_face is the opposite")
 
@@ -81,7 +81,7 @@ rt_mistake(CHAPTER 02 NAME textbook_discriminant FILE sphere.cpp
   TEST "a small sphere far away: hit or miss is decided right over the whole silhouette"
   HINT "the textbook discriminant gives")
 rt_mistake(CHAPTER 02 NAME plain_c FILE sphere.cpp
-  REPLACE "c = power_of_point(ray.origin, sphere.center, sphere.radius, -p.size_exponent);" "c = f_squared - r_squared;"
+  REPLACE "c = power_of_point(ray.origin, sphere.centre, sphere.radius, -p.size_exponent);" "c = f_squared - r_squared;"
   TEST "a ray that starts a hair off the surface hits it at the right tiny distance"
   HINT "what the plain c")
 rt_mistake(CHAPTER 02 NAME cancelling_roots FILE sphere.cpp
@@ -205,11 +205,11 @@ rt_mistake(CHAPTER 02 NAME q_zero_case_skipped FILE sphere.cpp
   TEST "a ray tangent at its own origin on the surface touches it there, entering"
   HINT "take t_far = t_near when q = 0")
 rt_mistake(CHAPTER 02 NAME normal_faces_ray_inside FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, entering ? normal : -normal, entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, entering ? normal : -normal, entering};"
   TEST "a ray that starts inside the sphere hits the far side from within"
   HINT "your normal points inward")
 rt_mistake(CHAPTER 02 NAME point_radius_forgotten FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + normal, normal, entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + normal, normal, entering};"
   TEST "${ch02_centre}"
   HINT "your point is c \\+ n: the radius is left out")
 rt_mistake(CHAPTER 02 NAME cancellation_test_absolute FILE sphere.cpp
@@ -217,8 +217,8 @@ rt_mistake(CHAPTER 02 NAME cancellation_test_absolute FILE sphere.cpp
   TEST "a ray that starts a hair off the surface hits it at the right tiny distance"
   HINT "what the plain c")
 rt_mistake(CHAPTER 02 NAME power_of_point_exponent_sign FILE sphere.cpp
-  REPLACE "c = power_of_point(ray.origin, sphere.center, sphere.radius, -p.size_exponent);"
-          "c = power_of_point(ray.origin, sphere.center, sphere.radius, p.size_exponent);"
+  REPLACE "c = power_of_point(ray.origin, sphere.centre, sphere.radius, -p.size_exponent);"
+          "c = power_of_point(ray.origin, sphere.centre, sphere.radius, p.size_exponent);"
   TEST "${ch02_range}"
   HINT "power_of_point\\(o, c, r, \\+m\\)")
 
@@ -238,7 +238,7 @@ rt_mistake(CHAPTER 02 NAME normal_centre_not_subtracted FILE sphere.cpp
   TEST "${ch02_centre}"
   HINT "the centre is not subtracted")
 rt_mistake(CHAPTER 02 NAME point_scaled_radius FILE sphere.cpp
-  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.center + r * normal, normal, entering};"
+  REPLACE "${ch02_hit}" "Hit hit{to_world(t_solved), sphere.centre + r * normal, normal, entering};"
   TEST "${ch02_range}"
   HINT "your point is c \\+ r' n with the scaled radius")
 rt_mistake(CHAPTER 02 NAME t_finite_check_dropped FILE sphere.cpp

@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "hit_outputs.h"
+#include "02_sphere/sphere.h"
+#include "02_sphere/sphere_cases.h"
 #include "rt/exact.h"
-#include "rt_test.h"
-#include "sphere.h"
-#include "sphere_cases.h"
+#include "support/hit_outputs.h"
+#include "support/rt_test.h"
 
 namespace rt::ch02_test {
 
@@ -120,7 +120,7 @@ inline constexpr Basis k_textbook{false, false, false};
 inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& interval, Slip slip,
                        Basis basis) {
   vec3 d = slip == Slip::d_normalized ? glm::normalize(ray.direction) : ray.direction;
-  const vec3 f = slip == Slip::f_reversed ? sphere.center - ray.origin : ray.origin - sphere.center;
+  const vec3 f = slip == Slip::f_reversed ? sphere.centre - ray.origin : ray.origin - sphere.centre;
   const real r = sphere.radius;
   if (!(r > 0) || !(glm::dot(d, d) > 0)) return std::nullopt;
   const real a = slip == Slip::a_is_one ? 1 : glm::dot(d, d);
@@ -143,7 +143,7 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
   if (slip == Slip::c_negated) c = -c;
   if (basis.exact_c && !(std::abs(c) > f_squared / 16) && slip != Slip::f_reversed &&
       slip != Slip::c_r_not_squared)
-    c = power_of_point(ray.origin, sphere.center, r);
+    c = power_of_point(ray.origin, sphere.centre, r);
   real discriminant;
   if (basis.hearn_baker) {
     const real projection =
@@ -211,7 +211,7 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
   }
   const vec3 g = f + t * d;
   const vec3 n = glm::normalize(g);
-  Hit hit{t, sphere.center + r * n, n, entering};
+  Hit hit{t, sphere.centre + r * n, n, entering};
   if (slip == Slip::normal_unnormalized) hit.normal = g;
   if (slip == Slip::normal_inward) hit.normal = -n;
   if (slip == Slip::front_face_flipped) hit.front_face = !entering;
@@ -219,7 +219,7 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
   if (slip == Slip::front_face_always_false) hit.front_face = false;
   if (slip == Slip::normal_unprojected) {
     hit.point = ray.origin + t * ray.direction;
-    hit.normal = (hit.point - sphere.center) / r;
+    hit.normal = (hit.point - sphere.centre) / r;
   }
   if (!std::isfinite(hit.t) || !is_finite(hit.normal)) return std::nullopt;
   return hit;
@@ -446,7 +446,7 @@ inline const std::string& hint_of(Slip slip) {
 inline std::string show(const Ray& ray, const Sphere& sphere, const Interval& interval) {
   std::ostringstream out;
   out << "ray " << str(ray.origin) << " + t " << str(ray.direction) << ", sphere "
-      << str(sphere.center) << " r " << num(sphere.radius) << ", interval "
+      << str(sphere.centre) << " r " << num(sphere.radius) << ", interval "
       << (interval.min_end == End::closed ? "[" : "(") << num(interval.min) << ", "
       << num(interval.max) << (interval.max_end == End::closed ? "]" : ")");
   return out.str();
@@ -547,7 +547,7 @@ inline std::optional<std::string> relation(const Ray& ray, const Sphere& sphere,
   const std::vector<rt::test::Quantity> lengths = {
       {"|d|", glm::length(ray.direction)},
       {"r", sphere.radius},
-      {"|f|", glm::length(ray.origin - sphere.center)}};
+      {"|f|", glm::length(ray.origin - sphere.centre)}};
   if (o == Output::t) {
     section = "docs/02_sphere.md#solving-it";
     const SphereCase roots = reference_case(ray, sphere);
@@ -583,7 +583,7 @@ inline std::optional<std::string> roots_say(const Ray& ray, const Sphere& sphere
   const SphereCase right = reference_case(ray, sphere);
   if (!right.hit) return std::nullopt;
   const HitResult first = intersect(ray, sphere, Interval::closed(-k_infinity, k_infinity));
-  const vec3 f = ray.origin - sphere.center, d = ray.direction;
+  const vec3 f = ray.origin - sphere.centre, d = ray.direction;
   const real a = glm::dot(d, d);
   if (!first) {
     const vec3 l = f - (glm::dot(f, d) / a) * d;
@@ -647,7 +647,7 @@ inline std::optional<std::string> roots_say(const Ray& ray, const Sphere& sphere
 inline std::optional<std::string> own_output_slip(const Ray& ray, const Sphere& sphere,
                                                   const Hit& got, Output wrong) {
   Output o = wrong;
-  const vec3 f = ray.origin - sphere.center;
+  const vec3 f = ray.origin - sphere.centre;
   const vec3 n = got.normal;
   const real r = sphere.radius;
   const auto near = [](const vec3& a, const vec3& b) {
@@ -655,19 +655,19 @@ inline std::optional<std::string> own_output_slip(const Ray& ray, const Sphere& 
   };
   const std::string see = "; see docs/02_sphere.md#the-normal-and-front_face";
   // A point c + r n that is right for the code's own normal: the normal is what is wrong.
-  if (o == Output::point && near(got.point, sphere.center + r * n)) o = Output::normal;
+  if (o == Output::point && near(got.point, sphere.centre + r * n)) o = Output::normal;
   if (o == Output::point) {
-    if (near(got.point, sphere.center + n))
+    if (near(got.point, sphere.centre + n))
       return "hint: your point is c + n: the radius is left out; the point is c + r n (n the "
              "unit normal), r from the centre" +
              see;
-    if (near(got.point, sphere.center - r * n))
+    if (near(got.point, sphere.centre - r * n))
       return "hint: your point is c - r n: a sign; the point is c + r n with the outward n" + see;
     if (near(got.point, ray.origin + r * n))
       return "hint: your point is o + r n, from the ray's origin: the point is c + r n, from the "
              "sphere's centre c" +
              see;
-    if (near(got.point, sphere.center + r * glm::normalize(f)))
+    if (near(got.point, sphere.centre + r * glm::normalize(f)))
       return "hint: your point is c + r f / |f|, the surface point towards the ray's origin, not "
              "the hit: n = normalize(f + t d), the point c + r n" +
              see;
@@ -782,8 +782,8 @@ inline HitResult expected_hit(const Ray& ray, const Sphere& sphere, const Interv
   const bool near = interval.contains(ref.t_near);
   if (!near && !interval.contains(ref.t_far)) return std::nullopt;
   const real t = near ? ref.t_near : ref.t_far;
-  const vec3 n = glm::normalize(ray.origin - sphere.center + t * ray.direction);
-  return Hit{t, sphere.center + sphere.radius * n, n, near};
+  const vec3 n = glm::normalize(ray.origin - sphere.centre + t * ray.direction);
+  return Hit{t, sphere.centre + sphere.radius * n, n, near};
 }
 
 struct Failure {
@@ -802,7 +802,7 @@ inline std::optional<Failure> examine(const Ray& ray, const Sphere& sphere,
                                       const Interval& interval, const HitResult& got,
                                       const HitResult& expected, const std::string& otherwise,
                                       Checked checked = k_all) {
-  const real size = glm::length(sphere.center) + sphere.radius + glm::length(ray.origin);
+  const real size = glm::length(sphere.centre) + sphere.radius + glm::length(ray.origin);
   std::optional<Output> wrong;
   real badness = 0;
   if (got.has_value() != expected.has_value()) {
@@ -853,7 +853,7 @@ inline const char* const k_hint_press =
 inline const char* const k_hint_plain_c =
     "hint: your t is what the plain c = f.f - r^2 gives: near the surface it cancels, and the near "
     "root c / q is "
-    "only as good as c. Compute c with rt::power_of_point(o, center, r) where |c| < f.f / 16; see "
+    "only as good as c. Compute c with rt::power_of_point(o, centre, r) where |c| < f.f / 16; see "
     "docs/02_sphere.md#c-c-itself-cancels-near-the-surface";
 inline const char* const k_hint_textbook =
     "hint: your t is what the textbook formula gives (b = 2 f.d, D = b^2 - 4ac, (-b -+ sqrt(D)) / "
@@ -898,7 +898,7 @@ enum class ScaleSlip {
 
 inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interval& interval,
                               ScaleSlip slip) {
-  const vec3 f = ray.origin - sphere.center;
+  const vec3 f = ray.origin - sphere.centre;
   if (!(largest_coordinate(ray.direction) > 0) || !(sphere.radius > 0)) return std::nullopt;
   const int m = std::ilogb(std::max(largest_coordinate(f), sphere.radius));
   const int k = std::ilogb(largest_coordinate(ray.direction));
@@ -916,7 +916,7 @@ inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interv
   real c = f_squared - r * r;
   if (!(std::abs(c) > f_squared / 16))
     c = power_of_point(
-        ray.origin, sphere.center, sphere.radius,
+        ray.origin, sphere.centre, sphere.radius,
         slip == ScaleSlip::c_unscaled ? 0 : (slip == ScaleSlip::c_exponent_sign ? m : -m));
   const real q = -(b + std::copysign(std::sqrt(discriminant), b));
   real t1 = q / a, t2 = q != 0 ? c / q : t1;
@@ -926,7 +926,7 @@ inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interv
   const real t = near ? t1 : t2;
   const vec3 n = glm::normalize(fs + t * d);
   Hit hit{std::ldexp(t, t_exponent),
-          sphere.center + (slip == ScaleSlip::point_scaled_r ? r : sphere.radius) * n, n, near};
+          sphere.centre + (slip == ScaleSlip::point_scaled_r ? r : sphere.radius) * n, n, near};
   if (!std::isfinite(hit.t) || !is_finite(hit.point) || !is_finite(hit.normal)) return std::nullopt;
   return hit;
 }

@@ -4,16 +4,16 @@
 // A failing check prints the case in full precision, what was expected, what came back, and
 // the hint of the typical mistake that reproduces the answer (sphere_models.h). Sets of many
 // cases report one failure per property: how many cases fail, and the worst one.
-#include "sphere.h"
+#include "02_sphere/sphere.h"
 
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
 #include <vector>
 
-#include "rt_test.h"
-#include "sphere_cases.h"
-#include "sphere_models.h"
+#include "02_sphere/sphere_cases.h"
+#include "ch02/sphere_models.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using namespace rt::ch02_test;
@@ -63,7 +63,7 @@ TEST_CASE("a ray aimed at the centre hits the near side at its distance minus th
   // |f| = 1.47 and r = 1.3, |d| = 1.1: t = (|f| - r) / |d| = 0.155, entering, n = f / |f|.
   const Sphere sphere{{1.5, -0.75, -2}, 1.3};
   const vec3 f{0.6, -0.9, 1.0};
-  check_case({sphere.center + f, -0.75 * f}, sphere, Interval::in_front(),
+  check_case({sphere.centre + f, -0.75 * f}, sphere, Interval::in_front(),
              "hint: no typical mistake reproduces your answer. Aimed at the centre from outside, "
              "the hit is the near root t1 = (|f| - r) / |d|, entering (front_face "
              "true), with the outward unit normal n = f / |f| and the point c + r n; " +
@@ -89,7 +89,7 @@ TEST_CASE("a ray tangent to the sphere touches it once", "[exercise][ch02]") {
   // Exact numbers: f = (0, -4, 9.5), d = (0, 3, -4), r = 2.5: b' = f.d = -50, a = 25, c = 100,
   // D' = b'^2 - a c = 0 exactly (and l = (0, 2, 1.5), |l| = r), the double root t = 2.
   const Sphere sphere{{1.25, -0.5, 2}, 2.5};
-  check_case({sphere.center + vec3(0, -4, 9.5), {0, 3, -4}}, sphere, Interval::in_front(),
+  check_case({sphere.centre + vec3(0, -4, 9.5), {0, 3, -4}}, sphere, Interval::in_front(),
              "hint: a tangent ray has the double root t = -b' / a (half-b form; -b / 2a in the "
              "textbook form), "
              "D = 0: one hit, entering; " +
@@ -105,7 +105,7 @@ TEST_CASE("a ray tangent at its own origin on the surface touches it there, ente
   // outside), or the double root t = 0 where the ray enters (front_face true), n = f / |f|.
   const Sphere sphere{{0.5, -0.25, 0.75}, 1.3};
   const vec3 origin{0.03562332056473538, 0.9642299204008595, 0.75};
-  const vec3 f = origin - sphere.center;
+  const vec3 f = origin - sphere.centre;
   const Ray ray{origin, {-f.y, f.x, 0}};
   for (const Interval& interval : {Interval::closed(0, k_infinity), Interval::closed(-1, 1)}) {
     const HitResult got = intersect(ray, sphere, interval);
@@ -140,9 +140,9 @@ TEST_CASE("a ray that starts inside the sphere hits the far side from within", "
       "front_face false and the normal outward; " +
       std::string(k_see_solving);
   // Moving towards the centre's side (b' = f.d < 0), then away from it (b' > 0).
-  if (check_case({sphere.center + vec3(0.4, 0.7, -0.3), {1.17, -0.455, 0.78}}, sphere,
+  if (check_case({sphere.centre + vec3(0.4, 0.7, -0.3), {1.17, -0.455, 0.78}}, sphere,
                  Interval::in_front(), why))
-    check_case({sphere.center + vec3(0.4, 0.7, -0.3), {0.9, 1.1, -0.35}}, sphere,
+    check_case({sphere.centre + vec3(0.4, 0.7, -0.3), {0.9, 1.1, -0.35}}, sphere,
                Interval::in_front(), why);
 }
 
@@ -154,16 +154,16 @@ TEST_CASE("a sphere behind the ray is missed", "[exercise][ch02]") {
       std::string(k_see_solving);
   const vec3 f{1.9, -1.3, 2.6};
   // Leaving along the line through (near) the centre, and obliquely; both lines meet the sphere.
-  if (check_case({sphere.center + f, 0.8 * f + vec3(0.1, 0.05, -0.02)}, sphere,
+  if (check_case({sphere.centre + f, 0.8 * f + vec3(0.1, 0.05, -0.02)}, sphere,
                  Interval::in_front(), why))
-    check_case({sphere.center + f, vec3(0.45, -0.6, 1.3)}, sphere, Interval::in_front(), why);
+    check_case({sphere.centre + f, vec3(0.45, -0.6, 1.3)}, sphere, Interval::in_front(), why);
 }
 
 TEST_CASE("the interval's ends decide: open ends exclude, closed ends include, a far end cuts off",
           "[exercise][ch02]") {
   // f = -5 d with d = (3, 0, -4), |d| = 5, r = 10: the roots are exactly 3 and 7 (l = 0).
   const Sphere sphere{{1.25, -0.5, 2}, 10};
-  const Ray ray{sphere.center + vec3(-15, 0, 20), {3, 0, -4}};
+  const Ray ray{sphere.centre + vec3(-15, 0, 20), {3, 0, -4}};
   const std::string why =
       "hint: with the roots t1 = 3 and t2 = 7, the answer is t1 if interval.contains(t1), else t2 "
       "if "
@@ -204,7 +204,7 @@ TEST_CASE("the normal is the outward unit vector at the hit point", "[exercise][
   Failures failures("the normal of a hit from outside");
   for (int i = 0; i < 500; ++i) {
     const Ray ray =
-        ray_with_impact(sphere.center + 10.0 * rng.unit_vector(), sphere, rng.uniform(0, 2.4), rng);
+        ray_with_impact(sphere.centre + 10.0 * rng.unit_vector(), sphere, rng.uniform(0, 2.4), rng);
     const HitResult got = intersect(ray, sphere, Interval::in_front());
     const std::optional<Failure> f = examine(ray, sphere, Interval::in_front(), got,
                                              expected_hit(ray, sphere, Interval::in_front()),
@@ -448,15 +448,15 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
       {"an infinite origin", {{1, 0.5, inf}, good.direction}, sphere},
       {"an infinite direction", {good.origin, {-0.1, -0.15, -inf}}, sphere},
       {"a zero direction", {good.origin, {0, 0, 0}}, sphere},
-      {"a radius of 0", good, {sphere.center, 0}},
-      {"a negative radius", good, {sphere.center, -1.5}},
-      {"a NaN radius", good, {sphere.center, nan}},
-      {"an infinite radius", good, {sphere.center, inf}},
+      {"a radius of 0", good, {sphere.centre, 0}},
+      {"a negative radius", good, {sphere.centre, -1.5}},
+      {"a NaN radius", good, {sphere.centre, nan}},
+      {"an infinite radius", good, {sphere.centre, inf}},
       {"a NaN in the centre", good, {{nan, -0.25, 0.75}, 1.5}},
       {"an infinite centre", good, {{0.5, -0.25, -inf}, 1.5}},
       {"a direction beyond k_max_coordinate", {good.origin, {-0.1, -0.15, -1e200}}, sphere},
       {"an origin beyond k_max_coordinate", {{1, 0.5, 1e300}, {-0.1, -0.15, -1}}, sphere},
-      {"a radius beyond k_max_coordinate", good, {sphere.center, 1e151}},
+      {"a radius beyond k_max_coordinate", good, {sphere.centre, 1e151}},
   };
   Failures failures("degenerate input is a miss");
   for (const Bad& b : bad)
@@ -477,7 +477,7 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
 
 namespace {
 // The random test's tolerances. Everything is computed from coordinates of size
-// |center| + r + |origin|: the point lies on the surface within 64 of their ulps; the normal is
+// |centre| + r + |origin|: the point lies on the surface within 64 of their ulps; the normal is
 // normalized, so its length is 1 within a few ulps (4 eps); t is right within 1e-6 radii
 // (the tangent-like rays near the silhouette), or those 64 ulps.
 constexpr real k_surface_ulps = 64;
@@ -526,9 +526,9 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
                             "docs/02_sphere.md#solving-it"));
     if (!got || !expected) continue;
     ++hits;
-    const real magnitude = glm::length(sphere.center) + sphere.radius + glm::length(scaled.origin);
+    const real magnitude = glm::length(sphere.centre) + sphere.radius + glm::length(scaled.origin);
     const real off_surface =
-        std::abs(glm::length(got->point - sphere.center) - sphere.radius) / (k_epsilon * magnitude);
+        std::abs(glm::length(got->point - sphere.centre) - sphere.radius) / (k_epsilon * magnitude);
     on_surface.record(
         off_surface <= k_surface_ulps, off_surface,
         describe("|p - c| - r is " + num(off_surface) + " ulps of |c| + r + |o|", Output::point,
@@ -539,7 +539,7 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
       // Diagnosed from the answer's own t: the normal (p - c) / r from p = o + t d, as rounded.
       const vec3 p = scaled.origin + got->t * scaled.direction;
       const bool unprojected =
-          glm::length(got->normal - (p - sphere.center) / sphere.radius) <= k_unprojected_tolerance;
+          glm::length(got->normal - (p - sphere.centre) / sphere.radius) <= k_unprojected_tolerance;
       std::string hint =
           unprojected
               ? hint_of(Slip::normal_unprojected)
@@ -549,7 +549,7 @@ TEST_CASE("random rays at every scale: hits lie on the surface, normals face out
       return "  case " + std::to_string(i) + ": " + show(scaled, sphere, in_front) + "\n  got " +
              show(got, Output::normal) + "\n" + hint;
     });
-    outward.record(glm::dot(got->normal, got->point - sphere.center) > 0, 1,
+    outward.record(glm::dot(got->normal, got->point - sphere.centre) > 0, 1,
                    describe("n.(p - c) <= 0", Output::normal,
                             "hint: the normal points outward, (p - c) / r; see "
                             "docs/02_sphere.md#the-normal-and-front_face"));
@@ -582,7 +582,7 @@ namespace {
 // The stable formula of the page in plain double, without scaling: the model of the mistake
 // this test looks for (a r^2 = |d|^2 r^2 leaves double's range).
 HitResult unscaled_model(const Ray& ray, const Sphere& sphere) {
-  const vec3 f = ray.origin - sphere.center, d = ray.direction;
+  const vec3 f = ray.origin - sphere.centre, d = ray.direction;
   const real a = glm::dot(d, d), b = glm::dot(f, d), r = sphere.radius;
   const vec3 l = f - (b / a) * d;
   const real l_length = glm::length(l);
@@ -603,12 +603,12 @@ std::vector<SphereCase> unit_sized_cases(Random& rng) {
   std::vector<SphereCase> cases;
   for (int i = 0; i < 60; ++i) {
     const Sphere sphere{rng.in_cube(3), rng.uniform(0.3, 2)};
-    const vec3 outside = sphere.center + sphere.radius * rng.uniform(1.5, 6) * rng.unit_vector();
+    const vec3 outside = sphere.centre + sphere.radius * rng.uniform(1.5, 6) * rng.unit_vector();
     const real impact = i % 3 == 2 ? rng.uniform(1.05, 1.5) : rng.uniform(0, 0.95);
     Ray ray = ray_with_impact(outside, sphere, impact * sphere.radius, rng);
     ray.direction *= rng.uniform(0.3, 3) / glm::length(ray.direction);
     cases.push_back(reference_case(ray, sphere));
-    const vec3 inside = sphere.center + sphere.radius * rng.uniform(0, 0.9) * rng.unit_vector();
+    const vec3 inside = sphere.centre + sphere.radius * rng.uniform(0, 0.9) * rng.unit_vector();
     cases.push_back(reference_case({inside, rng.uniform(0.3, 3) * rng.unit_vector()}, sphere));
   }
   const auto near_surface = near_surface_cases(1, 1e-9, 40, 0x02ba3);
@@ -632,11 +632,11 @@ bool agrees_on_controls(ScaleSlip slip, const std::vector<SphereCase>& unit_case
   for (const auto& [m, k] : scales)
     for (std::size_t i = 0; i < unit_cases.size(); i += 7) {
       const SphereCase& unit = unit_cases[i];
-      const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m),
+      const Sphere sphere{scale_by_power_of_two(unit.sphere.centre, m),
                           std::ldexp(unit.sphere.radius, m)};
       const Ray ray{scale_by_power_of_two(unit.ray.origin, m),
                     scale_by_power_of_two(unit.ray.direction, k)};
-      const real size = glm::length(sphere.center) + sphere.radius + glm::length(ray.origin);
+      const real size = glm::length(sphere.centre) + sphere.radius + glm::length(ray.origin);
       if (!same_answer(scaled_model(ray, sphere, Interval::in_front(), slip),
                        intersect(ray, sphere, Interval::in_front()), size))
         return false;
@@ -668,7 +668,7 @@ TEST_CASE(
     for (const int k : direction_exponents) {
       if (std::abs(m - k) > 1000) continue;  // t itself would leave double's range
       for (const SphereCase& unit : unit_cases) {
-        const Sphere sphere{scale_by_power_of_two(unit.sphere.center, m),
+        const Sphere sphere{scale_by_power_of_two(unit.sphere.centre, m),
                             std::ldexp(unit.sphere.radius, m)};
         const Ray ray{scale_by_power_of_two(unit.ray.origin, m),
                       scale_by_power_of_two(unit.ray.direction, k)};
@@ -676,12 +676,12 @@ TEST_CASE(
         const real t_unit = unit.t_near > 0 ? unit.t_near : unit.t_far;
         const real t_expected = std::ldexp(t_unit, m - k);
         const vec3 normal_expected =
-            expected ? (unit.ray.origin + t_unit * unit.ray.direction - unit.sphere.center) /
+            expected ? (unit.ray.origin + t_unit * unit.ray.direction - unit.sphere.centre) /
                            unit.sphere.radius
                      : vec3(0);
         const HitResult hit = intersect(ray, sphere, Interval::in_front());
-        const real size = glm::length(sphere.center) + sphere.radius + glm::length(ray.origin);
-        const vec3 point_expected = sphere.center + sphere.radius * normal_expected;
+        const real size = glm::length(sphere.centre) + sphere.radius + glm::length(ray.origin);
+        const vec3 point_expected = sphere.centre + sphere.radius * normal_expected;
         // The case shown is the one that says most: a t off by an exact power of two (the
         // scaling's mistakes) before a wrong hit or miss, before the largest error.
         real badness = 0;
@@ -706,7 +706,7 @@ TEST_CASE(
           std::ostringstream out;
           out << "  scene scaled by 2^" << m << ", direction by 2^" << k << ": ray "
               << str(ray.origin) << " + t " << str(ray.direction) << ", sphere "
-              << str(sphere.center) << " r " << num(sphere.radius) << "\n";
+              << str(sphere.centre) << " r " << num(sphere.radius) << "\n";
           out << "  expected "
               << (expected ? "a hit at t = " + num(t_expected) : std::string("a miss"));
           if (expected)

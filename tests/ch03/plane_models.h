@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
-#include "hit_outputs.h"
-#include "plane.h"
-#include "plane_variants.h"
+#include "03_plane/plane.h"
+#include "03_plane/plane_variants.h"
 #include "rt/basis.h"
 #include "rt/exact.h"
-#include "rt_test.h"
+#include "support/hit_outputs.h"
+#include "support/rt_test.h"
 
 namespace rt::ch03_test {
 

@@ -3,7 +3,7 @@
 // from small models of the typical mistakes (plane_models.h), evaluated on the same cases: the
 // first model that reproduces your answers names the mistake; when none does, the hint says which
 // output is wrong and where to read.
-#include "plane.h"
+#include "03_plane/plane.h"
 
 #include <cmath>
 #include <functional>
@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "plane_cases.h"
-#include "plane_models.h"
+#include "03_plane/plane_cases.h"
+#include "ch03/plane_models.h"
 #include "rt/basis.h"
 #include "rt/exact.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::Failures;

@@ -8,7 +8,7 @@
 // which property fails and where to read. The values are general on purpose: triangles that
 // are not axis-aligned, of both windings, rays at oblique angles, from both sides, points
 // exactly on edges, so that no two mistakes give the same answers by coincidence.
-#include "triangle_implicit.h"
+#include "04_triangle_implicit/triangle_implicit.h"
 
 #include <cmath>
 #include <cstdio>
@@ -16,12 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "04_triangle_implicit/triangle_cases.h"
+#include "ch04/triangle_models.h"
+#include "ch04/triangle_range_cases.h"
 #include "rt/basis.h"
 #include "rt/mesh.h"
-#include "rt_test.h"
-#include "triangle_cases.h"
-#include "triangle_models.h"
-#include "triangle_range_cases.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::num;

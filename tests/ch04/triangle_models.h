@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "04_triangle_implicit/triangle_implicit.h"
 #include "rt/basis.h"
-#include "rt_test.h"
-#include "triangle_implicit.h"
+#include "support/rt_test.h"
 
 namespace rt::test {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "rt_test.h"
-#include "triangle_cases.h"
+#include "04_triangle_implicit/triangle_cases.h"
+#include "support/rt_test.h"
 
 namespace rt::test {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "hit_outputs.h"
 #include "rt/hit.h"
-#include "rt_test.h"
+#include "support/hit_outputs.h"
+#include "support/rt_test.h"
 
 namespace rt::test::ch05 {
 

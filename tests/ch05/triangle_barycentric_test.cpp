@@ -9,7 +9,7 @@
 // triangles are tilted on purpose (no axis-aligned plane, no corner at the origin), the rays
 // oblique and of other lengths than 1, the weights all different, and back faces are hit too,
 // so that no two mistakes give the same answer by coincidence.
-#include "triangle_barycentric.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,14 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "../ch04/triangle_range_cases.h"
-#include "barycentric_models.h"
-#include "moller_trumbore.h"
+#include "04_triangle_implicit/triangle_cases.h"
+#include "05_triangle_barycentric/moller_trumbore.h"
+#include "ch04/triangle_range_cases.h"
+#include "ch05/barycentric_models.h"
 #include "rt/basis.h"
 #include "rt/exact.h"
 #include "rt/mesh.h"
-#include "rt_test.h"
-#include "triangle_cases.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::num;

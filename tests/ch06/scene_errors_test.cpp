@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "contest_scene.h"
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/contest_scene.h"
+#include "06_minimal_tracer/minimal_tracer.h"
+#include "06_minimal_tracer/tracer/scene.h"
 #include "rt/error.h"
 #include "rt/file.h"
-#include "rt_test.h"
-#include "scene.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

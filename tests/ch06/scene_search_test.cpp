@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "rt_test.h"
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "rt_test.h"
-#include "shading.h"
+#include "06_minimal_tracer/shading.h"
+#include "support/rt_test.h"
 
 namespace rt::ch06_test {
 

@@ -8,7 +8,7 @@
 // particular direction, rays at oblique angles, indices of refraction other than 1.5, colours
 // and coefficients that differ in every channel, so that no two mistakes give the same answers
 // by coincidence.
-#include "shading.h"
+#include "06_minimal_tracer/shading.h"
 
 #include <cmath>
 #include <functional>
@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "rt_test.h"
-#include "shading_models.h"
+#include "ch06/shading_models.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::ch06_test::explain;

@@ -1,14 +1,14 @@
 // Chapter 06: the minimal tracer and the course tracer on the contest's scene and on scenes
 // the tests write themselves; the scene readers' error messages; effects only where needed.
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 
 #include <cmath>
 #include <sstream>
 
-#include "minimal_tracer.h"
+#include "06_minimal_tracer/minimal_tracer.h"
 #include "rt/error.h"
 #include "rt/file.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "cylinder.h"
-#include "hit_outputs.h"
+#include "07_more_primitives/cylinder.h"
 #include "rt/basis.h"
-#include "rt_test.h"
+#include "support/hit_outputs.h"
+#include "support/rt_test.h"
 
 namespace rt::ch07_test {
 

@@ -6,7 +6,7 @@
 // A failing check prints the case in full precision, what was expected, what came back, and
 // the hint of the typical mistake that reproduces the answer (cylinder_models.h). Sets of many
 // cases report one failure per property: how many cases fail, and the worst one.
-#include "cylinder.h"
+#include "07_more_primitives/cylinder.h"
 
 #include <cmath>
 #include <limits>
@@ -14,12 +14,12 @@
 #include <string>
 #include <vector>
 
-#include "cylinder_models.h"
-#include "every_scale.h"
-#include "plane.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
+#include "ch07/cylinder_models.h"
+#include "ch07/every_scale.h"
 #include "rt/basis.h"
-#include "rt_test.h"
-#include "sphere.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using namespace rt::ch07_test;

@@ -13,7 +13,7 @@
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 namespace rt::test {
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "more_primitives.h"
-#include "rt_test.h"
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
+#include "07_more_primitives/more_primitives.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

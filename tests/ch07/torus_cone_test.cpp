@@ -4,17 +4,17 @@
 #include <limits>
 #include <string>
 
-#include "cone.h"
-#include "every_scale.h"
-#include "more_primitives.h"
-#include "primitive_cases.h"
-#include "quadric.h"
-#include "quartic.h"
+#include "06_minimal_tracer/tracer/scene.h"
+#include "07_more_primitives/cone.h"
+#include "07_more_primitives/more_primitives.h"
+#include "07_more_primitives/primitive_cases.h"
+#include "07_more_primitives/quadric.h"
+#include "07_more_primitives/quartic.h"
+#include "07_more_primitives/torus.h"
+#include "ch07/every_scale.h"
 #include "rt/basis.h"
 #include "rt/error.h"
-#include "rt_test.h"
-#include "scene.h"
-#include "torus.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::check_every_scale;
@@ -204,15 +204,15 @@ TEST_CASE(
     const Torus torus{std::pow(10.0, random.uniform(0, 3)) * random.unit_vector(),
                       random.unit_vector(), R, r};
     const vec3 origin =
-        torus.center + R * std::pow(10.0, random.uniform(0.5, 3)) * random.unit_vector();
-    const vec3 aim = torus.center + R * random.in_cube(1.2);
+        torus.centre + R * std::pow(10.0, random.uniform(0.5, 3)) * random.unit_vector();
+    const vec3 aim = torus.centre + R * random.in_cube(1.2);
     const HitResult h = intersect({origin, aim - origin}, torus, Interval::in_front());
     if (!h) continue;
     ++hits;
     REQUIRE(std::isfinite(h->t));
     REQUIRE(h->t > 0);
-    const real bound = k_surface_ulps * k_eps * (glm::length(torus.center) + R) +
-                       k_surface_ulps * k_eps * glm::length(origin - torus.center);
+    const real bound = k_surface_ulps * k_eps * (glm::length(torus.centre) + R) +
+                       k_surface_ulps * k_eps * glm::length(origin - torus.centre);
     INFO("case " << i << ": R " << R << ", r " << r << ", distance "
                  << distance_to_surface(h->point, torus) << ", bound " << bound);
     CHECK(std::abs(distance_to_surface(h->point, torus)) <= bound);
@@ -573,7 +573,7 @@ TEST_CASE(
     const real rho = random.uniform(0, 3), phi = random.uniform(0, 2 * k_pi);
     const real a = rho * torus.minor_radius * std::cos(phi),
                b = rho * torus.minor_radius * std::sin(phi);
-    const vec3 closest = torus.center + (torus.major_radius + a) * frame.tangent + b * frame.normal;
+    const vec3 closest = torus.centre + (torus.major_radius + a) * frame.tangent + b * frame.normal;
     const vec3 direction = -std::sin(phi) * frame.tangent + std::cos(phi) * frame.normal;
     // Its distance from the other circle's centre, at -R.
     const real other = std::abs((2 * torus.major_radius + a) * std::cos(phi) + b * std::sin(phi));
@@ -731,9 +731,9 @@ TEST_CASE(
     const real phi = rng.uniform(0, 2 * k_pi);
     // A point of the tube's centre circle: aimed at from outside (a hit), and a start inside.
     const vec3 in_tube =
-        torus.center + R * (std::cos(phi) * frame.tangent + std::sin(phi) * frame.bitangent);
-    for (const vec3& aim : {in_tube, torus.center + rng.in_cube(2)}) {
-      const vec3 origin = torus.center + rng.uniform(3, 6) * rng.unit_vector();
+        torus.centre + R * (std::cos(phi) * frame.tangent + std::sin(phi) * frame.bitangent);
+    for (const vec3& aim : {in_tube, torus.centre + rng.in_cube(2)}) {
+      const vec3 origin = torus.centre + rng.uniform(3, 6) * rng.unit_vector();
       unit.push_back({torus, {origin, rng.uniform(0.3, 3) * glm::normalize(aim - origin)}});
     }
     unit.push_back({torus, {in_tube, rng.uniform(0.3, 3) * rng.unit_vector()}});
@@ -742,11 +742,11 @@ TEST_CASE(
     return intersect(ray, t, Interval::in_front());
   };
   const auto scale = [](const Torus& t, int m) {
-    return Torus{scale_by_power_of_two(t.center, m), scale_by_power_of_two(t.axis, m),
+    return Torus{scale_by_power_of_two(t.centre, m), scale_by_power_of_two(t.axis, m),
                  std::ldexp(t.major_radius, m), std::ldexp(t.minor_radius, m)};
   };
   const auto describe = [](const Torus& t) {
-    return "torus centre " + str(t.center) + " axis " + str(t.axis) + " R " + num(t.major_radius) +
+    return "torus centre " + str(t.centre) + " axis " + str(t.axis) + " R " + num(t.major_radius) +
            " r " + num(t.minor_radius);
   };
   std::vector<int> scenes = k_scene_exponents;

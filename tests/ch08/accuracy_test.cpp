@@ -6,15 +6,15 @@
 #include <utility>
 #include <vector>
 
-#include "moller_trumbore.h"
-#include "plane.h"
-#include "rt_test.h"
-#include "spawn.h"
-#include "spawn_models.h"
-#include "sphere.h"
-#include "study.h"
-#include "triangle_barycentric.h"
-#include "whole_render.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
+#include "05_triangle_barycentric/moller_trumbore.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
+#include "08_accuracy_vs_time/spawn.h"
+#include "08_accuracy_vs_time/study.h"
+#include "08_accuracy_vs_time/whole_render.h"
+#include "ch08/spawn_models.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using namespace rt::study;
@@ -303,7 +303,7 @@ TEST_CASE("in double the study's templates answer as the chapters' solutions do"
   for (const SphereCase& c : spheres) {
     const Ray ray{c.in.origin, c.in.direction};
     const HitResult chapter =
-        intersect(ray, Sphere{c.in.center, c.in.radius}, Interval::in_front());
+        intersect(ray, Sphere{c.in.centre, c.in.radius}, Interval::in_front());
     const Answer mine = sphere_stable<double>(c.in, 0.0);
     REQUIRE(mine.hit == chapter.has_value());
     if (mine.hit) CHECK(std::abs(mine.t - chapter->t) <= k_same_t_tolerance * chapter->t);

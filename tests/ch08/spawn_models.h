@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "rt_test.h"
-#include "spawn.h"
+#include "08_accuracy_vs_time/spawn.h"
+#include "support/rt_test.h"
 
 namespace rt::ch08_test {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "box.h"
-#include "box_variants.h"
-#include "rt_test.h"
+#include "09_acceleration/box.h"
+#include "09_acceleration/box_variants.h"
+#include "support/rt_test.h"
 
 namespace rt::ch09_test {
 

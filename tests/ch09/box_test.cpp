@@ -2,16 +2,16 @@
 // random rays against the double-double reference. A failing test prints one message: how
 // many cases fail, the worst one in full precision, and one hint from the models of the
 // typical mistakes (box_models.h).
-#include "box.h"
+#include "09_acceleration/box.h"
 
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "box_models.h"
-#include "box_variants.h"
-#include "rt_test.h"
+#include "09_acceleration/box_variants.h"
+#include "ch09/box_models.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using namespace rt::ch09_test;

@@ -2,7 +2,7 @@
 // primitive once inside boxes that nest, its slab test never refuses a box a ray touches, and
 // the picture it gives is the list's, bit for bit, on every scene of the course and on seeded
 // random ones.
-#include "bvh.h"
+#include "09_acceleration/bvh.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "box_variants.h"
-#include "more_primitives.h"
-#include "obj_mesh.h"
-#include "rt_test.h"
-#include "scene_bvh.h"
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
+#include "07_more_primitives/more_primitives.h"
+#include "09_acceleration/box_variants.h"
+#include "09_acceleration/obj_mesh.h"
+#include "09_acceleration/scene_bvh.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::num;

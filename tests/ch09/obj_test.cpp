@@ -3,13 +3,13 @@
 #include <string>
 #include <vector>
 
-#include "more_primitives.h"
-#include "obj_mesh.h"
+#include "06_minimal_tracer/tracer/scene_intersect.h"
+#include "07_more_primitives/more_primitives.h"
+#include "09_acceleration/obj_mesh.h"
+#include "09_acceleration/scene_bvh.h"
 #include "rt/error.h"
 #include "rt/file.h"
-#include "rt_test.h"
-#include "scene_bvh.h"
-#include "scene_intersect.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::num;

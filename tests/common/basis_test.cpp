@@ -1,6 +1,6 @@
 #include "rt/basis.h"
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -1,6 +1,6 @@
 #include "rt/camera.h"
 #include "rt/error.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -6,7 +6,7 @@
 
 #include "rt/error.h"
 #include "rt/todo.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

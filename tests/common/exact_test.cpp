@@ -3,7 +3,7 @@
 #include "rt/exact.h"
 
 #include "rt/double_double.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "rt/real.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 namespace {
 // volatile keeps the compiler from folding the expression at compile time.

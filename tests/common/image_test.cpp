@@ -10,7 +10,7 @@
 
 #include "rt/error.h"
 #include "rt/file.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 namespace fs = std::filesystem;
@@ -26,7 +26,7 @@ fs::path scratch(const std::string& name) {
 TEST_CASE("a PNG written and read back keeps every pixel within one 8-bit step", "[common]") {
   Image image(7, 5);
   for (int y = 0; y < 5; ++y)
-    for (int x = 0; x < 7; ++x) image.at(x, y) = color(x / 6.0f, y / 4.0f, 0.25f);
+    for (int x = 0; x < 7; ++x) image.at(x, y) = colour(x / 6.0f, y / 4.0f, 0.25f);
   for (PngEncoding encoding : {PngEncoding::srgb, PngEncoding::linear}) {
     const std::string path = scratch("roundtrip.png").string();
     write_png(path, image, encoding);
@@ -49,7 +49,7 @@ TEST_CASE("the sRGB curve is inverted by its decode", "[common]") {
 }
 
 TEST_CASE("a picture with a NaN pixel is refused, and no file appears", "[common]") {
-  Image image(4, 4, color(0.5f));
+  Image image(4, 4, colour(0.5f));
   image.at(2, 3).g = std::nanf("");
   const fs::path path = scratch("nan.png");
   fs::remove(path);
@@ -67,8 +67,8 @@ TEST_CASE("writing leaves no temporary file behind and replaces an old picture w
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path path = dir / "picture.png";
-  write_png(path.string(), Image(3, 3, color(1, 0, 0)));
-  write_png(path.string(), Image(5, 2, color(0, 1, 0)));
+  write_png(path.string(), Image(3, 3, colour(1, 0, 0)));
+  write_png(path.string(), Image(5, 2, colour(0, 1, 0)));
   int files = 0;
   for (const auto& entry : fs::directory_iterator(dir)) {
     ++files;
@@ -89,7 +89,7 @@ TEST_CASE("a picture that cannot be written or read gets an error naming the fil
 
 TEST_CASE("a file that is not a whole PNG is refused, whatever stb would make of it", "[common]") {
   const fs::path good = scratch("whole.png"), bad = scratch("damaged.png");
-  write_png(good.string(), Image(3, 2, color(0.25f)));
+  write_png(good.string(), Image(3, 2, colour(0.25f)));
   const std::string bytes = read_file(good.string());
   const auto refused_with = [&](const std::string& damaged, const std::string& why) {
     write_file(bad.string(), damaged);
@@ -108,7 +108,7 @@ TEST_CASE("a file that is not a whole PNG is refused, whatever stb would make of
 }
 
 TEST_CASE("image comparison measures max difference, RMSE, PSNR and differing values", "[common]") {
-  Image a(10, 10, color(0.5f));
+  Image a(10, 10, colour(0.5f));
   Image b = a;
   ImageDifference same = compare(a, b);
   CHECK(same.max_abs == 0);

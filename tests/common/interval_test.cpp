@@ -1,6 +1,6 @@
 #include "rt/interval.h"
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

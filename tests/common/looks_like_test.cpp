@@ -1,8 +1,8 @@
 // rt::test::looks_like: what a wrong answer looks like when no model of a mistake reproduces it.
 #include <cmath>
 
-#include "hit_outputs.h"
-#include "rt_test.h"
+#include "support/hit_outputs.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 using rt::test::looks_like;

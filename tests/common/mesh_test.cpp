@@ -1,7 +1,7 @@
 #include "rt/mesh.h"
 
 #include "rt/error.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

@@ -1,7 +1,7 @@
 // The student progress report reads ctest's JUnit file and Catch2's wrapped output.
-#include "progress_report.h"
+#include "tools/progress_report.h"
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt::progress;
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <vector>
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 using namespace rt;
 

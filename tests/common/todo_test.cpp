@@ -1,6 +1,6 @@
 #include "rt/todo.h"
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 TEST_CASE("an unfinished exercise says NOT IMPLEMENTED, where, and what to read", "[common]") {
   try {

@@ -7,7 +7,7 @@
 
 #include "rt/hit.h"
 #include "rt/interval.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 namespace rt::test {
 

@@ -8,7 +8,7 @@
 
 #include "rt/cli.h"
 #include "rt/todo.h"
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 // An unfinished exercise: one line on standard output exactly as thrown, which
 // rt_progress (tools/progress.cpp) reads, and the test ends there. (ctest runs one test case per

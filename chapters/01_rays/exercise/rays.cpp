@@ -1,6 +1,6 @@
 // Chapter 01 exercises: read docs/01_rays.md, then replace each RT_TODO with your code.
 // Check your work with:  ctest --preset student -L ch01
-#include "rays.h"
+#include "01_rays/rays.h"
 
 #include "rt/todo.h"
 

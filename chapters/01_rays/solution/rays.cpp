@@ -1,5 +1,5 @@
 // Chapter 01, reference solution.
-#include "rays.h"
+#include "01_rays/rays.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 // Chapter 02 exercise: read docs/02_sphere.md, then replace the RT_TODO with your code.
 // Check your work with:  ctest --preset student -L ch02
-#include "sphere.h"
+#include "02_sphere/sphere.h"
 
 #include "rt/exact.h"  // rt::power_of_point: you will want it for the hard cases
 #include "rt/todo.h"

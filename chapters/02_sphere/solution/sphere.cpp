@@ -1,5 +1,5 @@
 // Chapter 02, reference solution: the numerically careful ray-sphere intersection.
-#include "sphere.h"
+#include "02_sphere/sphere.h"
 
 #include <cmath>
 
@@ -26,7 +26,7 @@ real magnitude(const vec3& v) { return std::abs(v.x) + std::abs(v.y) + std::abs(
 constexpr real k_unscaled_max_square = 0x1p240;
 constexpr real k_unscaled_min_square = 0x1p-240;
 
-// The problem |f + t d| = r as solved: f = o - center, d and r, maybe scaled by powers of two
+// The problem |f + t d| = r as solved: f = o - centre, d and r, maybe scaled by powers of two
 // (then t = t' 2^t_exponent, and c is computed with the scene scaled by 2^-size_exponent).
 struct Problem {
   vec3 f, d;
@@ -72,7 +72,7 @@ HitResult solve(const Ray& ray, const Sphere& sphere, const Interval& interval, 
   // compute it again with error-free arithmetic (rt::power_of_point, several times the cost).
   real c = f_squared - r_squared;
   if (!(std::abs(c) > k_cancellation_ratio * f_squared))
-    c = power_of_point(ray.origin, sphere.center, sphere.radius, -p.size_exponent);
+    c = power_of_point(ray.origin, sphere.centre, sphere.radius, -p.size_exponent);
 
   // The two roots without cancellation (Press et al.): q adds two numbers of the same sign;
   // the other root then comes from the product of the roots, c / a.
@@ -94,12 +94,12 @@ HitResult solve(const Ray& ray, const Sphere& sphere, const Interval& interval, 
   }
 
   // Put the point back onto the surface: o + t d carries the rounding error of |o| and
-  // |t d|, the re-projected point only that of |center| and r. (f + t d is r long; for a
+  // |t d|, the re-projected point only that of |centre| and r. (f + t d is r long; for a
   // sphere more than 1e150 times smaller than its distance it can round to nothing, and
   // then the ray meets it head-on.)
   vec3 normal = glm::normalize(f + t_solved * d);
   if (scaled && !is_finite(normal)) normal = glm::normalize(entering ? -d : d);
-  Hit hit{to_world(t_solved), sphere.center + sphere.radius * normal, normal, entering};
+  Hit hit{to_world(t_solved), sphere.centre + sphere.radius * normal, normal, entering};
   if (!std::isfinite(hit.t) || !is_finite(hit.point) || !is_finite(hit.normal)) return std::nullopt;
   return hit;
 }
@@ -108,10 +108,10 @@ HitResult solve(const Ray& ray, const Sphere& sphere, const Interval& interval, 
 
 HitResult intersect(const Ray& ray, const Sphere& sphere, const Interval& interval) {
   if (!(sphere.radius > 0) || !(magnitude(ray.origin) + magnitude(ray.direction) +
-                                    magnitude(sphere.center) + sphere.radius <
+                                    magnitude(sphere.centre) + sphere.radius <
                                 k_max_coordinate))
     return std::nullopt;
-  Problem problem{ray.origin - sphere.center, ray.direction, sphere.radius};
+  Problem problem{ray.origin - sphere.centre, ray.direction, sphere.radius};
   const real a = glm::dot(problem.d, problem.d), f_squared = glm::dot(problem.f, problem.f);
   const real r_squared = problem.r * problem.r;
   if (a > k_unscaled_min_square && a < k_unscaled_max_square && f_squared < k_unscaled_max_square &&

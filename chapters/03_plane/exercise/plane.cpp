@@ -1,6 +1,6 @@
 // Chapter 03 exercises: read docs/03_plane.md, then replace each RT_TODO with your code.
 // Check your work with:  ctest --preset student -L ch03
-#include "plane.h"
+#include "03_plane/plane.h"
 
 #include "rt/basis.h"  // rt::unit_vector_of: a normalize that survives tiny normals
 #include "rt/exact.h"  // rt::dot_accurate, rt::dot_minus_accurate: for the hard cases

@@ -1,5 +1,5 @@
 // Chapter 03, reference solution: the guarded ray-plane intersection.
-#include "plane.h"
+#include "03_plane/plane.h"
 
 #include <cmath>
 

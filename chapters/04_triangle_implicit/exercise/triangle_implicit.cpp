@@ -1,6 +1,6 @@
 // Chapter 04 exercises: read docs/04_triangle_implicit.md, then replace each RT_TODO.
 // Check your work with:  ctest --preset student -L ch04
-#include "triangle_implicit.h"
+#include "04_triangle_implicit/triangle_implicit.h"
 
 #include "rt/basis.h"  // rt::unit_vector_of
 #include "rt/todo.h"

@@ -1,6 +1,6 @@
 // Chapter 04, reference solution: the implicit ray-triangle intersection, made watertight
 // by an inside test that accepts what the rounding of the hit point may have pushed out.
-#include "triangle_implicit.h"
+#include "04_triangle_implicit/triangle_implicit.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Chapter 05 exercises: read docs/05_triangle_barycentric.md, then replace each RT_TODO.
 // Check your work with:  ctest --preset student -L ch05
-#include "triangle_barycentric.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
 
 #include "rt/basis.h"  // rt::unit_vector_of
 #include "rt/exact.h"  // rt::dot_adaptive, rt::triple_product_adaptive

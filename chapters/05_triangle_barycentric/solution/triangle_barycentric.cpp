@@ -1,6 +1,6 @@
 // Chapter 05, reference solution: barycentric coordinates, and Cramer's rule with its
 // determinants expanded around the ray's origin, which makes the test watertight.
-#include "triangle_barycentric.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // Chapter 06 exercises: read docs/06_minimal_tracer.md, then replace each RT_TODO.
 // Check your work with:  ctest --preset student -L ch06
-#include "shading.h"
+#include "06_minimal_tracer/shading.h"
 
 #include "rt/todo.h"
 

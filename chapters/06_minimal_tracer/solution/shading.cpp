@@ -1,6 +1,6 @@
 // Chapter 06, reference solution. The operations come in the order of Heckbert's minray.c,
 // so that the contest's reference picture test1.double.ap comes out to the last digit.
-#include "shading.h"
+#include "06_minimal_tracer/shading.h"
 
 #include <cmath>
 

@@ -4,7 +4,7 @@
 // its own, and its rounding is accounted for (the speed rule of docs/06_minimal_tracer.md).
 #include <limits>
 
-#include "sphere.h"
+#include "02_sphere/sphere.h"
 
 namespace rt {
 
@@ -20,7 +20,7 @@ namespace rt {
 inline bool clearly_missed(const Ray& ray, const Sphere& sphere, real t_min = 0) {
   constexpr real k_guard = 16 * std::numeric_limits<real>::epsilon();
   constexpr real k_below = 1 - 1e-9;
-  const vec3 f = ray.origin - sphere.center;
+  const vec3 f = ray.origin - sphere.centre;
   const vec3& d = ray.direction;
   const real a = glm::dot(d, d), b = glm::dot(f, d), ff = glm::dot(f, f),
              rr = sphere.radius * sphere.radius;

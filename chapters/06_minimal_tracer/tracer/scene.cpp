@@ -1,4 +1,4 @@
-#include "scene.h"
+#include "06_minimal_tracer/tracer/scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <set>
 #include <sstream>
 
+#include "06_minimal_tracer/tracer/scene_reader.h"
 #include "rt/error.h"
 #include "rt/file.h"
 #include "rt/search.h"
-#include "scene_reader.h"
 
 namespace rt {
 

@@ -15,14 +15,14 @@
 #include <variant>
 #include <vector>
 
-#include "contest_scene.h"
-#include "plane.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
+#include "05_triangle_barycentric/triangle_barycentric.h"
+#include "06_minimal_tracer/contest_scene.h"
+#include "06_minimal_tracer/shading.h"
 #include "rt/box.h"
 #include "rt/camera.h"
 #include "rt/mesh.h"
-#include "shading.h"
-#include "sphere.h"
-#include "triangle_barycentric.h"
 
 namespace rt {
 

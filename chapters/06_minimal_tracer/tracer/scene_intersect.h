@@ -1,9 +1,9 @@
 #pragma once
 // scene_intersect.h: a scene object's intersection, inline for the tracer's inner loop (a call
 // into another file per object and ray cost the course tracer a fifth of its render time).
-#include "filters.h"
+#include "06_minimal_tracer/tracer/filters.h"
+#include "06_minimal_tracer/tracer/scene.h"
 #include "rt/search.h"
-#include "scene.h"
 
 namespace rt {
 namespace scene_detail {

@@ -10,10 +10,10 @@
 #include <string>
 #include <utility>
 
-#include "contest_scene.h"  // k_max_weight
+#include "02_sphere/sphere.h"                 // k_max_coordinate
+#include "06_minimal_tracer/contest_scene.h"  // k_max_weight
 #include "rt/error.h"
 #include "rt/real.h"
-#include "sphere.h"  // k_max_coordinate
 
 namespace rt {
 

@@ -1,6 +1,6 @@
-#include "scene_search.h"
+#include "06_minimal_tracer/tracer/scene_search.h"
 
-#include "scene_intersect.h"
+#include "06_minimal_tracer/tracer/scene_intersect.h"
 
 namespace rt {
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
+#include "06_minimal_tracer/tracer/scene.h"
 #include "rt/search.h"
-#include "scene.h"
 
 namespace rt {
 

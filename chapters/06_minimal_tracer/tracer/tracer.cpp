@@ -1,4 +1,4 @@
-#include "tracer.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 
 #include <algorithm>
 #include <atomic>
@@ -9,11 +9,11 @@
 #include <mutex>
 #include <thread>
 
-#include "rays.h"
+#include "01_rays/rays.h"
+#include "06_minimal_tracer/tracer/scene_search.h"
 #include "rt/progress.h"
 #include "rt/search.h"
 #include "rt/timer.h"
-#include "scene_search.h"
 
 namespace rt {
 
@@ -101,7 +101,7 @@ class Tracer {
       if (!skip || m.kd != 0)
         for (std::size_t j : lights_) {
           const Material& light = scene_.materials[scene_.objects[j].material];
-          const vec3& centre = std::get<Sphere>(scene_.objects[j].shape).center;
+          const vec3& centre = std::get<Sphere>(scene_.objects[j].shape).centre;
           const real strength = light.kl * glm::dot(normal, glm::normalize(centre - point));
           const ShadowQuery query{this, j, &counts};
           if (strength > 0 && lit(above, centre, j, shadow_probe(query)))
@@ -157,7 +157,7 @@ class Tracer {
                                                      RayCounts& counts) const {
     ++counts.shadow;
     const Sphere& shape = std::get<Sphere>(scene_.objects[light].shape);
-    const real distance = glm::length(shape.center - ray.origin);
+    const real distance = glm::length(shape.centre - ray.origin);
     // Only from clearly outside does the ray meet the light's near side first. From inside,
     // or from the light's own surface (a luminous sphere seen from within, shading itself),
     // it meets the far side, and whatever lies between can block it: the full search, as the
@@ -267,7 +267,7 @@ ContestPicture to_contest_picture(const Render& render) {
 Image to_image(const Render& render) {
   Image image(render.width, render.height);
   for (std::size_t i = 0; i < render.pixels.size(); ++i)
-    image.pixels()[i] = to_color(render.pixels[i]);
+    image.pixels()[i] = to_colour(render.pixels[i]);
   return image;
 }
 

@@ -11,10 +11,10 @@
 #include <cstdint>
 #include <string>
 
-#include "minimal_tracer.h"  // RayCounts
+#include "06_minimal_tracer/minimal_tracer.h"  // RayCounts
+#include "06_minimal_tracer/tracer/scene.h"
+#include "06_minimal_tracer/tracer/scene_search.h"
 #include "rt/image.h"
-#include "scene.h"
-#include "scene_search.h"
 
 namespace rt {
 

@@ -1,6 +1,6 @@
 // tracer SCENE [options]: the course's Whitted-style tracer (see --help). The executable is
 // linked by chapter 09, the last chapter it needs, which passes in its kinds and searches.
-#include "tracer_cli.h"
+#include "06_minimal_tracer/tracer/tracer_cli.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,13 +8,13 @@
 #include <string>
 #include <thread>
 
-#include "command_lines.h"
+#include "06_minimal_tracer/command_lines.h"
+#include "06_minimal_tracer/tracer/tracer.h"
 #include "rt/cli.h"
 #include "rt/error.h"
 #include "rt/file.h"
 #include "rt/image.h"
 #include "rt/timer.h"
-#include "tracer.h"
 
 int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const MeshSources& meshes,
                     const SceneSearches& searches) {

@@ -6,8 +6,8 @@
 #include <memory>
 #include <string>
 
-#include "scene.h"
-#include "scene_search.h"
+#include "06_minimal_tracer/tracer/scene.h"
+#include "06_minimal_tracer/tracer/scene_search.h"
 
 namespace rt {
 

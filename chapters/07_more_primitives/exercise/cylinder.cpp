@@ -1,10 +1,10 @@
 // Chapter 07 exercise: read docs/07_more_primitives.md, then replace the RT_TODO.
 // Check your work with:  ctest --preset student -L ch07
-#include "cylinder.h"
+#include "07_more_primitives/cylinder.h"
 
-#include "plane.h"  // chapter 03: rt::intersect(ray, plane, interval) for the caps
+#include "02_sphere/sphere.h"  // chapter 02: rt::intersect(ray, sphere, interval) for the side
+#include "03_plane/plane.h"    // chapter 03: rt::intersect(ray, plane, interval) for the caps
 #include "rt/todo.h"
-#include "sphere.h"  // chapter 02: rt::intersect(ray, sphere, interval) for the side
 
 namespace rt {
 

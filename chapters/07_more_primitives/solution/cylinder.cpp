@@ -1,13 +1,13 @@
 // Chapter 07, reference solution: the finite cylinder from chapter 02's sphere (the side)
 // and chapter 03's plane (the caps).
-#include "cylinder.h"
+#include "07_more_primitives/cylinder.h"
 
 #include <cmath>
 #include <limits>
 
-#include "plane.h"
+#include "02_sphere/sphere.h"
+#include "03_plane/plane.h"
 #include "rt/basis.h"
-#include "sphere.h"
 
 namespace rt {
 namespace {

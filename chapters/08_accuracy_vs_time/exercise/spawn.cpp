@@ -1,6 +1,6 @@
 // Chapter 08 exercise: read docs/08_accuracy_vs_time.md, then replace the RT_TODO.
 // Check your work with:  ctest --preset student -L ch08
-#include "spawn.h"
+#include "08_accuracy_vs_time/spawn.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Chapter 08, reference solution: the error-bound offset (pbrt-v4's OffsetRayOrigin idea).
-#include "spawn.h"
+#include "08_accuracy_vs_time/spawn.h"
 
 #include <cmath>
 #include <limits>

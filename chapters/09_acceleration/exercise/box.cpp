@@ -1,6 +1,6 @@
 // Chapter 09 exercise: read docs/09_acceleration.md, then replace the RT_TODO with your code.
 // Check your work with:  ctest --preset student -L ch09
-#include "box.h"
+#include "09_acceleration/box.h"
 
 #include <cmath>
 

@@ -1,5 +1,5 @@
 // Chapter 09, reference solution: the rounding-safe slab test.
-#include "box.h"
+#include "09_acceleration/box.h"
 
 #include <cmath>
 

@@ -14,13 +14,13 @@
 
 namespace rt {
 
-using color = glm::vec3;  // linear RGB; float is plenty for a picture
+using colour = glm::vec3;  // linear RGB; float is plenty for a picture
 
-// A double-precision colour stored as a color: each component clamped to float's range first
+// A double-precision colour stored as a colour: each component clamped to float's range first
 // (a finite double beyond 3.4e38, which a scene with weights of 1e6 and depth 20 can reach,
 // has no float, and converting it is undefined behaviour). NaN stays NaN, so that writing it
 // is still refused. A PNG saturates at 1 anyway: the picture is the same.
-inline color to_color(const vec3& c) {
+inline colour to_colour(const vec3& c) {
   constexpr double k_float_max = std::numeric_limits<float>::max();
   const auto clamp = [](double x) {
     return x > k_float_max ? k_float_max : x < -k_float_max ? -k_float_max : x;
@@ -34,14 +34,14 @@ class Image {
  public:
   Image() = default;
   // Throws rt::invalid_input for a size the course refuses to allocate (camera.h).
-  Image(int width, int height, color fill = color(0));
+  Image(int width, int height, colour fill = colour(0));
 
   int width() const { return width_; }
   int height() const { return height_; }
-  color& at(int x, int y) { return pixels_[index(x, y)]; }
-  const color& at(int x, int y) const { return pixels_[index(x, y)]; }
-  const std::vector<color>& pixels() const { return pixels_; }
-  std::vector<color>& pixels() { return pixels_; }
+  colour& at(int x, int y) { return pixels_[index(x, y)]; }
+  const colour& at(int x, int y) const { return pixels_[index(x, y)]; }
+  const std::vector<colour>& pixels() const { return pixels_; }
+  std::vector<colour>& pixels() { return pixels_; }
 
  private:
   std::size_t index(int x, int y) const {
@@ -50,7 +50,7 @@ class Image {
   }
   int width_ = 0;
   int height_ = 0;
-  std::vector<color> pixels_;
+  std::vector<colour> pixels_;
 };
 
 // Writes an 8-bit RGB PNG; values are clamped to [0, 1]. The file appears whole or not at

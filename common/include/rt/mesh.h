@@ -33,7 +33,7 @@ inline constexpr int k_max_icosphere_subdivisions = 7;  // 327,680 triangles, 23
 constexpr std::size_t icosphere_triangles(int subdivisions) {
   return std::size_t(20) << (2 * subdivisions);
 }
-Mesh icosphere(int subdivisions, const vec3& center = {0, 0, 0}, real radius = 1);
+Mesh icosphere(int subdivisions, const vec3& centre = {0, 0, 0}, real radius = 1);
 
 // A parallelogram corner, corner + edge_u, corner + edge_u + edge_v, corner + edge_v as two
 // triangles sharing the diagonal; its front faces the side edge_u x edge_v points to.

@@ -2,7 +2,7 @@
 // each line below, one per version-specific name.
 #include <catch2/catch_test_macros.hpp>
 
-#include "rt_test.h"
+#include "support/rt_test.h"
 
 TEST_CASE("a fixture") {
   CHECK_THROWS_WITH(throw 1, Catch::Contains("one"));
