@@ -285,6 +285,10 @@ std::vector<Variant> all_variants() {
   add("stable (chapter 02's method)", "float", P::sphere, 38, 3, 2).sphere_float =
       sphere_stable<float>;
   add("stable (chapter 02 solution)", "double", P::sphere, 38, 3, 2).sphere_double = chapter02;
+  add("stable (chapter 02's method)", "double", P::sphere, 38, 3, 2).sphere_double =
+      sphere_stable<double>;
+  add("stable, filtered", "float", P::sphere, 30, 1, 1).sphere_float = sphere_filtered<float>;
+  add("stable, filtered", "double", P::sphere, 30, 1, 1).sphere_double = sphere_filtered<double>;
   add("plain division", "float", P::plane, 11, 1, 0).plane_float = plane_plain<float>;
   add("plain division", "double", P::plane, 11, 1, 0).plane_double = plane_plain<double>;
   add("guarded (chapter 03's method)", "float", P::plane, 11, 1, 0).plane_float =

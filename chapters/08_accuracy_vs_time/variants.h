@@ -117,6 +117,120 @@ Answer sphere_stable(const SphereInput<T>& s, T t_min) {
   return nearest_root<T>(t0, t1, t_min);
 }
 
+// --- Sphere, filtered ----------------------------------------------------------------------------
+// The stable method pays for its care on every ray, and most rays need none: the plain half-b
+// quadratic is as good wherever its own rounding provably cannot change the answer. The filter
+// proves that from a bound known before the computation (an a-priori bound, from the sizes of
+// the terms), and only where it cannot does the stable method run.
+//
+// The bound. With f = o - centre as computed (both methods start from the same f), a = d.d,
+// b = f.d, c = f.f - r^2 and the discriminant D = b^2 - a c of these exact inputs, every term
+// of D is at most M = a (f.f + r^2): b^2 <= f.f a (Cauchy-Schwarz) and |a c| <= M. Counting
+// the roundings (u = epsilon / 2; Higham's gamma(3) for each three-term dot product): b is off
+// by 3u sqrt(f.f a), so b^2 by 7u f.f a with its own rounding; a c by 9u M with the errors of
+// a, f.f, r^2, their difference and the product; the subtraction by 2u M. The computed D is
+// within 18u M = 9 epsilon M of the exact one, to first order in u.
+namespace filter {
+// The plain discriminant's error bound E, in epsilons of T times M: 9 counted, 16 for the
+// terms of order u^2 and the rounding of M itself (a product of a sum: 2 roundings).
+inline constexpr int k_discriminant_error = 16;
+// Where D is not clear of E, the plain and the careful discriminant may disagree on hit or
+// miss: a miss is proven below -k_decision_margin epsilon M. Chapter 02's a (r - |l|)(r + |l|)
+// errs by about 20 epsilon M by the same kind of count (l = f - (b / a) d inherits b's error,
+// so |l| is off by some 12u |f|): past 16 + 20, doubled for the roughness of that count, the
+// exact, the plain and the careful discriminant share a sign.
+inline constexpr int k_decision_margin = 64;
+// The roots: sqrt(D) moves by at most E / sqrt(D) when D moves by E, and q = -(b + sign(b)
+// sqrt(D)) adds two numbers of one sign, so q, and each root (q / a and c / q), moves by at most
+// E / (sqrt(D) |q|) <= E / (sqrt(D) |b|), relative. The plain roots are used when that is at
+// most k_root_tolerance epsilons, tested before the square root as E^2 <= tol^2 D b^2 (the
+// test's own few roundings, some 4u relative, are inside the slack of the 16 over the 9
+// counted). 1024 epsilons is 2.3e-13 in double (chapter 02 promises 1e-12 near the surface,
+// tests/ch02), 1.2e-4 in float; all but 0.3% of the study's regular hits, those nearest the
+// silhouette, pass. The test also proves the hit: D >= E^2 / (tol^2 b^2) >= M / 4096, as
+// b^2 <= M, far beyond k_decision_margin.
+inline constexpr int k_root_tolerance = 1024;
+// c = f.f - r^2 is the careful method's own c where it does not cancel (the same condition,
+// the same operations, bit for bit); where it does, the careful path runs.
+inline constexpr int k_cancellation_divisor = 16;
+// a and f.f + r^2 within 2^-e to 2^e, e a fifth of T's largest exponent (2^204 in double,
+// 2^25 in float): M^2 and everything before it stay normal and finite, and no underflow
+// reaches the size of E. Beyond, the careful path runs.
+template <class T>
+constexpr T range_limit() {
+  T limit = 1;
+  for (int i = 0; i < std::numeric_limits<T>::max_exponent / 5; ++i) limit *= 2;
+  return limit;
+}
+}  // namespace filter
+
+// Which path sphere_filtered took (the tests ask; the study passes nothing and pays nothing).
+enum class FilterPath { plain, careful };
+
+// The careful path, out of line: inlined, its registers and stack frame would be set up on
+// the plain path too.
+template <class T>
+[[gnu::noinline]] Answer sphere_careful_path(const SphereInput<T>& s, T t_min, FilterPath* path) {
+  if (path) *path = FilterPath::careful;
+  return sphere_stable(s, t_min);
+}
+
+// "stable, filtered": the plain half-b answer where the filter proves it, else chapter 02's
+// method (sphere_stable, bit for bit). Proven means: the same hit or miss as the exact
+// discriminant of the computed f, d and r, and so as sphere_stable, and a t within
+// k_root_tolerance epsilons (relative) of the root the exact discriminant gives;
+// sphere_stable's is within its own bound of that root (some 20 / 16 of the plain's), so the
+// two agree within 4 k_root_tolerance epsilons. For t_min = 0 the signs of the roots are exact
+// (c's sign is, where it does not cancel, and q's is -b's in both methods), so both choose the
+// same root; for another t_min the chosen root must be clear of it by that tolerance.
+template <class T>
+[[gnu::always_inline]] inline Answer sphere_filtered(const SphereInput<T>& s, T t_min,
+                                                     FilterPath* path) {
+  constexpr T eps = std::numeric_limits<T>::epsilon();
+  constexpr T k_big = filter::range_limit<T>(), k_small = T(1) / k_big;
+  const V3<T> f = s.origin - s.centre, &d = s.direction;
+  const T r = s.radius, a = glm::dot(d, d), b = glm::dot(f, d), ff = glm::dot(f, f);
+  const T rr = r * r, c = ff - rr, sizes = ff + rr, size = a * sizes;
+  const T bb = b * b, discriminant = bb - a * c;
+  // E / (k_root_tolerance epsilon), with E = k_discriminant_error epsilon M.
+  const T e = T(filter::k_discriminant_error) / T(filter::k_root_tolerance) * size;
+  const T c_clear = ff / T(filter::k_cancellation_divisor);
+  const bool in_range = a > k_small && a < k_big && sizes > k_small && sizes < k_big;
+  // The common case first: an origin outside (c > 0, clear of cancellation) moving towards
+  // the centre (b < 0), t_min = 0: both roots ahead, the near one c / q with q = sqrt(D) - b,
+  // the very operations of sphere_stable's -(b + copysign(sqrt(D), b)).
+  if (in_range && c > c_clear && b < T(0) && t_min == T(0) && e * e <= discriminant * bb) {
+    if (path) *path = FilterPath::plain;
+    return {true, double(c / (std::sqrt(discriminant) - b))};
+  }
+  if (!(in_range && std::abs(c) > c_clear)) return sphere_careful_path(s, t_min, path);
+  if (path) *path = FilterPath::plain;
+  if (!(e * e <= discriminant * bb)) {
+    if (discriminant < -T(filter::k_decision_margin) * eps * size) return {};  // a proven miss
+    return sphere_careful_path(s, t_min, path);
+  }
+  const T root = std::sqrt(discriminant);
+  const T q = -(b + std::copysign(root, b));
+  if (t_min == T(0)) {
+    // Outside (c > 0) the roots share a sign, -b's: both ahead, the near one c / q (one
+    // division), or both behind. Inside one is ahead: q / a when q > 0, else c / q.
+    if (c > T(0)) return b < T(0) ? Answer{true, double(c / q)} : Answer{};
+    return {true, double(q > T(0) ? q / a : c / q)};
+  }
+  T t0 = q / a, t1 = c / q;
+  if (t0 > t1) std::swap(t0, t1);
+  constexpr T k_clear = T(4 * filter::k_root_tolerance) * eps;
+  if (!(std::abs(t0 - t_min) > k_clear * std::abs(t0) &&
+        std::abs(t1 - t_min) > k_clear * std::abs(t1)))
+    return sphere_careful_path(s, t_min, path);
+  return nearest_root<T>(t0, t1, t_min);
+}
+
+template <class T>
+Answer sphere_filtered(const SphereInput<T>& s, T t_min) {
+  return sphere_filtered<T>(s, t_min, nullptr);
+}
+
 // --- Plane --------------------------------------------------------------------------------------
 // The plain division of chapter 03's plane_variants.h, and its rejection test (a NaN t passes
 // it) with no upper end to test: t_max is infinite here.

@@ -1,6 +1,7 @@
 // Chapter 08: the exercise (the error-bound offset) and the claims the page makes, each on a
 // smaller seeded set. Properties, never times.
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <string>
 #include <utility>
@@ -14,6 +15,7 @@
 #include "08_accuracy_vs_time/study.h"
 #include "08_accuracy_vs_time/whole_render.h"
 #include "ch08/spawn_models.h"
+#include "rt/random.h"
 #include "support/rt_test.h"
 
 using namespace rt;
@@ -346,4 +348,104 @@ TEST_CASE("every variant agrees with the __float128 reference on ordinary rays",
     CHECK(a.wrong_decisions == 0);
     CHECK(a.median_ulps <= k_max_median_ulps);
   }
+}
+
+// --- The filtered sphere ------------------------------------------------------------------------
+namespace {
+
+// Where the plain path answers, its t and sphere_stable's are each within their bounds of the
+// exact discriminant's root, so they agree within 4 k_root_tolerance epsilons (variants.h).
+template <class T>
+constexpr double k_filtered_agreement =
+    4.0 * filter::k_root_tolerance* double(std::numeric_limits<T>::epsilon());
+
+// Origins within 1e-9 to 1e-3 radii of the surface, inside and out, rays anywhere: c cancels
+// (chapter 02's hard case), and the careful path must take them.
+std::vector<SphereInput<double>> near_surface_inputs(int count, std::uint64_t seed) {
+  Random random(seed);
+  std::vector<SphereInput<double>> inputs;
+  for (int i = 0; i < count; ++i) {
+    const vec3 centre = random.in_cube(2);
+    const double radius = random.uniform(0.5, 1.5);
+    const double off = std::pow(10.0, random.uniform(-9, -3)) * (i % 2 ? 1 : -1);
+    const vec3 origin = centre + radius * (1 + off) * random.unit_vector();
+    inputs.push_back({origin, random.unit_vector(), centre, radius});
+  }
+  return inputs;
+}
+
+// Compares sphere_filtered with sphere_stable on the inputs, in T, with t_min (0, or a fraction
+// of the reference's t so that the ray starts between the roots or past them); counts the
+// plain path.
+template <class T>
+struct Agreement {
+  rt::test::Failures same_decision{"the same hit or miss as sphere_stable"};
+  rt::test::Failures same_t{"t within " + rt::test::num(k_filtered_agreement<T>) +
+                            " of sphere_stable's where the plain path answers"};
+  rt::test::Failures identical{"bit for bit sphere_stable's answer where the careful path runs"};
+  int cases = 0, plain = 0;
+
+  void check(const SphereInput<double>& in, double t_min) {
+    const SphereInput<T> s{as<T>(in.origin), as<T>(in.direction), as<T>(in.centre), T(in.radius)};
+    FilterPath path = FilterPath::careful;
+    const Answer got = sphere_filtered<T>(s, T(t_min), &path);
+    const Answer careful = sphere_stable<T>(s, T(t_min));
+    ++cases;
+    const auto describe = [&] {
+      return "origin " + rt::test::str(in.origin) + ", direction " + rt::test::str(in.direction) +
+             ", centre " + rt::test::str(in.centre) + ", radius " + rt::test::num(in.radius) +
+             ", t_min " + rt::test::num(t_min) + ": filtered " +
+             (got.hit ? "t = " + rt::test::num(got.t) : std::string("miss")) + " (" +
+             (path == FilterPath::plain ? "plain" : "careful") + " path), stable " +
+             (careful.hit ? "t = " + rt::test::num(careful.t) : std::string("miss"));
+    };
+    same_decision.record(got.hit == careful.hit, 1, describe);
+    if (path == FilterPath::careful) {
+      identical.record(got.hit == careful.hit && (!got.hit || got.t == careful.t), 1, describe);
+      return;
+    }
+    ++plain;
+    if (got.hit && careful.hit) {
+      const double relative = std::abs(got.t - careful.t) / std::abs(careful.t);
+      same_t.record(relative <= k_filtered_agreement<T>, relative, describe);
+    }
+  }
+  void require() const {
+    RT_EXPECT(same_decision.none(), [&] { return same_decision.report(); });
+    RT_EXPECT(same_t.none(), [&] { return same_t.report(); });
+    RT_EXPECT(identical.none(), [&] { return identical.report(); });
+  }
+};
+
+template <class T>
+void check_filtered_sets() {
+  Agreement<T> regular, hard;
+  for (const SphereCase& c : sphere_regular_cases(3000, 0x08b1)) {
+    regular.check(c.in, 0);
+    if (!c.hit) continue;
+    regular.check(c.in, 0.5 * c.t);  // before the near root
+    regular.check(c.in, 1.5 * c.t);  // often between the roots, else past both
+  }
+  for (const auto& set :
+       {sphere_silhouette_cases(1e3, 1500, 0x08b2), sphere_silhouette_cases(1e7, 1500, 0x08b3)})
+    for (const SphereCase& c : set) hard.check(c.in, 0);
+  for (const SphereInput<double>& in : near_surface_inputs(1500, 0x08b4)) hard.check(in, 0);
+  INFO("regular: " << regular.plain << " of " << regular.cases
+                   << " on the plain path; hard: " << hard.plain << " of " << hard.cases);
+  regular.require();
+  hard.require();
+  // The filter earns its keep: ordinary rays take the plain path (all but those near the
+  // silhouette, about 1%; 90% leaves room for the t_min rays that start near a root).
+  constexpr double k_plain_share = 0.9;
+  CHECK(regular.plain >= k_plain_share * regular.cases);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the filtered sphere answers as the stable one: the same hit or miss, t within its "
+    "tolerance, bit for bit where the careful path runs",
+    "[ch08]") {
+  SECTION("double") { check_filtered_sets<double>(); }
+  SECTION("float") { check_filtered_sets<float>(); }
 }
