@@ -157,7 +157,7 @@ void report_table(Report& report, const std::vector<Row>& rows) {
       "max ulps | "
       "wrong hit/miss (regular) | wrong (hard) | ns/test, coherent [fastest, slowest] | ns/test, "
       "shuffled | "
-      "FLOPs, div, sqrt | scalar bound ns | bound / measured |\n");
+      "FLOPs, div, sqrt | scalar bound ns | measured / bound |\n");
   report("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows) {
     const Variant& v = *r.variant;
@@ -169,12 +169,12 @@ void report_table(Report& report, const std::vector<Row>& rows) {
         r.regular.max_relative, r.regular.median_ulps, r.regular.max_ulps,
         r.regular.wrong_decisions, r.regular.cases, hard_cases_text(r).c_str(),
         r.coherent.median_ns, r.coherent.low_ns, r.coherent.high_ns, r.shuffled.median_ns, v.flops,
-        v.divisions, v.square_roots, r.bound_ns, r.bound_ns / r.coherent.median_ns);
+        v.divisions, v.square_roots, r.bound_ns, r.coherent.median_ns / r.bound_ns);
   }
   report(
       "\nTimes are per test over 2048 rays that hit (the whole hit path, which the FLOPs count), "
       "cache-resident, "
-      "sorted by direction (coherent) and shuffled. A bound / measured above 1 means the compiler "
+      "sorted by direction (coherent) and shuffled. A measured / bound below 1 means the compiler "
       "packed vector "
       "arithmetic into SIMD instructions (SLP): faster than the scalar bound. The chapters' "
       "solutions build a "
@@ -188,6 +188,87 @@ void report_table(Report& report, const std::vector<Row>& rows) {
   double checksum = 0;
   for (const Row& r : rows) checksum += r.coherent.checksum + r.shuffled.checksum;
   report("%.6g\n\n", checksum);
+}
+
+// The tests the course tracer runs (chapters 02, 03 and 05 through scene_intersect.h, the
+// BVH's node test of chapter 09) and the filtered sphere offered to it: how far each is from
+// the scalar bound.
+void report_tracer_kernels(Report& report, const std::vector<Row>& rows, const MachineRates& m,
+                           int runs) {
+  report("## The course tracer's tests against the scalar bound\n\n");
+  report(
+      "| test | variant | ns/test, coherent [fastest, slowest] | ns/test, shuffled | FLOPs, div, "
+      "sqrt | scalar bound ns | measured / bound |\n|---|---|---|---|---|---|---|\n");
+  for (const char* name : {"stable (chapter 02 solution)", "stable, filtered",
+                           "guarded (chapter 03 solution)", "Cramer (chapter 05 solution)"})
+    for (const Row& r : rows) {
+      const Variant& v = *r.variant;
+      if (v.name != name || v.precision != "double") continue;
+      report("| %s | %s | %.1f [%.1f, %.1f] | %.1f | %d, %d, %d | %.1f | %.2f |\n",
+             primitive_name(v.primitive), name, r.coherent.median_ns, r.coherent.low_ns,
+             r.coherent.high_ns, r.shuffled.median_ns, v.flops, v.divisions, v.square_roots,
+             r.bound_ns, r.coherent.median_ns / r.bound_ns);
+    }
+  const Timing slab = measure_slab_time(false, runs), slab_shuffled = measure_slab_time(true, runs);
+  const double slab_bound = k_slab_flops * m.flop_ns;
+  report(
+      "| box | slab test of chapter 09's BVH (may_enter) | %.1f [%.1f, %.1f] | %.1f | %d, 0, 0 "
+      "| %.1f | %.2f |\n",
+      slab.median_ns, slab.low_ns, slab.high_ns, slab_shuffled.median_ns, k_slab_flops, slab_bound,
+      slab.median_ns / slab_bound);
+  report(
+      "\nIn double, the rows of the table above; the box test over 2048 seeded rays that enter "
+      "their box, each ray's reciprocals computed once (as a traversal does). Checksum of the box "
+      "test: %.6g\n\n",
+      slab.checksum + slab_shuffled.checksum);
+}
+
+// The filtered sphere in this run: its time against the textbook's and the stable
+// template's (medians of the same run), and how many hits the plain path answered.
+void report_filtered_sphere(Report& report, const std::vector<Row>& rows, const Settings& s) {
+  const auto median_ns = [&](const std::string& name, const std::string& precision) {
+    for (const Row& r : rows)
+      if (r.variant->name == name && r.variant->precision == precision) return r.coherent.median_ns;
+    return 0.0;
+  };
+  // How many of the cases (of the hits only, for the regular set) the plain path answered.
+  const auto plain_share = [](const std::vector<SphereCase>& cases, bool hits_only, bool in_float) {
+    int counted = 0, plain = 0;
+    for (const SphereCase& c : cases) {
+      if (hits_only && !c.hit) continue;
+      FilterPath path = FilterPath::careful;
+      if (in_float)
+        sphere_filtered<float>({as<float>(c.in.origin), as<float>(c.in.direction),
+                                as<float>(c.in.centre), float(c.in.radius)},
+                               0, &path);
+      else
+        sphere_filtered<double>(c.in, 0, &path);
+      ++counted;
+      plain += path == FilterPath::plain;
+    }
+    return std::to_string(plain) + " of " + std::to_string(counted);
+  };
+  const auto regular = sphere_regular_cases(s.cases, 0x0801);
+  const auto near = sphere_silhouette_cases(1e3, s.cases, 0x0802);
+  const auto far = sphere_silhouette_cases(1e7, s.cases, 0x0803);
+  report("## The filtered sphere\n\n");
+  for (const char* precision : {"float", "double"}) {
+    const double filtered = median_ns("stable, filtered", precision);
+    const double textbook = median_ns("textbook", precision);
+    const double stable = median_ns("stable (chapter 02's method)", precision);
+    const bool in_float = std::string(precision) == "float";
+    report(
+        "- %s: %.1f ns per test against the textbook's %.1f (%.2f times) and the stable "
+        "template's %.1f (%.2f times). The plain path answered %s of the regular set's hits, "
+        "%s of the silhouette cases at 1e3 and %s at 1e7 (proven misses among them).\n",
+        precision, filtered, textbook, filtered / textbook, stable, filtered / stable,
+        plain_share(regular, true, in_float).c_str(), plain_share(near, false, in_float).c_str(),
+        plain_share(far, false, in_float).c_str());
+  }
+  report(
+      "\nTimes: medians of the coherent order in this run (%d timing runs each), so that each "
+      "ratio compares two medians of the same process, seconds apart.\n\n",
+      s.runs);
 }
 
 void write_csv(const std::vector<Row>& rows, const std::string& path) {
@@ -312,6 +393,8 @@ int main(int argc, char** argv) {
     const std::vector<Variant> variants = all_variants();
     const std::vector<Row> rows = measure_variants(variants, s, machine);
     report_table(report, rows);
+    report_tracer_kernels(report, rows, machine, s.runs);
+    report_filtered_sphere(report, rows, s);
     const std::string csv_path = prepare_output_path(s.out_dir, "08_accuracy_vs_time.csv");
     write_csv(rows, csv_path);
     write_plots(rows, s.out_dir);
