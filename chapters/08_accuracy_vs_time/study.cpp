@@ -1,8 +1,8 @@
 #include "08_accuracy_vs_time/study.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 
 #include "02_sphere/sphere.h"
@@ -16,7 +16,6 @@
 #include "rt/basis.h"
 #include "rt/mesh.h"
 #include "rt/random.h"
-#include "rt/timer.h"
 
 namespace rt::study {
 namespace {
@@ -353,6 +352,23 @@ Leaks measure_leaks(const Variant& v, double offset, std::uint64_t seed) {
 
 namespace {
 
+// The per-test times are this thread's CPU time, not wall time: on a shared machine the
+// process is often waiting for a core (a load of 10 on 2 cores while others build), and a
+// run of a few milliseconds that waits is not a slower test. What the others do to the caches
+// and the branch predictors stays in.
+class CpuTimer {
+ public:
+  double seconds() const { return now() - start_; }
+
+ private:
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
+  double start_ = now();
+};
+
 // The timing set: the first k_timing_cases inputs that hit (in T, about 100 to 200 KB: in
 // the L2 cache), each run going over them k_timing_passes times.
 constexpr std::size_t k_timing_cases = 2048;
@@ -381,7 +397,7 @@ Timing time_over(Answer (*test)(const Input&, T), const std::vector<Case>& cases
   std::vector<double> ns;
   double checksum = 0;
   for (int run = 0; run < runs; ++run) {
-    Timer timer;
+    CpuTimer timer;
     double sum = 0;
     for (int pass = 0; pass < k_timing_passes; ++pass)
       for (const Input& in : inputs) sum += test(in, T(0)).t;
@@ -454,7 +470,7 @@ double rate(int runs, int operations_per_step, Op op) {
   for (int run = 0; run < runs; ++run) {
     T x[k_chains];
     for (int k = 0; k < k_chains; ++k) x[k] = T(1) + T(k) / T(64);
-    Timer timer;
+    CpuTimer timer;
     for (int i = 0; i < k_steps; ++i)
       for (T& v : x) {
         v = op(v);
