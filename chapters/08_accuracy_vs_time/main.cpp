@@ -172,8 +172,8 @@ void report_table(Report& report, const std::vector<Row>& rows) {
         v.divisions, v.square_roots, r.bound_ns, r.coherent.median_ns / r.bound_ns);
   }
   report(
-      "\nTimes are per test over 2048 rays that hit (the whole hit path, which the FLOPs count), "
-      "cache-resident, "
+      "\nTimes are per test, in the thread's CPU time (time spent waiting for a core left out), "
+      "over 2048 rays that hit (the whole hit path, which the FLOPs count), cache-resident, "
       "sorted by direction (coherent) and shuffled. A measured / bound below 1 means the compiler "
       "packed vector "
       "arithmetic into SIMD instructions (SLP): faster than the scalar bound. The chapters' "
