@@ -374,6 +374,22 @@ std::vector<SphereInput<double>> near_surface_inputs(int count, std::uint64_t se
   return inputs;
 }
 
+// Origins inside (0 to 0.9 radii from the centre) and outside (1.1 to 4 radii), rays in any
+// direction: the inside path, and outside rays moving away, which the regular set (rays aimed
+// at the sphere) does not have.
+std::vector<SphereInput<double>> any_direction_inputs(int count, std::uint64_t seed) {
+  Random random(seed);
+  std::vector<SphereInput<double>> inputs;
+  for (int i = 0; i < count; ++i) {
+    const vec3 centre = random.in_cube(2);
+    const double radius = random.uniform(0.5, 1.5);
+    const double distance = i % 2 ? random.uniform(0, 0.9) : random.uniform(1.1, 4);
+    const vec3 origin = centre + radius * distance * random.unit_vector();
+    inputs.push_back({origin, random.unit_vector(), centre, radius});
+  }
+  return inputs;
+}
+
 // Compares sphere_filtered with sphere_stable on the inputs, in T, with t_min (0, or a fraction
 // of the reference's t so that the ray starts between the roots or past them); counts the
 // plain path.
@@ -425,6 +441,10 @@ void check_filtered_sets() {
     if (!c.hit) continue;
     regular.check(c.in, 0.5 * c.t);  // before the near root
     regular.check(c.in, 1.5 * c.t);  // often between the roots, else past both
+  }
+  for (const SphereInput<double>& in : any_direction_inputs(2000, 0x08b5)) {
+    regular.check(in, 0);
+    regular.check(in, 0.25);  // a t_min inside the sphere's span or before it
   }
   for (const auto& set :
        {sphere_silhouette_cases(1e3, 1500, 0x08b2), sphere_silhouette_cases(1e7, 1500, 0x08b3)})
