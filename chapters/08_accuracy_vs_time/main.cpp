@@ -190,11 +190,9 @@ void report_table(Report& report, const std::vector<Row>& rows) {
   report("%.6g\n\n", checksum);
 }
 
-// The tests the course tracer runs (chapters 02, 03 and 05 through scene_intersect.h, the
-// BVH's node test of chapter 09) and the filtered sphere offered to it: how far each is from
-// the scalar bound.
-void report_tracer_kernels(Report& report, const std::vector<Row>& rows, const MachineRates& m,
-                           int runs) {
+// The tests the course tracer runs (chapters 02, 03 and 05 through scene_intersect.h) and the
+// filtered sphere offered to it: how far each is from the scalar bound.
+void report_tracer_kernels(Report& report, const std::vector<Row>& rows) {
   report("## The course tracer's tests against the scalar bound\n\n");
   report(
       "| test | variant | ns/test, coherent [fastest, slowest] | ns/test, shuffled | FLOPs, div, "
@@ -209,18 +207,7 @@ void report_tracer_kernels(Report& report, const std::vector<Row>& rows, const M
              r.coherent.high_ns, r.shuffled.median_ns, v.flops, v.divisions, v.square_roots,
              r.bound_ns, r.coherent.median_ns / r.bound_ns);
     }
-  const Timing slab = measure_slab_time(false, runs), slab_shuffled = measure_slab_time(true, runs);
-  const double slab_bound = k_slab_flops * m.flop_ns;
-  report(
-      "| box | slab test of chapter 09's BVH (may_enter) | %.1f [%.1f, %.1f] | %.1f | %d, 0, 0 "
-      "| %.1f | %.2f |\n",
-      slab.median_ns, slab.low_ns, slab.high_ns, slab_shuffled.median_ns, k_slab_flops, slab_bound,
-      slab.median_ns / slab_bound);
-  report(
-      "\nIn double, the rows of the table above; the box test over 2048 seeded rays that enter "
-      "their box, each ray's reciprocals computed once (as a traversal does). Checksum of the box "
-      "test: %.6g\n\n",
-      slab.checksum + slab_shuffled.checksum);
+  report("\nIn double, the rows of the table above.\n\n");
 }
 
 // The filtered sphere in this run: its time against the textbook's and the stable
@@ -393,7 +380,7 @@ int main(int argc, char** argv) {
     const std::vector<Variant> variants = all_variants();
     const std::vector<Row> rows = measure_variants(variants, s, machine);
     report_table(report, rows);
-    report_tracer_kernels(report, rows, machine, s.runs);
+    report_tracer_kernels(report, rows);
     report_filtered_sphere(report, rows, s);
     const std::string csv_path = prepare_output_path(s.out_dir, "08_accuracy_vs_time.csv");
     write_csv(rows, csv_path);

@@ -12,7 +12,6 @@
 #include "05_triangle_barycentric/moller_trumbore.h"
 #include "05_triangle_barycentric/triangle_barycentric.h"
 #include "08_accuracy_vs_time/spawn.h"
-#include "09_acceleration/bvh.h"
 #include "rt/basis.h"
 #include "rt/mesh.h"
 #include "rt/random.h"
@@ -408,42 +407,7 @@ Timing time_over(Answer (*test)(const Input&, T), const std::vector<Case>& cases
   return {ns[ns.size() / 2], ns.front(), ns.back(), checksum};
 }
 
-// A ray with its reciprocals (built once per ray, as a traversal does) and a box it enters.
-struct SlabInput {
-  BvhRay ray;
-  Box box;
-  vec3 direction;  // for the timing order
-};
-struct SlabCase {
-  SlabInput in;
-  bool hit = true;
-};
-template <class T>
-const SlabInput& as(const SlabInput& s) {
-  return s;
-}
-Answer slab_test(const SlabInput& s, double t_min) {
-  return may_enter(s.ray, s.box, t_min, k_infinity) ? Answer{true, 1} : Answer{};
-}
-
 }  // namespace
-
-Timing measure_slab_time(bool shuffled, int runs) {
-  Random random(0x0809);
-  std::vector<SlabCase> cases;
-  while (cases.size() < k_timing_cases) {
-    const vec3 lo = random.in_cube(2);
-    const vec3 hi =
-        lo + vec3(random.uniform(0.1, 1.5), random.uniform(0.1, 1.5), random.uniform(0.1, 1.5));
-    const vec3 aim =
-        lo + vec3(random.uniform(0, 1), random.uniform(0, 1), random.uniform(0, 1)) * (hi - lo);
-    const vec3 origin = aim + random.uniform(2, 6) * random.unit_vector();
-    const vec3 direction = glm::normalize(aim - origin);
-    const SlabCase c{{BvhRay(Ray{origin, direction}), Box{lo, hi}, direction}};
-    if (slab_test(c.in, 0).hit) cases.push_back(c);  // every one, by construction
-  }
-  return time_over<double>(slab_test, cases, shuffled, runs);
-}
 
 Timing measure_time(const Variant& v, const std::vector<SphereCase>& s,
                     const std::vector<PlaneCase>& p, const std::vector<TriangleCase>& t,

@@ -105,15 +105,6 @@ Timing measure_time(const Variant& v, const std::vector<SphereCase>& s,
                     const std::vector<PlaneCase>& p, const std::vector<TriangleCase>& t,
                     bool shuffled, int runs);
 
-// The node test of chapter 09's BVH (may_enter in 09_acceleration/bvh.h, the slab test with
-// its ends widened by their rounding error), timed as the variants are: over 2048 seeded rays
-// that enter their box (boxes near the origin, rays from 2 to 6 away), each ray's reciprocals
-// computed once beforehand as the traversal does. Counted on its path: per axis two
-// subtractions, two multiplications by 1 / d and two for the slack, one subtraction and one
-// addition to widen (8), times three axes.
-inline constexpr int k_slab_flops = 24;
-Timing measure_slab_time(bool shuffled, int runs);
-
 // The machine's scalar rates in ns per operation, measured with independent chains: one
 // addition or multiplication (of a multiply-add mix), one division, one square root.
 struct MachineRates {
