@@ -25,3 +25,21 @@ add_test(NAME "common: a typical mistake's edit applies however the solution is 
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/edit_test.cmake)
 set_tests_properties("common: a typical mistake's edit applies however the solution is formatted"
                      PROPERTIES LABELS "common;framework")
+# The structure drawn from the code: every include and link points to common/ or an earlier
+# chapter (cmake/check_structure.cmake prints the arrows, and each offending line as FILE:LINE).
+add_test(NAME "common: each chapter builds only on common/ and earlier chapters"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
+                 -DSKIP=tests/common/structure_fixtures
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_structure.cmake)
+# ... and the check can fail: each marked line of the fixture tree is flagged, with its line.
+add_test(NAME "common: the structure check flags each arrow to a later chapter"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR}/structure_fixtures
+                 -P ${PROJECT_SOURCE_DIR}/cmake/check_structure.cmake)
+set_tests_properties("common: each chapter builds only on common/ and earlier chapters"
+                     PROPERTIES LABELS "common;framework")
+string(CONCAT structure_flags "02_early/CMakeLists.txt:2: .*02_early/early.h:2: .*"
+              "05_late/late.h:4: .*common/include/rt/common.h:2: .*"
+              "tests/ch02/early_test.cpp:3: .*tests/ch02/early_test.cpp:4: .*"
+              "tests/support/support.h:2: .*7 line")
+set_tests_properties("common: the structure check flags each arrow to a later chapter"
+                     PROPERTIES LABELS "common;framework" PASS_REGULAR_EXPRESSION "${structure_flags}")

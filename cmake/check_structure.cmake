@@ -1,0 +1,143 @@
+# The course's structure, drawn from the code: a chapter builds only on earlier chapters.
+# Every #include "NN_name/..." and every rt_chNN a CMakeLists.txt links is an arrow, and
+#   - a file of chapters/NN_name/ (tracer/ included: it is chapter 06) names chapters <= NN,
+#     and no test header ("support/...", "chNN/...") nor tools/ or fuzz/;
+#   - common/ names no chapter and no test header;
+#   - tests/chNN/ names chapters <= NN and test headers of chapters <= NN;
+#   - tests/support/ and tests/common/ name no chapter.
+# With every arrow between chapters pointing back, there is no cycle among chapters.
+# Prints each offending line as FILE:LINE, one line each, then the arrows between chapters.
+# Run by ctest (label common); ROOT is the project (or a fixture tree), SKIP |-separated
+# folders below ROOT to leave out.
+#   cmake -DROOT=. -DSKIP=tests/common/structure_fixtures -P cmake/check_structure.cmake
+if(NOT DEFINED ROOT)
+  message(FATAL_ERROR "check_structure.cmake: -DROOT=... is required")
+endif()
+string(REPLACE "|" ";" skip "${SKIP}")
+
+file(GLOB_RECURSE files LIST_DIRECTORIES false RELATIVE "${ROOT}"
+     "${ROOT}/chapters/*.h" "${ROOT}/chapters/*.cpp" "${ROOT}/chapters/*/CMakeLists.txt"
+     "${ROOT}/common/*.h" "${ROOT}/common/*.cpp"
+     "${ROOT}/tests/*.h" "${ROOT}/tests/*.cpp")
+list(SORT files)
+
+set(found 0)
+set(checked 0)
+set(arrows "")
+foreach(file IN LISTS files)
+  set(skipped OFF)
+  foreach(folder IN LISTS skip)
+    if(file MATCHES "^${folder}/")
+      set(skipped ON)
+    endif()
+  endforeach()
+  # Contest scenes (scenes/, bad_scenes/, good_scenes/) are data in C's syntax.
+  if(skipped OR file MATCHES "(^|/)(scenes|bad_scenes|good_scenes)/")
+    continue()
+  endif()
+  # Where the file lives: its chapter ("from"), or a place that may name no chapter (-1).
+  if(file MATCHES "^chapters/([0-9][0-9])_[^/]+/")
+    set(place chapter)
+    set(from "${CMAKE_MATCH_1}")
+  elseif(file MATCHES "^tests/ch([0-9][0-9])/")
+    set(place test)
+    set(from "${CMAKE_MATCH_1}")
+  elseif(file MATCHES "^common/")
+    set(place common)
+    set(from -1)
+  elseif(file MATCHES "^tests/(support|common)/")
+    set(place "tests/${CMAKE_MATCH_1}")
+    set(from -1)
+  else()
+    continue()
+  endif()
+  math(EXPR checked "${checked} + 1")
+
+  # One list element a line, line numbers kept: characters that CMake lists treat specially
+  # (; [ ] \) are replaced before the text is split at line ends.
+  file(READ "${ROOT}/${file}" text)
+  string(REPLACE "\\" "/" text "${text}")
+  string(REPLACE ";" "," text "${text}")
+  string(REPLACE "[" "(" text "${text}")
+  string(REPLACE "]" ")" text "${text}")
+  string(REPLACE "\n" ";" lines "${text}")
+  set(number 0)
+  foreach(line IN LISTS lines)
+    math(EXPR number "${number} + 1")
+    set(names "")  # what the line names: chapter numbers, and "test NN" / "test" / "tools"
+    if(file MATCHES "CMakeLists.txt$")
+      string(REGEX REPLACE "#.*$" "" code "${line}")
+      string(REGEX MATCHALL "rt_ch[0-9][0-9]" linked "${code}")
+      foreach(target IN LISTS linked)
+        string(SUBSTRING "${target}" 5 2 to)
+        list(APPEND names "${to}")
+      endforeach()
+    elseif(line MATCHES "^[ \t]*#[ \t]*include[ \t]*[\"<]([^\">]*)[\">]")
+      set(header "${CMAKE_MATCH_1}")
+      if(header MATCHES "^([0-9][0-9])_[^/]+/")
+        list(APPEND names "${CMAKE_MATCH_1}")
+      elseif(header MATCHES "^ch([0-9][0-9])/")
+        list(APPEND names "test ${CMAKE_MATCH_1}")
+      elseif(header MATCHES "^support/")
+        list(APPEND names "test")
+      elseif(header MATCHES "^(tools|fuzz)/")
+        list(APPEND names "tools")
+      endif()
+    endif()
+    foreach(name IN LISTS names)
+      set(why "")
+      if(name MATCHES "^[0-9][0-9]$")
+        if(from EQUAL -1)
+          set(why "${place} names no chapter, and this names chapter ${name}")
+        elseif(name GREATER from AND place STREQUAL "chapter")
+          set(why "chapter ${from} names chapter ${name}, a later one")
+        elseif(name GREATER from)
+          set(why "a test of chapter ${from} names chapter ${name}, a later one")
+        elseif(place STREQUAL "chapter" AND NOT name EQUAL from)
+          list(APPEND arrows "${from} -> ${name}")
+        endif()
+      elseif(name MATCHES "^test ([0-9][0-9])$")
+        set(to "${CMAKE_MATCH_1}")
+        if(NOT place STREQUAL "test")
+          set(why "${place} code names a test header (tests/ch${to}), which only tests may")
+        elseif(to GREATER from)
+          set(why "tests of chapter ${from} name tests/ch${to}, a later chapter's")
+        endif()
+      elseif(name STREQUAL "test")
+        if(place STREQUAL "chapter" OR place STREQUAL "common")
+          set(why "${place} code names tests/support, which only tests may")
+        endif()
+      elseif(name STREQUAL "tools")
+        if(place STREQUAL "chapter" OR place STREQUAL "common")
+          set(why "${place} code names tools/ or fuzz/, which build on the chapters")
+        endif()
+      endif()
+      if(why)
+        string(REGEX REPLACE "[ \t]*//.*$" "" shown "${line}")
+        string(STRIP "${shown}" shown)
+        message("${file}:${number}: ${shown}: ${why}")
+        math(EXPR found "${found} + 1")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+# The drawing: each chapter and the earlier chapters it names.
+list(REMOVE_DUPLICATES arrows)
+list(SORT arrows)
+set(drawing "")
+foreach(arrow IN LISTS arrows)
+  string(REGEX MATCH "^[0-9][0-9]" from "${arrow}")
+  string(REGEX MATCH "[0-9][0-9]$" to "${arrow}")
+  if(NOT drawing MATCHES "(^|\n)${from} ->")
+    string(APPEND drawing "\n${from} ->")
+  endif()
+  string(APPEND drawing " ${to}")
+endforeach()
+message("chapters and the earlier chapters each names:${drawing}")
+if(found GREATER 0)
+  message(FATAL_ERROR "${found} line(s) name a later chapter or a place they may not: "
+                      "chapter NN builds on common/ and chapters before NN only")
+endif()
+message("checked ${checked} files under ${ROOT}: every arrow points to an earlier chapter "
+        "(so no cycle among chapters); common/ and tests/support name no chapter")

@@ -1,0 +1,2 @@
+// flagged: common/ names a chapter
+#include "02_early/early.h"

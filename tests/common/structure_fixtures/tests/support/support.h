@@ -1,0 +1,2 @@
+// flagged: tests/support names a chapter
+#include "02_early/early.h"
