@@ -6,6 +6,7 @@
 // discs of that radius in those planes. The side is chapter 02's problem in the plane
 // perpendicular to the axis (a circle is a sphere seen along the axis), the caps are chapter
 // 03's planes: the solution calls both. exercise/cylinder.cpp is where you write it.
+#include "07_more_primitives/rim.h"  // within_ends, within_disc: the rim allowance k_rim_ulps
 #include "rt/hit.h"
 #include "rt/interval.h"
 #include "rt/ray.h"
@@ -19,12 +20,6 @@ struct Cylinder {
   bool capped = true;  // false: an open tube, seen from inside through its ends
 };
 
-// A point this close to a cap's rim (relative to the magnitudes in the computation) counts
-// as on both the side and the cap: the side's axial test and the cap's radial test each
-// carry a few rounding errors, and without the allowance a ray aimed exactly at the rim
-// could slip between the two. 8 units in the last place is above the error of either.
-inline constexpr real k_rim_ulps = 8;
-
 // --- Exercise: the nearest hit ----------------------------------------------------------
 // The intersection of ray with cylinder with the smallest t among those inside interval, or
 // std::nullopt on a miss (for an interval from 0 on: the hit nearest to the ray's origin).
@@ -35,12 +30,13 @@ inline constexpr real k_rim_ulps = 8;
 //    lengths of the direction as given (point = origin + t direction; do not normalize it).
 //  - The side is |f_across + t d_across| = r (r itself, not r^2) where 0 <= s(t) <= h: the
 //    near root when it passes that test, else the far one (through an open end or a cap's
-//    plane the ray may meet the far wall). A tangent ray is a hit, entering.
+//    plane the ray may meet the far wall). A tangent ray is a hit, entering. rim.h's
+//    within_ends(s, 0, h, reach) is that test with the rim allowance.
 //  - On the side the point is base + r n + s(t) u and the normal n the unit vector from the
 //    axis to the point: perpendicular to the axis (to a few eps, also for a cylinder a
 //    billion times longer than wide), outward. A cap is the disc |f_across + t d_across|^2
-//    <= r^2 in its end's plane; there the point is origin + t direction and the normal the
-//    axis direction, outward: -u at base, +u at top.
+//    <= r^2 in its end's plane (rim.h's within_disc, with the allowance); there the point is
+//    origin + t direction and the normal the axis direction, outward: -u at base, +u at top.
 //  - front_face = true when the ray arrives from outside (direction . normal < 0); false from
 //    inside and at the far wall of an open tube (the normal still outward).
 //  - A ray along the axis hits only the caps (an open tube: nothing, never a NaN); a ray

@@ -1,16 +1,13 @@
 #include "07_more_primitives/quadric.h"
 
 #include <cmath>
-#include <limits>
 
 #include "03_plane/plane.h"
-#include "07_more_primitives/cylinder.h"  // k_rim_ulps
+#include "07_more_primitives/rim.h"
 #include "rt/basis.h"
 
 namespace rt {
 namespace {
-
-constexpr real k_eps = std::numeric_limits<real>::epsilon();
 
 // a b - c d with one rounding error instead of a cancellation (Kahan's algorithm, as in pbrt's
 // DifferenceOfProducts): the error of c d is recovered exactly by a fused multiply-add.
@@ -80,8 +77,8 @@ HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const
     const real t = to_world(shift + s);
     if (!window.contains(t) || !std::isfinite(t)) return;
     const real z = f_along + s * d_along;
-    const real slack = k_rim_ulps * k_eps * (magnitude + std::abs(s * d_along));
-    if (z < p.z_min - slack || z > p.z_max + slack) return;  // beyond an end (or the other nappe)
+    if (!within_ends(z, p.z_min, p.z_max, magnitude + std::abs(s * d_along)))
+      return;  // beyond an end (or the other nappe)
     const vec3 w_across = f_across + s * d_across;
     // The gradient of |w_across|^2 - (a z^2 + b z + c), halved.
     vec3 normal = glm::normalize(w_across - (q.a * z + p.b / 2) * u);
@@ -127,9 +124,8 @@ HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const
       const real s = h->t - shift;
       const vec3 from_axis = f_across + s * d_across;
       const real r = std::sqrt(r_squared);
-      const real slack = k_rim_ulps * k_eps * r *
-                         (glm::length(f_across) + std::abs(s) * glm::length(d_across) + r);
-      if (glm::dot(from_axis, from_axis) <= r_squared + slack) {
+      if (within_disc(from_axis, r_squared, r,
+                      glm::length(f_across) + std::abs(s) * glm::length(d_across))) {
         if (scaled) {
           const vec3 point = q.origin + scale_by_power_of_two(h->point, p.size);
           if (!is_finite(point)) continue;

@@ -7,8 +7,6 @@
 namespace rt {
 namespace {
 
-constexpr real k_eps = std::numeric_limits<real>::epsilon();
-
 int degree_of(const Quartic& p) {
   int n = 4;
   while (n > 0 && p[std::size_t(n)] == 0) --n;
@@ -31,7 +29,7 @@ real bracketed_root(const Quartic& p, const Quartic& dp, real a, real b, real va
       a = x, value_a = value;
     else
       b = x;
-    if (!(b - a > 2 * k_eps * std::max(std::abs(a), std::abs(b))) ||
+    if (!(b - a > 2 * k_epsilon * std::max(std::abs(a), std::abs(b))) ||
         b - a <= std::numeric_limits<real>::denorm_min())
       return a + (b - a) / 2;
     const real slope = evaluate(dp, x).value;
@@ -113,7 +111,7 @@ Evaluation evaluate(const Quartic& p, real x) {
   }
   // gamma_8 for degree 4 (four multiplications and four additions), doubled to cover the
   // rounding of this bound itself.
-  constexpr real k_gamma = 2 * 8 * k_eps / (1 - 8 * k_eps);
+  constexpr real k_gamma = 2 * 8 * k_epsilon / (1 - 8 * k_epsilon);
   return {value, k_gamma * size};
 }
 

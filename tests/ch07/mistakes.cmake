@@ -19,9 +19,9 @@ rt_mistake(CHAPTER 07 NAME side_normal_with_axial_part FILE cylinder.cpp
   TEST "the normal on the side is perpendicular to the axis"
   HINT "perpendicular to the axis")
 rt_mistake(CHAPTER 07 NAME no_rim_allowance FILE cylinder.cpp
-  REPLACE "return s >= -slack && s <= height + slack;" "return s >= 0 && s <= height + 0 * slack;"
-          "if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);" "if (glm::dot(from_axis, from_axis) <= r * r + 0 * rim_slack) keep(*h);"
-          "if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);" "if (glm::dot(from, from) <= rs * rs + 0 * rim_slack) keep(*h);"
+  REPLACE "return within_ends(along(h.t), 0, height, along_reach(h.t));" "return within_ends(along(h.t), 0, height, 0 * along_reach(h.t));"
+          "if (within_disc(from_axis, r * r, r, reach)) keep(*h);" "if (glm::dot(from_axis, from_axis) <= r * r) keep(*h);"
+          "if (within_disc(from, rs * rs, rs, reach)) keep(*h);" "if (glm::dot(from, from) <= rs * rs) keep(*h);"
   TEST "rays aimed at a cap's rim never slip through"
   HINT "allow k_rim_ulps")
 rt_mistake(CHAPTER 07 NAME circle_about_the_base FILE cylinder.cpp
@@ -46,8 +46,8 @@ rt_mistake(CHAPTER 07 NAME caps_only_when_side_misses FILE cylinder.cpp
   TEST "a capped cylinder entered through its cap is hit at the cap, not at the far wall behind it"
   HINT "you returned the far wall behind the cap")
 rt_mistake(CHAPTER 07 NAME cap_radius_not_squared FILE cylinder.cpp
-  REPLACE "if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);"
-          "if (glm::dot(from_axis, from_axis) <= r + rim_slack) keep(*h);"
+  REPLACE "if (within_disc(from_axis, r * r, r, reach)) keep(*h);"
+          "if (within_disc(from_axis, r, r, reach)) keep(*h);"
   TEST "a cap is a disc of the cylinder's radius: rays along the axis just inside its rim hit it, just outside miss"
   HINT "your cap accepts")
 rt_mistake(CHAPTER 07 NAME cap_normals_inward FILE cylinder.cpp
@@ -60,7 +60,7 @@ rt_mistake(CHAPTER 07 NAME axial_height_sign_reversed FILE cylinder.cpp
   TEST "a ray across a capped cylinder hits the side at the radius"
   HINT "the reversed sign moves the ends")
 rt_mistake(CHAPTER 07 NAME infinite_cylinder FILE cylinder.cpp
-  REPLACE "return s >= -slack && s <= height + slack;" "return true || (s >= -slack && s <= height + slack);"
+  REPLACE "return within_ends(along(h.t), 0, height, along_reach(h.t));" "return true || within_ends(along(h.t), 0, height, along_reach(h.t));"
   TEST "a ray that passes beside or above the cylinder misses it"
   HINT "what the infinite cylinder gives")
 rt_mistake(CHAPTER 07 NAME far_root_first FILE cylinder.cpp
@@ -101,7 +101,7 @@ rt_mistake(CHAPTER 07 NAME open_tube_capped FILE cylinder.cpp
   TEST "an open tube seen along its axis is not hit, and nothing is NaN"
   HINT "your open tube has caps")
 rt_mistake(CHAPTER 07 NAME cap_disc_unbounded FILE cylinder.cpp
-  REPLACE "if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);" "keep(*h);"
+  REPLACE "if (within_disc(from_axis, r * r, r, reach)) keep(*h);" "keep(*h);"
   TEST "a ray that passes beside or above the cylinder misses it"
   HINT "your cap is the whole plane")
 rt_mistake(CHAPTER 07 NAME far_root_unchecked FILE cylinder.cpp
@@ -131,7 +131,7 @@ rt_mistake(CHAPTER 07 NAME side_point_s_times_axis FILE cylinder.cpp
   TEST "a ray across a capped cylinder hits the side at the radius"
   HINT "is a length along the unit u")
 rt_mistake(CHAPTER 07 NAME on_side_unit_height FILE cylinder.cpp
-  REPLACE "return s >= -slack && s <= height + slack;" "return s >= -slack && s <= 1 + slack;"
+  REPLACE "return within_ends(along(h.t), 0, height, along_reach(h.t));" "return within_ends(along(h.t), 0, 1, along_reach(h.t));"
   TEST "a ray across a capped cylinder hits the side at the radius"
   HINT "your side ends at s = 1")
 rt_mistake(CHAPTER 07 NAME window_not_narrowed FILE cylinder.cpp

@@ -3,7 +3,6 @@
 #include "07_more_primitives/cylinder.h"
 
 #include <cmath>
-#include <limits>
 
 #include "02_sphere/sphere.h"
 #include "03_plane/plane.h"
@@ -11,8 +10,6 @@
 
 namespace rt {
 namespace {
-
-constexpr real k_eps = std::numeric_limits<real>::epsilon();
 
 // Within these sizes (|f_across|, |d_across|, r and |d|) the projected problem is solved as it
 // is: r^2 and the rim allowance stay normal doubles, and sums of coordinates far below chapter
@@ -39,10 +36,10 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
   const vec3 f = ray.origin - cylinder.base;
   const real f_along = glm::dot(f, u), d_along = glm::dot(ray.direction, u);
   const vec3 f_across = f - f_along * u, d_across = ray.direction - d_along * u;
-  // How far along the axis the point at t lies, and how much rounding that carries.
+  // How far along the axis the point at t lies, and the magnitudes that went into it.
   const auto along = [&](real t) { return f_along + t * d_along; };
-  const auto along_slack = [&](real t) {
-    return k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(t * d_along) + height);
+  const auto along_reach = [&](real t) {
+    return std::abs(f_along) + std::abs(t * d_along) + height;
   };
 
   std::optional<Hit> best;
@@ -76,8 +73,7 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
     return Hit{h.t, point, normal, h.front_face};
   };
   const auto on_side = [&](const Hit& h) {
-    const real s = along(h.t), slack = along_slack(h.t);
-    return s >= -slack && s <= height + slack;
+    return within_ends(along(h.t), 0, height, along_reach(h.t));
   };
   if (const HitResult near = intersect(across, circle, window)) {
     if (on_side(*near)) {
@@ -100,19 +96,17 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
       if (!h) continue;
       const vec3 from_axis = f_across + h->t * d_across;
       if (ordinary) {
-        const real rim_slack = k_rim_ulps * k_eps * r *
-                               (glm::length(f_across) + std::abs(h->t) * glm::length(d_across) + r);
-        if (glm::dot(from_axis, from_axis) <= r * r + rim_slack) keep(*h);
+        const real reach = glm::length(f_across) + std::abs(h->t) * glm::length(d_across);
+        if (within_disc(from_axis, r * r, r, reach)) keep(*h);
       } else {
         // r^2 underflows below r = 1e-154 (and overflows above 1e154): compare in units of
         // 2^ilogb(r), exactly, where r is about 1.
         const int e = std::ilogb(r);
         const vec3 from = scale_by_power_of_two(from_axis, -e);
         const real rs = std::ldexp(r, -e);
-        const real rim_slack = k_rim_ulps * k_eps * rs *
-                               (glm::length(scale_by_power_of_two(f_across, -e)) +
-                                glm::length(scale_by_power_of_two(h->t * d_across, -e)) + rs);
-        if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);
+        const real reach = glm::length(scale_by_power_of_two(f_across, -e)) +
+                           glm::length(scale_by_power_of_two(h->t * d_across, -e));
+        if (within_disc(from, rs * rs, rs, reach)) keep(*h);
       }
     }
   }
