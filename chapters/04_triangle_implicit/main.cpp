@@ -12,6 +12,69 @@
 #include "rt/search.h"
 #include "rt/timer.h"
 
+namespace {
+
+// Chapter 04's watertight test as a callable, so that the meshes and the leak count call it
+// the same way as the textbook one.
+constexpr auto implicit = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
+  return rt::implicit::intersect(r, t, i);
+};
+
+// A mesh and a bounding sphere that skips rays that miss it.
+struct Body {
+  rt::Mesh mesh;
+  rt::Sphere bound;
+};
+
+// Two icospheres, 80 and 320 triangles.
+std::vector<Body> icosphere_bodies() {
+  return {{rt::icosphere(1, {-1.1, 0, 0}, 1), {{-1.1, 0, 0}, 1.0001}},
+          {rt::icosphere(2, {1.1, 0, 0}, 1), {{1.1, 0, 0}, 1.0001}}};
+}
+
+struct Picture {
+  rt::Image image;
+  long tests = 0;  // ray-triangle tests made
+};
+
+// The bodies coloured by their facet normals.
+Picture render_bodies(const std::vector<Body>& bodies, int width, int height) {
+  Picture out;
+  const rt::CameraFrame camera =
+      rt::camera_frame({{0, 1.5, 5.5}, {0, 0, 0}, {0, 1, 0}, 40, width, height});
+  out.image = rt::render(camera, [&](const rt::Ray& ray) {
+    const std::optional<rt::NearestHit> nearest = rt::nearest(
+        bodies.size(), rt::Interval::in_front(), [&](std::size_t id, const rt::Interval& interval) {
+          const Body& body = bodies[id];
+          if (!rt::intersect(ray, body.bound, rt::Interval::in_front())) return rt::HitResult();
+          out.tests += long(body.mesh.triangles.size());
+          return rt::intersect_mesh(ray, body.mesh, interval, implicit);
+        });
+    return nearest ? rt::colour(0.5 * (nearest->hit.normal + 1.0)) : rt::colour(0.08f);
+  });
+  return out;
+}
+
+// Leaks: rays from inside a closed icosphere aimed at its vertices and edge points that hit
+// nothing, near the origin and far from it.
+void print_leaks() {
+  std::printf(
+      "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
+      "nothing)\n");
+  std::printf("    %-40s %14s %14s\n", "icosphere of radius 1, 320 triangles, at", "textbook",
+              "watertight");
+  for (double offset : {0.0, 1e4, 1e6}) {
+    const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
+    const rt::Mesh mesh = rt::icosphere(2, centre, 1);
+    const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
+    std::printf("    offset %-33g %9d/%-5zu %8d/%-5zu\n", offset,
+                rt::count_leaks(mesh, rays, rt::intersect_implicit_textbook), rays.size(),
+                rt::count_leaks(mesh, rays, implicit), rays.size());
+  }
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return rt::run_main("ch04_triangle_implicit", [&] {
     std::string out_dir = rt::k_default_image_dir;
@@ -23,53 +86,18 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     const std::string path = rt::prepare_output_path(out_dir, "04_icospheres.png");
 
-    // Two icospheres, 80 and 320 triangles; a bounding sphere skips rays that miss a mesh.
-    struct Body {
-      rt::Mesh mesh;
-      rt::Sphere bound;
-    };
-    const std::vector<Body> bodies = {{rt::icosphere(1, {-1.1, 0, 0}, 1), {{-1.1, 0, 0}, 1.0001}},
-                                      {rt::icosphere(2, {1.1, 0, 0}, 1), {{1.1, 0, 0}, 1.0001}}};
-    const auto implicit = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
-      return rt::implicit::intersect(r, t, i);
-    };
+    const std::vector<Body> bodies = icosphere_bodies();
     rt::Timer timer;
-    long tests = 0;
-    const rt::CameraFrame camera =
-        rt::camera_frame({{0, 1.5, 5.5}, {0, 0, 0}, {0, 1, 0}, 40, width, height});
-    const rt::Image image = rt::render(camera, [&](const rt::Ray& ray) {
-      const std::optional<rt::NearestHit> nearest =
-          rt::nearest(bodies.size(), rt::Interval::in_front(),
-                      [&](std::size_t id, const rt::Interval& interval) {
-                        const Body& body = bodies[id];
-                        if (!rt::intersect(ray, body.bound, rt::Interval::in_front()))
-                          return rt::HitResult();
-                        tests += long(body.mesh.triangles.size());
-                        return rt::intersect_mesh(ray, body.mesh, interval, implicit);
-                      });
-      return nearest ? rt::colour(0.5 * (nearest->hit.normal + 1.0)) : rt::colour(0.08f);
-    });
+    const Picture picture = render_bodies(bodies, width, height);
     const double render_ms = timer.milliseconds();
-    rt::write_png(path, image, rt::PngEncoding::linear);
+    rt::write_png(path, picture.image, rt::PngEncoding::linear);
 
-    std::printf(
-        "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
-        "nothing)\n");
-    std::printf("    %-40s %14s %14s\n", "icosphere of radius 1, 320 triangles, at", "textbook",
-                "watertight");
-    for (double offset : {0.0, 1e4, 1e6}) {
-      const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
-      const rt::Mesh mesh = rt::icosphere(2, centre, 1);
-      const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
-      std::printf("    offset %-33g %9d/%-5zu %8d/%-5zu\n", offset,
-                  rt::count_leaks(mesh, rays, rt::intersect_implicit_textbook), rays.size(),
-                  rt::count_leaks(mesh, rays, implicit), rays.size());
-    }
+    print_leaks();
     std::printf(
         "ch04_triangle_implicit: %zu + %zu triangles, %d x %d rays, %ld ray-triangle tests -> %s "
         "in %.0f ms\n",
-        bodies[0].mesh.triangles.size(), bodies[1].mesh.triangles.size(), width, height, tests,
-        path.c_str(), render_ms);
+        bodies[0].mesh.triangles.size(), bodies[1].mesh.triangles.size(), width, height,
+        picture.tests, path.c_str(), render_ms);
     return 0;
   });
 }

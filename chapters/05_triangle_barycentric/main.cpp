@@ -13,6 +13,86 @@
 #include "rt/mesh.h"
 #include "rt/timer.h"
 
+namespace {
+
+// Cramer's rule (this chapter) and the implicit method (chapter 04) as callables, so that the
+// measurements below call each the same way as Moller-Trumbore.
+constexpr auto cramer = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
+  return rt::intersect(r, t, i);
+};
+constexpr auto implicit = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
+  return rt::implicit::intersect(r, t, i);
+};
+
+// The chapter's picture: one triangle, coloured by its barycentric weights (alpha red, beta
+// green, gamma blue).
+rt::Image render_barycentric_triangle(int width, int height) {
+  const rt::Triangle triangle{{-1.6, -1.1, 0}, {1.6, -1.1, 0}, {0, 1.5, 0}};
+  const rt::CameraFrame camera =
+      rt::camera_frame({{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 50, width, height});
+  return rt::render(camera, [&](const rt::Ray& ray) {
+    const rt::HitResult hit = rt::intersect(ray, triangle, rt::Interval::in_front());
+    return hit ? rt::colour(hit->barycentric) : rt::colour(0.08f);
+  });
+}
+
+// Leaks: rays from inside a closed icosphere aimed at its vertices and edge points that hit
+// nothing, near the origin and far from it.
+void print_leaks() {
+  std::printf(
+      "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
+      "nothing)\n");
+  std::printf("    %-40s %16s %16s\n", "icosphere of radius 1, 320 triangles, at",
+              "Moller-Trumbore", "Cramer (ours)");
+  for (double offset : {0.0, 1e4, 1e6}) {
+    const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
+    const rt::Mesh mesh = rt::icosphere(2, centre, 1);
+    const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
+    std::printf("    offset %-33g %11d/%-5zu %10d/%-5zu\n", offset,
+                rt::count_leaks(mesh, rays, rt::intersect_moller_trumbore), rays.size(),
+                rt::count_leaks(mesh, rays, cramer), rays.size());
+  }
+}
+
+// Small triangles: a ray straight through the centroid of triangles of shrinking size.
+void print_small_triangles() {
+  std::printf("  precision: a ray through the centroid of a triangle with edges of length s\n");
+  for (double s : {1e-2, 1e-3, 1e-4, 1e-6}) {
+    const rt::Triangle small{{0, 0, 0}, {s, 0, 0}, {0, s, 0}};
+    const rt::Ray ray{{s / 3, s / 3, 1}, {0, 0, -1}};
+    std::printf(
+        "    s = %-6g  Moller-Trumbore: %-5s  Cramer (ours): %s\n", s,
+        rt::intersect_moller_trumbore(ray, small, rt::Interval::in_front()) ? "hit" : "MISS",
+        rt::intersect(ray, small, rt::Interval::in_front()) ? "hit" : "MISS");
+  }
+}
+
+// Time: the same rays against a mesh, by each method.
+void print_cost() {
+  const rt::Mesh mesh = rt::icosphere(2, {0, 0, 0}, 1);
+  std::vector<rt::Ray> rays;
+  rt::Random random(0x05c0);
+  for (int i = 0; i < 400; ++i)
+    rays.push_back(
+        {random.in_cube(0.5) + rt::vec3(0, 0, 3), rt::vec3(0, 0, -1) + random.in_cube(0.3)});
+  const auto cost_ns = [&](auto&& intersect_one) {
+    return rt::median_ns_per_test(7, rays, mesh.triangles.size(), [&](const rt::Ray& ray) {
+      const auto hit = rt::intersect_mesh(ray, mesh, rt::Interval::in_front(), intersect_one);
+      return hit ? hit->t : 0.0;
+    });
+  };
+  const double mt_ns = cost_ns(rt::intersect_moller_trumbore), cramer_ns = cost_ns(cramer),
+               implicit_ns = cost_ns(implicit);
+  std::printf(
+      "  cost: ns per ray-triangle test: Moller-Trumbore %.1f, Cramer (ours) %.1f, implicit "
+      "(chapter 04) %.1f; "
+      "implicit / Cramer %.2f (median of 7 runs over %zu tests; on %s)\n",
+      mt_ns, cramer_ns, implicit_ns, implicit_ns / cramer_ns, rays.size() * mesh.triangles.size(),
+      rt::machine_description().c_str());
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return rt::run_main("ch05_triangle_barycentric", [&] {
     std::string out_dir = rt::k_default_image_dir;
@@ -24,68 +104,13 @@ int main(int argc, char** argv) {
     const std::string path = rt::prepare_output_path(out_dir, "05_barycentric_triangle.png");
 
     rt::Timer timer;
-    const rt::Triangle triangle{{-1.6, -1.1, 0}, {1.6, -1.1, 0}, {0, 1.5, 0}};
-    const rt::CameraFrame camera =
-        rt::camera_frame({{0, 0, 4}, {0, 0, 0}, {0, 1, 0}, 50, width, height});
-    const rt::Image image = rt::render(camera, [&](const rt::Ray& ray) {
-      const rt::HitResult hit = rt::intersect(ray, triangle, rt::Interval::in_front());
-      return hit ? rt::colour(hit->barycentric)
-                 : rt::colour(0.08f);  // alpha red, beta green, gamma blue
-    });
+    const rt::Image image = render_barycentric_triangle(width, height);
     const double render_ms = timer.milliseconds();
     rt::write_png(path, image);
 
-    const auto cramer = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
-      return rt::intersect(r, t, i);
-    };
-    const auto implicit = [](const rt::Ray& r, const rt::Triangle& t, const rt::Interval& i) {
-      return rt::implicit::intersect(r, t, i);
-    };
-    std::printf(
-        "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
-        "nothing)\n");
-    std::printf("    %-40s %16s %16s\n", "icosphere of radius 1, 320 triangles, at",
-                "Moller-Trumbore", "Cramer (ours)");
-    for (double offset : {0.0, 1e4, 1e6}) {
-      const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
-      const rt::Mesh mesh = rt::icosphere(2, centre, 1);
-      const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
-      std::printf("    offset %-33g %11d/%-5zu %10d/%-5zu\n", offset,
-                  rt::count_leaks(mesh, rays, rt::intersect_moller_trumbore), rays.size(),
-                  rt::count_leaks(mesh, rays, cramer), rays.size());
-    }
-    // Small triangles: a ray straight through the centroid of triangles of shrinking size.
-    std::printf("  precision: a ray through the centroid of a triangle with edges of length s\n");
-    for (double s : {1e-2, 1e-3, 1e-4, 1e-6}) {
-      const rt::Triangle small{{0, 0, 0}, {s, 0, 0}, {0, s, 0}};
-      const rt::Ray ray{{s / 3, s / 3, 1}, {0, 0, -1}};
-      std::printf(
-          "    s = %-6g  Moller-Trumbore: %-5s  Cramer (ours): %s\n", s,
-          rt::intersect_moller_trumbore(ray, small, rt::Interval::in_front()) ? "hit" : "MISS",
-          rt::intersect(ray, small, rt::Interval::in_front()) ? "hit" : "MISS");
-    }
-
-    // Time: the same rays against a mesh, by each method.
-    const rt::Mesh mesh = rt::icosphere(2, {0, 0, 0}, 1);
-    std::vector<rt::Ray> rays;
-    rt::Random random(0x05c0);
-    for (int i = 0; i < 400; ++i)
-      rays.push_back(
-          {random.in_cube(0.5) + rt::vec3(0, 0, 3), rt::vec3(0, 0, -1) + random.in_cube(0.3)});
-    const auto cost_ns = [&](auto&& intersect_one) {
-      return rt::median_ns_per_test(7, rays, mesh.triangles.size(), [&](const rt::Ray& ray) {
-        const auto hit = rt::intersect_mesh(ray, mesh, rt::Interval::in_front(), intersect_one);
-        return hit ? hit->t : 0.0;
-      });
-    };
-    const double mt_ns = cost_ns(rt::intersect_moller_trumbore), cramer_ns = cost_ns(cramer),
-                 implicit_ns = cost_ns(implicit);
-    std::printf(
-        "  cost: ns per ray-triangle test: Moller-Trumbore %.1f, Cramer (ours) %.1f, implicit "
-        "(chapter 04) %.1f; "
-        "implicit / Cramer %.2f (median of 7 runs over %zu tests; on %s)\n",
-        mt_ns, cramer_ns, implicit_ns, implicit_ns / cramer_ns, rays.size() * mesh.triangles.size(),
-        rt::machine_description().c_str());
+    print_leaks();
+    print_small_triangles();
+    print_cost();
     std::printf(
         "ch05_triangle_barycentric: one triangle, %d x %d rays, colours blended by barycentric "
         "weights -> %s in %.0f ms\n",

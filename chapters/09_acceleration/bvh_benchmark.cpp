@@ -243,6 +243,89 @@ std::string optional_number(double x, const char* format) {
   return text;
 }
 
+// The table's header: the command, the machine, and the columns.
+void print_header(int max_triangles, int brute_max, int size, int runs) {
+  std::printf(
+      "ch09_benchmark --max-triangles %d --brute-max %d --size %d --runs %d: median of %d runs; "
+      "on %s\n",
+      max_triangles, brute_max, size, runs, runs, machine_description().c_str());
+#if !RT_HAVE_EMBREE
+  std::printf(
+      "  (Embree not found when configuring: install libembree-dev and reconfigure for its "
+      "column)\n");
+#endif
+  std::printf("  %9s | %9s %7s %9s %9s %9s | %10s %5s | %9s %9s %9s %9s\n", "triangles", "build ms",
+              "B/tri", "ns/prim", "ns/shadow", "ns/prim*", "brute ns", "same", "emb build",
+              "emb prim", "emb shad", "emb prim*");
+}
+
+void print_row(const Row& r) {
+  std::printf("  %9zu | %9.2f %7.1f %9.1f %9.1f %9.1f | %10s %5s | %9s %9s %9s %9s\n", r.triangles,
+              r.build_ms, r.bytes_per_triangle, r.primary_ns, r.shadow_ns, r.primary_all_ns,
+              optional_number(r.brute_ns, "%.0f").c_str(),
+              r.brute_ns < 0 ? "-"
+              : r.brute_same ? "yes"
+                             : "NO",
+              optional_number(r.embree_build_ms, "%.2f").c_str(),
+              optional_number(r.embree_primary_ns, "%.1f").c_str(),
+              optional_number(r.embree_shadow_ns, "%.1f").c_str(),
+              optional_number(r.embree_primary_all_ns, "%.1f").c_str());
+  std::fflush(stdout);
+}
+
+// What the rows say: growth per ray, the gain over every triangle in turn, Embree's lead.
+void print_summary(const std::vector<Row>& rows, int hardware) {
+  std::printf(
+      "  ns/prim: nearest hit per primary ray, one thread; ns/shadow: any hit per shadow ray, "
+      "one thread; *: all %d threads (time per ray over the whole batch)\n",
+      hardware);
+  const Row &first = rows.front(), &last = rows.back();
+  std::printf("  BVH from %zu to %zu triangles: time per primary ray x%.2f\n", first.triangles,
+              last.triangles, last.primary_ns / first.primary_ns);
+  for (const Row& r : rows)
+    if (r.brute_ns > 0)
+      std::printf("  at %zu triangles the BVH is %.0fx faster than every triangle in turn\n",
+                  r.triangles, r.brute_ns / r.primary_ns);
+  if (last.embree_primary_ns > 0)
+    std::printf(
+        "  at %zu triangles, one thread: the BVH takes %.2fx Embree's time per primary ray, "
+        "%.2fx per "
+        "shadow ray\n",
+        last.triangles, last.primary_ns / last.embree_primary_ns,
+        last.shadow_ns / last.embree_shadow_ns);
+}
+
+// docs/images/09_bvh_scaling.svg (the plot) and .csv (every number) in `out`.
+void write_plot_and_table(const std::vector<Row>& rows, const std::string& out) {
+  std::vector<study::PlotSeries> series(3);
+  series[0].label = "BVH (this chapter)";
+  series[1].label = "every triangle in turn";
+  series[2].label = "Embree 3, rtcIntersect1";
+  std::string csv =
+      "triangles,build_ms,bytes_per_triangle,bvh_primary_ns,bvh_shadow_ns,bvh_primary_all_ns,"
+      "brute_ns,embree_build_ms,embree_primary_ns,embree_shadow_ns,embree_primary_all_ns\n";
+  for (const Row& r : rows) {
+    const double n = double(r.triangles);
+    series[0].points.push_back({n, r.primary_ns});
+    if (r.brute_ns > 0) series[1].points.push_back({n, r.brute_ns});
+    if (r.embree_primary_ns > 0) series[2].points.push_back({n, r.embree_primary_ns});
+    char line[512];
+    std::snprintf(line, sizeof line, "%zu,%.3f,%.1f,%.1f,%.1f,%.1f,%.1f,%.3f,%.1f,%.1f,%.1f\n",
+                  r.triangles, r.build_ms, r.bytes_per_triangle, r.primary_ns, r.shadow_ns,
+                  r.primary_all_ns, r.brute_ns, r.embree_build_ms, r.embree_primary_ns,
+                  r.embree_shadow_ns, r.embree_primary_all_ns);
+    csv += line;
+  }
+  if (series[2].points.empty()) series.pop_back();
+  const std::string svg_path = prepare_output_path(out, "09_bvh_scaling.svg");
+  write_file(svg_path, study::log_log_lines(
+                           "Time per primary ray, one thread (" + machine_description() + ")",
+                           "triangles", "ns per ray", series));
+  const std::string csv_path = prepare_output_path(out, "09_bvh_scaling.csv");
+  write_file(csv_path, csv);
+  std::printf("  wrote %s and %s\n", svg_path.c_str(), csv_path.c_str());
+}
+
 }  // namespace
 }  // namespace rt
 
@@ -264,80 +347,14 @@ int main(int argc, char** argv) {
     if (!cli.parse(argc, argv)) return 0;
     const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
 
-    std::printf(
-        "ch09_benchmark --max-triangles %d --brute-max %d --size %d --runs %d: median of %d runs; "
-        "on %s\n",
-        max_triangles, brute_max, size, runs, runs, rt::machine_description().c_str());
-#if !RT_HAVE_EMBREE
-    std::printf(
-        "  (Embree not found when configuring: install libembree-dev and reconfigure for its "
-        "column)\n");
-#endif
-    std::printf("  %9s | %9s %7s %9s %9s %9s | %10s %5s | %9s %9s %9s %9s\n", "triangles",
-                "build ms", "B/tri", "ns/prim", "ns/shadow", "ns/prim*", "brute ns", "same",
-                "emb build", "emb prim", "emb shad", "emb prim*");
+    rt::print_header(max_triangles, brute_max, size, runs);
     std::vector<rt::Row> rows;
     for (double n = 100; n <= max_triangles * 1.0001; n *= 10) {
-      const rt::Row r = rt::measure(std::size_t(n), size, runs, hardware, n <= brute_max * 1.0001);
-      rows.push_back(r);
-      std::printf("  %9zu | %9.2f %7.1f %9.1f %9.1f %9.1f | %10s %5s | %9s %9s %9s %9s\n",
-                  r.triangles, r.build_ms, r.bytes_per_triangle, r.primary_ns, r.shadow_ns,
-                  r.primary_all_ns, rt::optional_number(r.brute_ns, "%.0f").c_str(),
-                  r.brute_ns < 0 ? "-"
-                  : r.brute_same ? "yes"
-                                 : "NO",
-                  rt::optional_number(r.embree_build_ms, "%.2f").c_str(),
-                  rt::optional_number(r.embree_primary_ns, "%.1f").c_str(),
-                  rt::optional_number(r.embree_shadow_ns, "%.1f").c_str(),
-                  rt::optional_number(r.embree_primary_all_ns, "%.1f").c_str());
-      std::fflush(stdout);
+      rows.push_back(rt::measure(std::size_t(n), size, runs, hardware, n <= brute_max * 1.0001));
+      rt::print_row(rows.back());
     }
-    std::printf(
-        "  ns/prim: nearest hit per primary ray, one thread; ns/shadow: any hit per shadow ray, "
-        "one thread; *: all %d threads (time per ray over the whole batch)\n",
-        hardware);
-    const rt::Row &first = rows.front(), &last = rows.back();
-    std::printf("  BVH from %zu to %zu triangles: time per primary ray x%.2f\n", first.triangles,
-                last.triangles, last.primary_ns / first.primary_ns);
-    for (const rt::Row& r : rows)
-      if (r.brute_ns > 0)
-        std::printf("  at %zu triangles the BVH is %.0fx faster than every triangle in turn\n",
-                    r.triangles, r.brute_ns / r.primary_ns);
-    if (last.embree_primary_ns > 0)
-      std::printf(
-          "  at %zu triangles, one thread: the BVH takes %.2fx Embree's time per primary ray, "
-          "%.2fx per "
-          "shadow ray\n",
-          last.triangles, last.primary_ns / last.embree_primary_ns,
-          last.shadow_ns / last.embree_shadow_ns);
-
-    std::vector<rt::study::PlotSeries> series(3);
-    series[0].label = "BVH (this chapter)";
-    series[1].label = "every triangle in turn";
-    series[2].label = "Embree 3, rtcIntersect1";
-    std::string csv =
-        "triangles,build_ms,bytes_per_triangle,bvh_primary_ns,bvh_shadow_ns,bvh_primary_all_ns,"
-        "brute_ns,embree_build_ms,embree_primary_ns,embree_shadow_ns,embree_primary_all_ns\n";
-    for (const rt::Row& r : rows) {
-      const double n = double(r.triangles);
-      series[0].points.push_back({n, r.primary_ns});
-      if (r.brute_ns > 0) series[1].points.push_back({n, r.brute_ns});
-      if (r.embree_primary_ns > 0) series[2].points.push_back({n, r.embree_primary_ns});
-      char line[512];
-      std::snprintf(line, sizeof line, "%zu,%.3f,%.1f,%.1f,%.1f,%.1f,%.1f,%.3f,%.1f,%.1f,%.1f\n",
-                    r.triangles, r.build_ms, r.bytes_per_triangle, r.primary_ns, r.shadow_ns,
-                    r.primary_all_ns, r.brute_ns, r.embree_build_ms, r.embree_primary_ns,
-                    r.embree_shadow_ns, r.embree_primary_all_ns);
-      csv += line;
-    }
-    if (series[2].points.empty()) series.pop_back();
-    const std::string dir = rt::prepare_output_path(out, "09_bvh_scaling.svg");
-    rt::write_file(dir, rt::study::log_log_lines(
-                            "Time per primary ray, one thread (" + rt::machine_description() + ")",
-                            "triangles", "ns per ray", series));
-    const std::string csv_path = rt::prepare_output_path(out, "09_bvh_scaling.csv");
-    rt::write_file(csv_path, csv);
-    std::printf("  wrote %s and %s\n", dir.c_str(), csv_path.c_str());
+    rt::print_summary(rows, hardware);
+    rt::write_plot_and_table(rows, out);
     return 0;
   });
 }
