@@ -59,8 +59,8 @@ HitResult solve(const Quadric& q, const vec3& u, const Interval& interval, const
   };
 
   // Solved for t = shift + s from the point of the line nearest the quadric's origin, so that A,
-  // B and C below are of the quadric's size: from the ray's own origin, an eye 1e8 away made
-  // them of size 1e16 and their rounding moved the hit by 0.2 (a cone of size 1).
+  // B and C below are of the quadric's size: from the ray's own origin, an eye 1e8 away makes
+  // them of size 1e16, and their rounding moves the hit by 0.2 (a cone of size 1).
   const vec3& d = p.ray.direction;
   const real t0 = closest_approach(p.ray, p.origin);
   const real shift =

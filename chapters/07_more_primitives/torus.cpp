@@ -56,7 +56,7 @@ vec3 local_normal(const vec3& p, real R) {
 }
 
 // The hit from the local point and R as solved, in units of 2^size: the normal is formed there
-// (at world scale R p.x underflowed for R below 1e-154 and tilted it), the point scaled back.
+// (at world scale R p.x underflows for R below 1e-154 and tilts it), the point scaled back.
 HitResult make_hit(const Frame& frame, const Ray& ray, real t, const vec3& local_point, real R,
                    int size) {
   const vec3 normal = frame.to_world(local_normal(local_point, R));
@@ -77,8 +77,8 @@ HitResult intersect(const Ray& ray, const Torus& torus, const Interval& interval
   if (!valid(ray, torus)) return std::nullopt;
   const Frame frame = frame_of(torus);
   // Lengths in units of 2^size (R is then in [1, 2)) and the direction scaled by 2^-steep: both
-  // exact, as powers of two, and the quartic's coefficients are then near 1 at any scale (R^4
-  // overflowed beyond R = 1e77 and went subnormal below 1e-77).
+  // exact, as powers of two, and the quartic's coefficients are then near 1 at any scale
+  // (unscaled, R^4 overflows beyond R = 1e77 and is subnormal below 1e-77).
   const int size = std::ilogb(torus.major_radius),
             steep = std::ilogb(largest_coordinate(ray.direction));
   const real R = std::ldexp(torus.major_radius, -size), r = std::ldexp(torus.minor_radius, -size);

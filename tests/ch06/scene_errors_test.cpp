@@ -170,7 +170,8 @@ TEST_CASE("a bad JSON scene is refused with the file, where in it, and what was 
        "bad.json: scene.camera: eye and look_at are both"},
       {replace(k_good_json, "\"fov\": 40", "\"fov\": 0"),
        "bad.json: scene.camera.fov: 0 degrees is out of range; expected degrees in (0, 180)"},
-      // Found by fuzz_json_scene: the message once cast the number to int, undefined beyond 2^31.
+      // Beyond int's range: the message prints the number as read, never cast to int (undefined
+      // beyond 2^31).
       {replace(k_good_json, "\"fov\": 40", "\"fov\": 4.22222e86"),
        "bad.json: scene.camera.fov: 4.22222e+86 degrees is out of range; expected degrees in (0, "
        "180)"},
@@ -377,9 +378,9 @@ TEST_CASE("a whole number may be written as 8.0 or 8e0 in a JSON scene, as in a 
 
 TEST_CASE("a scene of 20,000 materials and objects reads, each object with its own material",
           "[ch06]") {
-  // Reading it was quadratic (nlohmann's parse callback rescans the parent at every object's
-  // end; materials were searched by name): 2 s here, 12 s for 40,000 objects. Only the result
-  // is asserted here; the time is in the issue's note.
+  // Large enough that a quadratic reader shows (nlohmann's parse callback rescanning the parent
+  // at every object's end, or materials searched by name: seconds here). Only the result is
+  // asserted: a test never asserts time.
   constexpr int k_count = 20000;
   std::string materials, objects;
   for (int i = 0; i < k_count; ++i) {

@@ -47,9 +47,9 @@ real edge_size(const Triangle& t) {
 }
 
 // A triple product that is finite and at least 2^-500 in size has its sign right whatever the
-// scale, for a direction below k_max_coordinate (2^498) as the contract has it: what underflowed
+// scale, for a direction below k_max_coordinate (2^498) as the contract has it: what underflows
 // in it (below 2^-1074 in each of its few dozen terms, times |d|) is below 2^-570, and what
-// overflowed made it infinite or NaN, and then also the sum of the three, which is checked.
+// overflows makes it infinite or NaN, and then also the sum of the three, which is checked.
 constexpr real k_sure_triple_product = 0x1p-500;
 bool sure(real w_a, real w_b, real w_c, real sum) {
   return std::abs(w_a) >= k_sure_triple_product && std::abs(w_b) >= k_sure_triple_product &&

@@ -25,7 +25,7 @@ HitResult intersect(const Ray& ray, const Cylinder& cylinder, const Interval& in
       !is_finite(ray.origin) || !is_finite(ray.direction))
     return std::nullopt;
   const vec3 axis = cylinder.top - cylinder.base;
-  // The unit axis from the axis scaled by a power of two (unit_vector_of: |axis|^2 underflowed
+  // The unit axis from the axis scaled by a power of two (unit_vector_of: |axis|^2 underflows
   // for a cylinder 1e-160 tall), and the height along it, never squared.
   const vec3 u = unit_vector_of(axis);
   if (!is_finite(u)) return std::nullopt;  // base == top
