@@ -55,24 +55,6 @@ Picture render_bodies(const std::vector<Body>& bodies, int width, int height) {
   return out;
 }
 
-// Leaks: rays from inside a closed icosphere aimed at its vertices and edge points that hit
-// nothing, near the origin and far from it.
-void print_leaks() {
-  std::printf(
-      "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
-      "nothing)\n");
-  std::printf("    %-40s %14s %14s\n", "icosphere of radius 1, 320 triangles, at", "textbook",
-              "watertight");
-  for (double offset : {0.0, 1e4, 1e6}) {
-    const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
-    const rt::Mesh mesh = rt::icosphere(2, centre, 1);
-    const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
-    std::printf("    offset %-33g %9d/%-5zu %8d/%-5zu\n", offset,
-                rt::count_leaks(mesh, rays, rt::intersect_implicit_textbook), rays.size(),
-                rt::count_leaks(mesh, rays, implicit), rays.size());
-  }
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -92,7 +74,7 @@ int main(int argc, char** argv) {
     const double render_ms = timer.milliseconds();
     rt::write_png(path, picture.image, rt::PngEncoding::linear);
 
-    print_leaks();
+    rt::print_leak_table("textbook", rt::intersect_implicit_textbook, "watertight", implicit, 14);
     std::printf(
         "ch04_triangle_implicit: %zu + %zu triangles, %d x %d rays, %ld ray-triangle tests -> %s "
         "in %.0f ms\n",

@@ -3,6 +3,7 @@
 // method to compare with. Not an exercise: the tests, the chapters' executables and
 // chapter 08 measure on these same sets.
 #include <cstdint>
+#include <cstdio>
 #include <optional>
 #include <vector>
 
@@ -42,6 +43,27 @@ int count_leaks(const Mesh& mesh, const std::vector<Ray>& rays, Intersect&& inte
   for (const Ray& ray : rays)
     leaks += !intersect_mesh(ray, mesh, Interval::in_front(), intersect_triangle);
   return leaks;
+}
+
+// The chapters' leak table: rays from inside an icosphere of radius 1 (320 triangles) aimed
+// at its vertices and edge points, near the origin and far from it (offsets 0, 1e4, 1e6), and
+// how many hit nothing by method a and by method b, in columns `width` characters wide.
+template <class IntersectA, class IntersectB>
+void print_leak_table(const char* name_a, IntersectA&& a, const char* name_b, IntersectB&& b,
+                      int width) {
+  std::printf(
+      "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
+      "nothing)\n");
+  std::printf("    %-40s %*s %*s\n", "icosphere of radius 1, 320 triangles, at", width, name_a,
+              width, name_b);
+  for (double offset : {0.0, 1e4, 1e6}) {
+    const vec3 centre = offset * vec3(1, -1, 1);
+    const Mesh mesh = icosphere(2, centre, 1);
+    const std::vector<Ray> rays = seam_rays(mesh, centre, 4, 0x04ea);
+    std::printf("    offset %-33g %*d/%-5zu %*d/%-5zu\n", offset, width - 5,
+                count_leaks(mesh, rays, a), rays.size(), width - 6, count_leaks(mesh, rays, b),
+                rays.size());
+  }
 }
 
 // --- Small and large triangles ------------------------------------------------------------

@@ -36,24 +36,6 @@ rt::Image render_barycentric_triangle(int width, int height) {
   });
 }
 
-// Leaks: rays from inside a closed icosphere aimed at its vertices and edge points that hit
-// nothing, near the origin and far from it.
-void print_leaks() {
-  std::printf(
-      "  precision: leaks (rays from inside aimed at vertices and edge points that hit "
-      "nothing)\n");
-  std::printf("    %-40s %16s %16s\n", "icosphere of radius 1, 320 triangles, at",
-              "Moller-Trumbore", "Cramer (ours)");
-  for (double offset : {0.0, 1e4, 1e6}) {
-    const rt::vec3 centre = offset * rt::vec3(1, -1, 1);
-    const rt::Mesh mesh = rt::icosphere(2, centre, 1);
-    const std::vector<rt::Ray> rays = rt::seam_rays(mesh, centre, 4, 0x04ea);
-    std::printf("    offset %-33g %11d/%-5zu %10d/%-5zu\n", offset,
-                rt::count_leaks(mesh, rays, rt::intersect_moller_trumbore), rays.size(),
-                rt::count_leaks(mesh, rays, cramer), rays.size());
-  }
-}
-
 // Small triangles: a ray straight through the centroid of triangles of shrinking size.
 void print_small_triangles() {
   std::printf("  precision: a ray through the centroid of a triangle with edges of length s\n");
@@ -108,7 +90,8 @@ int main(int argc, char** argv) {
     const double render_ms = timer.milliseconds();
     rt::write_png(path, image);
 
-    print_leaks();
+    rt::print_leak_table("Moller-Trumbore", rt::intersect_moller_trumbore, "Cramer (ours)", cramer,
+                         16);
     print_small_triangles();
     print_cost();
     std::printf(
