@@ -49,20 +49,25 @@ real positive_length(const SceneReader& r, const char* key) {
   return x;
 }
 
+// A cylinder (base, top) or a cone (apex, base): two points apart, a radius and "capped".
+template <class Solid>
+std::shared_ptr<const Shape> read_axial_solid(const SceneReader& r, const char* from,
+                                              const char* to, const char* what, const char* keys) {
+  const vec3 a = r.vector(from), b = r.vector(to);
+  const Solid solid{a, b, positive_length(r, "radius"), r.boolean_or("capped", true)};
+  r.require_apart(a, b, from, to, what);
+  r.no_other_keys(keys);
+  return make_shape(solid);
+}
+
 std::shared_ptr<const Shape> read_cylinder(const SceneReader& r) {
-  Cylinder c{r.vector("base"), r.vector("top"), positive_length(r, "radius"),
-             r.boolean_or("capped", true)};
-  r.require_apart(c.base, c.top, "base", "top", "a cylinder with a height");
-  r.no_other_keys("base, top, radius or capped");
-  return make_shape(c);
+  return read_axial_solid<Cylinder>(r, "base", "top", "a cylinder with a height",
+                                    "base, top, radius or capped");
 }
 
 std::shared_ptr<const Shape> read_cone(const SceneReader& r) {
-  Cone c{r.vector("apex"), r.vector("base"), positive_length(r, "radius"),
-         r.boolean_or("capped", true)};
-  r.require_apart(c.apex, c.base, "apex", "base", "a cone with a height");
-  r.no_other_keys("apex, base, radius or capped");
-  return make_shape(c);
+  return read_axial_solid<Cone>(r, "apex", "base", "a cone with a height",
+                                "apex, base, radius or capped");
 }
 
 std::shared_ptr<const Shape> read_torus(const SceneReader& r) {
