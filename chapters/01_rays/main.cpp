@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 #include "01_rays/rays.h"
 #include "01_rays/render.h"
@@ -37,7 +36,7 @@ int main(int argc, char** argv) {
             worst_length_error, std::abs(glm::length(rt::primary_ray(camera, x, y).direction) - 1));
     const rt::vec3 a{0, 0, -1}, b = glm::normalize(rt::vec3(1e-9, 0, -1));  // 1e-9 rad apart
     std::printf("  precision: max | |direction| - 1 | = %.2g (%.1f ulp of 1.0)\n",
-                worst_length_error, worst_length_error / std::numeric_limits<double>::epsilon());
+                worst_length_error, worst_length_error / rt::k_epsilon);
     std::printf(
         "  precision: two rays 1e-9 rad apart: acos(a.b) = %.3g rad, atan2(|a x b|, a.b) = %.3g "
         "rad\n",
