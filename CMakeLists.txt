@@ -98,6 +98,25 @@ add_dependencies(progress ${rt_all_executables})
 
 message(STATUS "intersect: chapters from ${rt_edition_summary}")
 
+# The progress page (tools/progress_html.h): the tests as `progress` reports them, and every
+# chapter's pictures beside the reference in docs/images, in build/<preset>/report/index.html.
+# rt_report.txt tells rt_progress --html what it cannot know: the sources, the build, the
+# chapters' programs.
+get_property(rt_report_chapters GLOBAL PROPERTY RT_REPORT_CHAPTERS)
+get_filename_component(rt_build_name "${CMAKE_BINARY_DIR}" NAME)
+string(STRIP "${rt_edition_summary}" rt_report_edition)
+string(CONCAT rt_report_setup
+  "source\t${PROJECT_SOURCE_DIR}\nbuild_dir\t${CMAKE_BINARY_DIR}\n"
+  "build\t${rt_build_name}, ${CMAKE_BUILD_TYPE}, chapters from ${rt_report_edition}\n"
+  "compiler\t${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}\n${rt_report_chapters}")
+file(GENERATE OUTPUT "${CMAKE_BINARY_DIR}/rt_report.txt" CONTENT "${rt_report_setup}")
+add_custom_target(report
+  COMMAND rt_progress --build-dir "${CMAKE_BINARY_DIR}" --html "${CMAKE_BINARY_DIR}/report"
+  WORKING_DIRECTORY "${CMAKE_BINARY_DIR}"
+  USES_TERMINAL
+  VERBATIM)
+add_dependencies(report ${rt_all_executables})
+
 # clang-tidy and cppcheck on this build's sources (tools/lint.sh; best with the clang preset).
 add_custom_target(lint
   COMMAND "${PROJECT_SOURCE_DIR}/tools/lint.sh" "${CMAKE_BINARY_DIR}"

@@ -85,6 +85,10 @@ function(rt_chapter)
   set_property(GLOBAL APPEND PROPERTY RT_TOUR_COMMANDS
                COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${exe}> -DOUT=${RT_IMAGE_DIR} "-DARGS=${run_args}"
                        -P ${PROJECT_SOURCE_DIR}/cmake/run_chapter.cmake)
+  # What the progress page runs (rt_report.txt, CMakeLists.txt): number, folder, program, args.
+  get_filename_component(folder "${CMAKE_CURRENT_SOURCE_DIR}" NAME)
+  set_property(GLOBAL APPEND_STRING PROPERTY RT_REPORT_CHAPTERS
+               "chapter\t${ch_NUMBER}\t${folder}\t$<TARGET_FILE:${exe}>\t${run_args}\n")
   set_property(GLOBAL APPEND PROPERTY RT_DOCS_COMMANDS
                COMMAND $<TARGET_FILE:${exe}> --out "${PROJECT_SOURCE_DIR}/docs/images")
 

@@ -1,53 +1,26 @@
 // rt_progress: what a student has done and what is left, per chapter.
 //
 //   cmake --build --preset student --target progress      (or: rt_progress --build-dir DIR)
+//   cmake --build --preset student --target report        (or: ... --html DIR)
 //
 // Runs the build's exercise and framework tests through ctest and reads its JUnit output.
+// --html also runs every chapter's program and writes a page of it all (tools/progress_html.h).
 // --check-student is for CI: it fails unless the framework tests pass and every exercise
 // test fails only because its exercise is NOT IMPLEMENTED (never a crash or a wrong value).
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <set>
-#include <sstream>
 #include <string>
 
 #include "rt/cli.h"
 #include "rt/error.h"
+#include "rt/image.h"  // prepare_output_path
+#include "tools/progress_html.h"
 #include "tools/progress_report.h"
 #include "tools/tool_command_lines.h"
 
-namespace {
-
 using rt::progress::TestResult;
-
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-std::vector<TestResult> run_ctest(const std::string& build_dir, const std::string& label) {
-  const std::string junit = build_dir + "/Testing/rt_progress_" + label + ".xml";
-  std::remove(junit.c_str());
-  const std::string command = shell_quote(RT_CTEST_COMMAND) + " --test-dir " +
-                              shell_quote(build_dir) + " -L " + label + " -j 2 --output-junit " +
-                              shell_quote(junit) + " > /dev/null 2>&1";
-  const int status = std::system(command.c_str());
-  (void)status;  // failing tests are the point; a missing report is the error
-  std::ifstream in(junit);
-  if (!in)
-    throw rt::io_error(build_dir +
-                       ": ctest wrote no report; is this a configured and built build folder?");
-  std::stringstream text;
-  text << in.rdbuf();
-  return rt::progress::parse_ctest_junit(text.str());
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   return rt::run_main("rt_progress", [&] {
@@ -64,31 +37,15 @@ int main(int argc, char** argv) {
       throw rt::io_error(
           build_dir + ": has no CTestTestfile.cmake; expected a configured and built build folder");
     build_dir = std::filesystem::absolute(build_dir).lexically_normal().string();
+    // A page that cannot be written is reported before the tests run, not after.
+    if (!args.html.empty()) rt::prepare_output_path(args.html, "index.html");
 
-    const std::vector<TestResult> exercises = run_ctest(build_dir, "exercise");
-    const std::vector<TestResult> framework = run_ctest(build_dir, "framework");
-
-    struct Chapter {
-      int tests = 0, passed = 0;
-      std::vector<rt::progress::Unimplemented> missing;
-      std::vector<std::string> wrong;  // failing for another reason than NOT IMPLEMENTED
-    };
-    std::map<std::string, Chapter> chapters;
-    for (const TestResult& t : exercises) {
-      Chapter& c = chapters[rt::progress::chapter_of(t.name)];
-      ++c.tests;
-      if (t.passed) {
-        ++c.passed;
-        continue;
-      }
-      const auto counts = rt::progress::count_failures(t.output);
-      for (const auto& u : rt::progress::find_not_implemented(t.output))
-        if (std::find(c.missing.begin(), c.missing.end(), u) == c.missing.end())
-          c.missing.push_back(u);
-      // A test stops at the first NOT IMPLEMENTED (tests/support/test_support.cpp); a failed
-      // check before it, or a failure without one, is a wrong result.
-      if (counts.not_implemented == 0 || counts.failed > 0) c.wrong.push_back(t.name);
-    }
+    const std::vector<TestResult> exercises =
+        rt::progress::run_ctest(RT_CTEST_COMMAND, build_dir, "exercise");
+    const std::vector<TestResult> framework =
+        rt::progress::run_ctest(RT_CTEST_COMMAND, build_dir, "framework");
+    const std::map<std::string, rt::progress::ChapterProgress> chapters =
+        rt::progress::by_chapter(exercises);
 
     std::printf("intersect: progress in %s\n\n", build_dir.c_str());
     int total = 0, passed = 0, wrong = 0, missing = 0;
@@ -142,6 +99,12 @@ int main(int argc, char** argv) {
       break;
     }
 
+    if (!args.html.empty()) {
+      const std::string setup_file = build_dir + "/rt_report.txt";
+      const std::string page = rt::progress::write_report(
+          rt::progress::read_report_setup(setup_file), chapters, framework, args.html);
+      std::printf("\n  the page: %s\n", page.c_str());
+    }
     if (!check_student) return 0;
     // CI: an untouched student edition.
     bool ok = total > 0 && framework_failed == 0 && passed == 0 && wrong == 0 && !framework.empty();

@@ -1,6 +1,12 @@
 #include "tools/progress_report.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "rt/error.h"
 
 namespace rt::progress {
 namespace {
@@ -35,6 +41,18 @@ std::string attribute(const std::string& tag, const std::string& name) {
   const std::size_t end = tag.find('"', begin);
   return decode_entities(
       tag.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string trimmed(const std::string& s) {
+  const std::size_t begin = s.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return "";
+  return s.substr(begin, s.find_last_not_of(" \t\r") - begin + 1);
 }
 
 std::size_t count(const std::string& text, const std::string& what) {
@@ -107,6 +125,87 @@ FailureCount count_failures(const std::string& output) {
 std::string chapter_of(const std::string& test_name) {
   const std::size_t colon = test_name.find(':');
   return colon == std::string::npos ? "" : test_name.substr(0, colon);
+}
+
+std::string first_hint(const std::string& output) {
+  const std::size_t at = output.find("hint:");
+  if (at == std::string::npos) return "";
+  // The hint runs on over Catch2's wrapped lines, up to a blank line, a ruler (---, ===),
+  // the next source location ("file.cpp:12: ...") or the next hint.
+  std::string hint;
+  std::size_t line_start = at;
+  while (line_start < output.size()) {
+    const std::size_t line_end = std::min(output.find('\n', line_start), output.size());
+    const std::string line = trimmed(output.substr(line_start, line_end - line_start));
+    const bool first = line_start == at;
+    if (!first && (line.empty() || line.rfind("---", 0) == 0 || line.rfind("===", 0) == 0 ||
+                   line.rfind("hint:", 0) == 0 || line.find(".cpp:") != std::string::npos))
+      break;
+    std::string piece = line;
+    // A line of the failed expression's own output stays out ("with expansion:", "...").
+    if (!first && !piece.empty() && piece.back() == ':' && piece.find(' ') == std::string::npos)
+      break;
+    if (!hint.empty() && hint.back() != '-') hint += ' ';
+    hint += piece;
+    line_start = line_end + 1;
+  }
+  return hint;
+}
+
+std::vector<TestResult> run_ctest(const std::string& ctest_command, const std::string& build_dir,
+                                  const std::string& label) {
+  const std::string junit = build_dir + "/Testing/rt_progress_" + label + ".xml";
+  std::remove(junit.c_str());
+  const std::string command = shell_quote(ctest_command) + " --test-dir " + shell_quote(build_dir) +
+                              " -L " + label + " -j 2 --output-junit " + shell_quote(junit) +
+                              " > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  (void)status;  // failing tests are the point; a missing report is the error
+  std::ifstream in(junit);
+  if (!in)
+    throw rt::io_error(build_dir +
+                       ": ctest wrote no report; is this a configured and built build folder?");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_ctest_junit(text.str());
+}
+
+std::vector<Unimplemented> ChapterProgress::own_missing(const std::string& chapter) const {
+  std::vector<Unimplemented> own;
+  for (const Unimplemented& u : missing)
+    if ("ch" + u.chapter == chapter) own.push_back(u);
+  return own;
+}
+
+std::map<std::string, ChapterProgress> by_chapter(const std::vector<TestResult>& exercises) {
+  std::map<std::string, ChapterProgress> chapters;
+  for (const TestResult& t : exercises) {
+    ChapterProgress& c = chapters[chapter_of(t.name)];
+    ++c.tests;
+    if (t.passed) {
+      ++c.passed;
+      continue;
+    }
+    const FailureCount counts = count_failures(t.output);
+    for (const Unimplemented& u : find_not_implemented(t.output))
+      if (std::find(c.missing.begin(), c.missing.end(), u) == c.missing.end())
+        c.missing.push_back(u);
+    // A test stops at the first NOT IMPLEMENTED (tests/support/test_support.cpp); a failed
+    // check before it, or a failure without one, is a wrong result.
+    if (counts.not_implemented == 0 || counts.failed > 0) {
+      c.wrong.push_back(t.name);
+      c.hints.push_back(first_hint(t.output));
+    }
+  }
+  return chapters;
+}
+
+std::string status_of(const std::string& chapter, const ChapterProgress& progress) {
+  if (progress.tests == 0) return "no tests";
+  if (!progress.wrong.empty()) return "failing";
+  if (progress.passed == progress.tests) return "done";
+  if (!progress.own_missing(chapter).empty()) return "not implemented";
+  return "waiting";
 }
 
 }  // namespace rt::progress

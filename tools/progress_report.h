@@ -1,5 +1,8 @@
 #pragma once
-// progress_report.h: reading ctest's JUnit output into what a student needs to know.
+// progress_report.h: reading ctest's JUnit output into what a student needs to know, per
+// chapter; rt_progress prints it (tools/progress.cpp), rt_progress --html makes a page of it
+// (tools/progress_html.cpp).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -36,5 +39,31 @@ FailureCount count_failures(const std::string& output);
 
 // "ch01" from "ch01: name"; empty when the name has no chapter label.
 std::string chapter_of(const std::string& test_name);
+
+// The first "hint: ..." a failing test printed, its wrapped lines joined into one (Catch2
+// indents and wraps long messages); empty when it printed none.
+std::string first_hint(const std::string& output);
+
+// Runs `ctest --test-dir build_dir -L label` (ctest_command: the ctest program) and reads its
+// JUnit report. Throws rt::io_error when ctest wrote none (not a configured, built folder).
+std::vector<TestResult> run_ctest(const std::string& ctest_command, const std::string& build_dir,
+                                  const std::string& label);
+
+// One chapter's exercise tests, as the student reads them.
+struct ChapterProgress {
+  int tests = 0, passed = 0;
+  std::vector<Unimplemented> missing;  // this chapter's own and earlier chapters' (waiting for)
+  std::vector<std::string> wrong;      // tests failing for another reason than NOT IMPLEMENTED
+  std::vector<std::string> hints;      // hints[i]: the first hint wrong[i] printed, or empty
+  // This chapter's own unfinished exercises (missing minus the ones it waits for).
+  std::vector<Unimplemented> own_missing(const std::string& chapter) const;
+};
+
+// Exercise test results by chapter ("ch01", ...), in the chapters' order.
+std::map<std::string, ChapterProgress> by_chapter(const std::vector<TestResult>& exercises);
+
+// "done", "failing", "not implemented", "waiting" (only on earlier chapters' exercises),
+// "no tests": the one word the page and its browser test agree on.
+std::string status_of(const std::string& chapter, const ChapterProgress& progress);
 
 }  // namespace rt::progress

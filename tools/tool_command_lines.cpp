@@ -21,6 +21,9 @@ CommandLine progress_command_line(ProgressArgs& args) {
   cli.flag("--check-student", args.check_student,
            "fail unless every exercise test fails as NOT IMPLEMENTED (for an untouched student "
            "edition)");
+  cli.option("--html", args.html, "DIR",
+             "also run every chapter's program and write DIR/index.html: the tests and each "
+             "picture beside the reference (the target `report`)");
   return cli;
 }
 

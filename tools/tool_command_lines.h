@@ -19,6 +19,7 @@ CommandLine image_diff_command_line(ImageDiffArgs& args);
 struct ProgressArgs {
   std::string build_dir = ".";
   bool check_student = false;
+  std::string html;  // empty: no page
 };
 CommandLine progress_command_line(ProgressArgs& args);
 

@@ -85,3 +85,48 @@ TEST_CASE("a wrong value is a failure that is not NOT IMPLEMENTED", "[common]") 
   CHECK(counts.failed == 1);
   CHECK(counts.not_implemented == 0);
 }
+
+TEST_CASE("the first hint a failing test prints is read whole, Catch2's wrapping undone",
+          "[common]") {
+  const std::string output =
+      "/x/sphere_test.cpp:52: FAILED:\n"
+      "explicitly with message:\n"
+      "  3 of 40 rays aimed at the centre: worst t = 2, expected 4\n"
+      "  hint: a lost factor 2 in b: with b = f.d the roots are -b +- sqrt(b^2 - ac), over\n"
+      "  a; read docs/02_sphere.md#solving-it\n"
+      "\n"
+      "/x/sphere_test.cpp:60: FAILED:\n"
+      "explicitly with message:\n"
+      "  hint: a second hint\n";
+  CHECK(first_hint(output) ==
+        "hint: a lost factor 2 in b: with b = f.d the roots are -b +- sqrt(b^2 - ac), over a; "
+        "read docs/02_sphere.md#solving-it");
+  CHECK(first_hint("/x/t.cpp:12: FAILED:\n  CHECK( a == b )\n") == "");
+  CHECK(first_hint("  hint: the last line\n===============\n") == "hint: the last line");
+}
+
+TEST_CASE("a chapter's status: done, failing, not implemented, or waiting for an earlier one",
+          "[common]") {
+  const std::string waiting =
+      "[rt-progress] NOT IMPLEMENTED: chapter 01, rt::point_at(ray, t) -- the exercise is "
+      "explained in docs/01_rays.md#exercise-1\n";
+  const std::string own =
+      "[rt-progress] NOT IMPLEMENTED: chapter 03, rt::intersect(ray, plane, interval) -- the "
+      "exercise is explained in docs/03_plane.md#the-exercise\n";
+  const std::string wrong = "/x/t.cpp:12: FAILED:\nwith message:\n  hint: a sign\n";
+  const auto chapters = by_chapter({{"ch01: a", true, ""},
+                                    {"ch02: b", false, waiting},
+                                    {"ch03: c", false, waiting},
+                                    {"ch03: d", false, own},
+                                    {"ch04: e", true, ""},
+                                    {"ch04: f", false, wrong}});
+  CHECK(status_of("ch01", chapters.at("ch01")) == "done");
+  CHECK(status_of("ch02", chapters.at("ch02")) == "waiting");
+  CHECK(status_of("ch03", chapters.at("ch03")) == "not implemented");
+  CHECK(status_of("ch04", chapters.at("ch04")) == "failing");
+  CHECK(chapters.at("ch04").hints == std::vector<std::string>{"hint: a sign"});
+  CHECK(chapters.at("ch04").wrong == std::vector<std::string>{"ch04: f"});
+  CHECK(chapters.at("ch03").own_missing("ch03").size() == 1);
+  CHECK(chapters.at("ch03").missing.size() == 2);
+  CHECK(status_of("ch05", ChapterProgress{}) == "no tests");
+}

@@ -1,0 +1,48 @@
+# Makes one typical mistake of tests/chNN/mistakes.cmake in a tree's exercise/ code, as a student
+# would: the same edit rt_mistake (cmake/RtTests.cmake) makes in the solution. For checking what
+# a student build shows of a mistake (.ci/run: the progress page of a build with one).
+#   cmake -DTREE=dir -DCHAPTER=02 -DMISTAKE=missing_factor_2 [-DHINT_OUT=file] -P apply_mistake.cmake
+# The exercise must hold the solution (pasted into it); HINT_OUT receives the mistake's HINT.
+foreach(var TREE CHAPTER MISTAKE)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "apply_mistake.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/RtEdit.cmake")
+file(GLOB chapter_dir LIST_DIRECTORIES true "${TREE}/chapters/${CHAPTER}_*")
+if(NOT IS_DIRECTORY "${chapter_dir}")
+  message(FATAL_ERROR "apply_mistake.cmake: ${TREE}/chapters has no chapter ${CHAPTER}_*; expected the project's tree")
+endif()
+set(rt_mistake_applied FALSE)
+
+# The mistakes file calls this once per mistake; only the named one is made.
+function(rt_mistake)
+  cmake_parse_arguments(PARSE_ARGV 0 m "" "CHAPTER;NAME;FILE;TEST;HINT" "REPLACE")
+  if(NOT m_NAME STREQUAL MISTAKE)
+    return()
+  endif()
+  set(path "${chapter_dir}/exercise/${m_FILE}")
+  file(READ "${path}" text)
+  list(LENGTH m_REPLACE count)
+  math(EXPR last "${count} - 1")
+  foreach(i RANGE 0 ${last} 2)
+    math(EXPR j "${i} + 1")
+    list(GET m_REPLACE ${i} from)
+    list(GET m_REPLACE ${j} to)
+    rt_edit_once(text "${from}" "${to}" error WHERE "${path}")
+    if(NOT error STREQUAL "")
+      message(FATAL_ERROR "mistake ch${CHAPTER}/${MISTAKE}: ${error}; expected the solution pasted into exercise/")
+    endif()
+  endforeach()
+  file(WRITE "${path}" "${text}")
+  if(DEFINED HINT_OUT)
+    file(WRITE "${HINT_OUT}" "${m_HINT}")
+  endif()
+  message("ch${CHAPTER} mistake ${MISTAKE} made in ${path}; its hint: ${m_HINT}")
+  set(rt_mistake_applied TRUE PARENT_SCOPE)
+endfunction()
+
+include("${TREE}/tests/ch${CHAPTER}/mistakes.cmake")
+if(NOT rt_mistake_applied)
+  message(FATAL_ERROR "tests/ch${CHAPTER}/mistakes.cmake has no mistake named ${MISTAKE}")
+endif()

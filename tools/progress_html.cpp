@@ -1,0 +1,436 @@
+#include "tools/progress_html.h"
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "rt/error.h"
+#include "rt/image.h"
+
+namespace rt::progress {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The difference picture is |yours - reference| x this, as rt_image_diff --diff draws it, so
+// that a fringe of one or two values is visible.
+constexpr float k_difference_gain = 10.0f;
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string html(const std::string& text) {
+  std::string out;
+  for (char c : text) switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  return out;
+}
+
+std::vector<std::string> split(const std::string& line, char separator) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = line.find(separator, start);
+    fields.push_back(
+        line.substr(start, end == std::string::npos ? std::string::npos : end - start));
+    if (end == std::string::npos) return fields;
+    start = end + 1;
+  }
+}
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The first line a command prints; empty when it fails.
+std::string first_line_of(const std::string& command) {
+  std::string out;
+  if (FILE* pipe = popen(command.c_str(), "r")) {
+    char buffer[256];
+    if (std::fgets(buffer, sizeof buffer, pipe)) out = buffer;
+    pclose(pipe);
+  }
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return out;
+}
+
+// A link from the page (in out_dir) to a file of the sources, relative so that the folder
+// still works when the tree is moved.
+std::string link_to(const fs::path& target, const fs::path& out_dir) {
+  return fs::relative(target, out_dir).generic_string();
+}
+
+// How a chapter's run went.
+struct Run {
+  int exit_code = 0;
+  std::vector<Unimplemented> stopped_at;  // the exercise it stopped at (exit 3)
+  std::string last_error;                 // its last line on stderr
+};
+
+Run run_chapter(const ReportChapter& chapter, const fs::path& out) {
+  fs::create_directories(out);
+  std::string command = shell_quote(chapter.executable) + " --out " + shell_quote(out.string());
+  for (const std::string& a : chapter.args) command += " " + shell_quote(a);
+  const fs::path log = out / "output.txt", errors = out / "errors.txt";
+  command += " > " + shell_quote(log.string()) + " 2> " + shell_quote(errors.string());
+  const int status = std::system(command.c_str());
+  Run run;
+  run.exit_code = status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const std::string err = read_text(errors);
+  // rt::run_main prints the exercise's one line, "program: NOT IMPLEMENTED: chapter ...":
+  // read by the same parser as the tests' "[rt-progress] NOT IMPLEMENTED: ..." lines.
+  const std::size_t at = err.find("NOT IMPLEMENTED: chapter ");
+  if (at != std::string::npos)
+    run.stopped_at = find_not_implemented("[rt-progress] " + err.substr(at));
+  std::size_t end = err.find_last_not_of("\r\n");
+  if (end != std::string::npos) {
+    const std::size_t begin = err.rfind('\n', end);
+    run.last_error = err.substr(begin == std::string::npos ? 0 : begin + 1,
+                                end - (begin == std::string::npos ? 0 : begin + 1) + 1);
+  }
+  return run;
+}
+
+// One picture of a chapter: the reference's, the student's, how far apart.
+struct Picture {
+  std::string name;
+  bool reference = false, yours = false, compared = false, plot = false;
+  std::size_t differing = 0, pixels = 0;  // pixels with any channel different
+  int largest = 0;                        // largest difference of one channel, of 255
+  std::string note;                       // why it was not compared
+};
+
+Picture compare_picture(const std::string& name, const fs::path& reference, const fs::path& yours,
+                        const fs::path& difference) {
+  Picture p;
+  p.name = name;
+  p.reference = fs::exists(reference);
+  p.yours = fs::exists(yours);
+  p.plot = fs::path(name).extension() == ".svg";
+  if (!p.reference || !p.yours) return p;
+  if (p.plot) {  // a plot is compared by eye; the page says whether the file is the same
+    p.note = read_text(reference) == read_text(yours) ? "the same file as the reference"
+                                                      : "differs from the reference file";
+    return p;
+  }
+  try {
+    // Counted on the 8-bit values in the files, so that "largest difference" is in the units
+    // an image viewer shows.
+    const Image a = read_png(reference.string(), PngEncoding::linear);
+    const Image b = read_png(yours.string(), PngEncoding::linear);
+    if (a.width() != b.width() || a.height() != b.height()) {
+      p.note = "yours is " + std::to_string(b.width()) + " x " + std::to_string(b.height()) +
+               ", the reference " + std::to_string(a.width()) + " x " + std::to_string(a.height());
+      return p;
+    }
+    const ImageDifference d = compare(a, b);
+    p.largest = int(std::lround(d.max_abs * 255));
+    p.pixels = a.pixels().size();
+    for (std::size_t i = 0; i < a.pixels().size(); ++i)
+      p.differing += a.pixels()[i] != b.pixels()[i];
+    p.compared = true;
+    if (p.differing > 0)
+      write_png(difference.string(), difference_image(read_png(reference.string()),
+                                                      read_png(yours.string()), k_difference_gain));
+  } catch (const std::exception& e) {
+    p.note = e.what();
+  }
+  return p;
+}
+
+std::string status_label(const std::string& status) {
+  std::string upper = status;
+  std::transform(upper.begin(), upper.end(), upper.begin(),
+                 [](unsigned char c) { return char(std::toupper(c)); });
+  return upper;
+}
+
+const char* k_style = R"(
+:root { font-family: system-ui, sans-serif; line-height: 1.4; color: #111; background: #fff; }
+body { margin: 0 auto; max-width: 72rem; padding: 0.5rem 1rem 2rem; }
+h1 { font-size: 1.5rem; } h2 { font-size: 1.25rem; margin: 0 0 0.5rem; }
+a { color: #0645ad; }
+.status { font-weight: bold; padding: 0 0.3rem; border: 2px solid; border-radius: 0.3rem; white-space: nowrap; }
+.done .status { color: #136f13; } .failing .status { color: #b00020; }
+.not-implemented .status, .waiting .status { color: #6b5300; }
+section.chapter { border: 1px solid #999; border-left-width: 0.6rem; border-radius: 0.3rem; margin: 1rem 0; padding: 0.6rem 0.8rem; }
+section.done { border-left-color: #2e9d2e; } section.failing { border-left-color: #d22; }
+section.not-implemented, section.waiting, section.no-tests { border-left-color: #d9a400; }
+.hint { background: #f4f4f4; border-left: 3px solid #666; padding: 0.3rem 0.6rem; }
+.picture { margin: 0.8rem 0; } .picture h3 { font-size: 1rem; margin: 0.3rem 0; }
+.trio { display: grid; grid-template-columns: repeat(3, minmax(0, 1fr)); gap: 0.5rem; }
+.trio figure { margin: 0; } .trio img { width: 100%; height: auto; image-rendering: pixelated; border: 1px solid #ccc; }
+.trio figcaption { font-size: 0.9rem; }
+.missing { border: 1px dashed #999; padding: 0.5rem; font-size: 0.9rem; }
+code { font-size: 0.9em; overflow-wrap: anywhere; }
+table { border-collapse: collapse; } td, th { padding: 0.1rem 0.5rem; text-align: left; border-bottom: 1px solid #ddd; }
+@media (max-width: 40rem) {
+  body { padding: 0.3rem 0.5rem; }
+  .trio { grid-template-columns: 1fr; }
+  td, th { display: block; padding: 0; border: 0; } tr { display: block; margin-bottom: 0.4rem; }
+}
+)";
+
+std::string now_utc() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buffer[64];
+  std::strftime(buffer, sizeof buffer, "%Y-%m-%d %H:%M UTC", &tm);
+  return buffer;
+}
+
+}  // namespace
+
+ReportSetup read_report_setup(const std::string& path) {
+  std::ifstream in(path);
+  if (!in)
+    throw io_error(path + ": cannot be read; expected the file the build writes (configure again)");
+  ReportSetup setup;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> f = split(line, '\t');
+    const std::string& key = f[0];
+    if (key == "source" && f.size() == 2) {
+      setup.source_dir = f[1];
+    } else if (key == "build_dir" && f.size() == 2) {
+      setup.build_dir = f[1];
+    } else if (key == "build" && f.size() == 2) {
+      setup.build = f[1];
+    } else if (key == "compiler" && f.size() == 2) {
+      setup.compiler = f[1];
+    } else if (key == "chapter" && f.size() == 5) {
+      ReportChapter c{f[1], f[2], f[3], {}};
+      if (!f[4].empty()) c.args = split(f[4], '|');
+      setup.chapters.push_back(c);
+    } else {
+      throw invalid_input(path + ":" + std::to_string(number) + ": '" + excerpt(line) +
+                          "'; expected source, build_dir, build, compiler or chapter and its "
+                          "values, separated by tabs");
+    }
+  }
+  if (setup.source_dir.empty() || setup.chapters.empty())
+    throw invalid_input(path + ": names no source folder or no chapter; expected both");
+  return setup;
+}
+
+std::string write_report(const ReportSetup& setup,
+                         const std::map<std::string, ChapterProgress>& chapters,
+                         const std::vector<TestResult>& framework, const std::string& out_dir) {
+  const fs::path out = fs::absolute(out_dir).lexically_normal();
+  const fs::path source = fs::absolute(setup.source_dir).lexically_normal();
+  const fs::path docs_images = source / "docs" / "images";
+  // Only what this page made before is removed: the folder may hold the student's own files.
+  for (const char* made : {"yours", "reference", "difference"}) fs::remove_all(out / made);
+  fs::create_directories(out / "reference");
+  fs::create_directories(out / "difference");
+
+  std::string commit = first_line_of("git -C " + shell_quote(source.string()) +
+                                     " rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty())
+    commit = "unknown (not a git checkout)";
+  else if (!first_line_of("git -C " + shell_quote(source.string()) +
+                          " status --porcelain --untracked-files=no 2>/dev/null")
+                .empty())
+    commit += " with local changes";
+
+  std::ostringstream body;
+  std::ostringstream nav;
+  int total = 0, passed = 0, pictures_total = 0, pictures_same = 0;
+  for (const ReportChapter& chapter : setup.chapters) {
+    const std::string id = "ch" + chapter.number;
+    const auto found = chapters.find(id);
+    const ChapterProgress progress = found == chapters.end() ? ChapterProgress{} : found->second;
+    const std::string status = status_of(id, progress);
+    std::string status_class = status;
+    std::replace(status_class.begin(), status_class.end(), ' ', '-');
+    total += progress.tests;
+    passed += progress.passed;
+    const fs::path page = source / "docs" / (chapter.folder + ".md");
+    const std::string title =
+        "Chapter " + chapter.number + ": " + chapter.folder.substr(chapter.folder.find('_') + 1);
+
+    nav << "<li><a href=\"#" << id << "\">" << html(title) << "</a>: " << status_label(status)
+        << ", " << progress.passed << " of " << progress.tests << " tests pass</li>\n";
+    body << "<section class=\"chapter " << status_class << "\" id=\"" << id << "\" data-status=\""
+         << status << "\" data-tests=\"" << progress.tests << "\" data-passed=\"" << progress.passed
+         << "\">\n<h2><a href=\"" << html(link_to(page, out)) << "\">" << html(title)
+         << "</a> <span class=\"status\">" << status_label(status) << "</span></h2>\n";
+    body << "<p class=\"tests\">" << progress.passed << " of " << progress.tests
+         << " exercise tests pass.</p>\n";
+    if (!progress.wrong.empty()) {
+      body << "<p>Failing on results (" << progress.wrong.size()
+           << "), each with the first hint it printed:</p>\n<ul class=\"failing\">\n";
+      for (std::size_t i = 0; i < progress.wrong.size(); ++i) {
+        body << "<li>FAILING: " << html(progress.wrong[i]);
+        if (!progress.hints[i].empty())
+          body << "<p class=\"hint\">" << html(progress.hints[i]) << "</p>";
+        body << "</li>\n";
+      }
+      body << "</ul>\n<p>See all it says: <code>ctest --test-dir " << html(setup.build_dir)
+           << " -L " << id << " --output-on-failure</code></p>\n";
+    }
+    if (!progress.missing.empty()) {
+      body << "<ul class=\"exercises\">\n";
+      for (const Unimplemented& u : progress.missing) {
+        if ("ch" + u.chapter == id)
+          body << "<li>NOT IMPLEMENTED: <code>" << html(u.function) << "</code>; read <a href=\""
+               << html(link_to(source, out) + "/" + u.section) << "\">" << html(u.section)
+               << "</a></li>\n";
+        else
+          body << "<li>Waiting for <code>" << html(u.function) << "</code> (chapter "
+               << html(u.chapter) << "'s exercise)</li>\n";
+      }
+      body << "</ul>\n";
+    }
+
+    // The pictures: the chapter run into yours/NN, each beside the reference of its name.
+    const fs::path yours_dir = out / "yours" / chapter.number;
+    const Run run = run_chapter(chapter, yours_dir);
+    std::vector<std::string> names;
+    if (fs::is_directory(docs_images))
+      for (const auto& entry : fs::directory_iterator(docs_images)) {
+        const std::string name = entry.path().filename().string();
+        const std::string ext = entry.path().extension().string();
+        if (name.rfind(chapter.number + "_", 0) == 0 && (ext == ".png" || ext == ".svg"))
+          names.push_back(name);
+      }
+    for (const auto& entry : fs::directory_iterator(yours_dir)) {
+      const std::string name = entry.path().filename().string();
+      const std::string ext = entry.path().extension().string();
+      if ((ext == ".png" || ext == ".svg") &&
+          std::find(names.begin(), names.end(), name) == names.end())
+        names.push_back(name);
+    }
+    std::sort(names.begin(), names.end());
+    // Why the chapter's pictures are missing: once for the chapter, briefly for each picture.
+    std::string why_not = "not rendered: the chapter's program ran but did not write it.";
+    std::string chapter_note;
+    if (!run.stopped_at.empty()) {
+      const Unimplemented& u = run.stopped_at.front();
+      why_not = "not rendered: waits for <code>" + html(u.function) + "</code> (chapter " +
+                html(u.chapter) + "'s exercise).";
+      chapter_note = "Not rendered yet: the chapter's program stops at <code>" + html(u.function) +
+                     "</code>, chapter " + html(u.chapter) + "'s exercise (read <a href=\"" +
+                     html(link_to(source, out) + "/" + u.section) + "\">" + html(u.section) +
+                     "</a>); its pictures appear once that is written.";
+    } else if (run.exit_code != 0) {
+      why_not = "not rendered: the chapter's program failed.";
+      chapter_note = "The chapter's program failed (exit code " + std::to_string(run.exit_code) +
+                     "): <code>" + html(run.last_error) +
+                     "</code>; all it printed is in <code>yours/" + chapter.number + "/</code>.";
+    }
+    body << "<p class=\"run\">" << names.size() << (names.size() == 1 ? " picture." : " pictures.");
+    if (!chapter_note.empty()) body << " " << chapter_note;
+    body << "</p>\n";
+    for (const std::string& name : names) {
+      const Picture p =
+          compare_picture(name, docs_images / name, yours_dir / name, out / "difference" / name);
+      if (p.reference) fs::copy_file(docs_images / name, out / "reference" / name);
+      ++pictures_total;
+      std::string verdict;
+      if (!p.yours)
+        verdict = why_not;
+      else if (!p.reference)
+        verdict = "no reference picture of this name in docs/images.";
+      else if (p.compared && p.differing == 0)
+        verdict = "the same as the reference: 0 of " + std::to_string(p.pixels) + " pixels differ.";
+      else if (p.compared)
+        verdict = std::to_string(p.differing) + " of " + std::to_string(p.pixels) +
+                  " pixels differ; the largest difference is " + std::to_string(p.largest) +
+                  " of 255.";
+      else
+        verdict = html(p.note) + ".";
+      if (p.compared && p.differing == 0) ++pictures_same;
+      body << "<div class=\"picture\" data-name=\"" << html(name) << "\" data-rendered=\""
+           << (p.yours ? "yes" : "no") << "\" data-differing=\""
+           << (p.compared ? std::to_string(p.differing) : std::string("-")) << "\">\n<h3>"
+           << html(name) << "</h3>\n<p class=\"verdict\">" << verdict << "</p>\n";
+      body << "<div class=\"trio\">\n";
+      const auto figure = [&](bool present, const std::string& src, const std::string& caption,
+                              const std::string& absent) {
+        body << "<figure>";
+        if (present)
+          body << "<img src=\"" << html(src) << "\" alt=\"" << html(caption + ": " + name) << "\">";
+        else
+          body << "<div class=\"missing\">" << absent << "</div>";
+        body << "<figcaption>" << caption << "</figcaption></figure>\n";
+      };
+      figure(p.yours, "yours/" + chapter.number + "/" + name, "yours", "not rendered");
+      figure(p.reference, "reference/" + name, "reference (docs/images)", "no reference");
+      if (p.plot)
+        figure(false, "", "difference", "a plot: compare it by eye");
+      else
+        figure(p.compared && p.differing > 0, "difference/" + name,
+               "difference, |yours - reference| x 10",
+               p.compared ? "none: the pictures are the same" : "not compared");
+      body << "</div>\n</div>\n";
+    }
+    body << "</section>\n";
+  }
+
+  std::ostringstream page;
+  page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+       << "<title>intersect: your progress and pictures</title>\n<style>" << k_style
+       << "</style>\n</head>\n<body>\n<header>\n"
+       << "<h1>intersect: your progress, your pictures beside the reference</h1>\n"
+       << "<p class=\"made\">Made " << now_utc() << " from commit " << html(commit)
+       << ", build <code>" << html(setup.build_dir) << "</code> (" << html(setup.build)
+       << "), compiler " << html(setup.compiler) << ".</p>\n"
+       << "<p class=\"summary\">" << passed << " of " << total << " exercise tests pass; "
+       << pictures_same << " of " << pictures_total
+       << " pictures are the same as the reference.</p>\n";
+  int framework_failed = 0;
+  for (const TestResult& t : framework) framework_failed += !t.passed;
+  if (framework_failed) {
+    page << "<p class=\"framework\"><strong>" << framework_failed
+         << " framework tests fail</strong> (not your exercise; please report it):</p>\n<ul>\n";
+    for (const TestResult& t : framework)
+      if (!t.passed) page << "<li>" << html(t.name) << "</li>\n";
+    page << "</ul>\n";
+  }
+  page << "<nav><ul>\n"
+       << nav.str() << "</ul></nav>\n</header>\n<main>\n"
+       << body.str() << "</main>\n</body>\n</html>\n";
+
+  const fs::path index = out / "index.html";
+  const fs::path partial = out / "index.html.partial";
+  {
+    std::ofstream file(partial, std::ios::binary);
+    file << page.str();
+    if (!file.flush()) throw io_error(partial.string() + ": cannot be written");
+  }
+  fs::rename(partial, index);
+  return index.string();
+}
+
+}  // namespace rt::progress
