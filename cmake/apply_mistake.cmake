@@ -3,6 +3,7 @@
 # a student build shows of a mistake (.ci/run: the progress page of a build with one).
 #   cmake -DTREE=dir -DCHAPTER=02 -DMISTAKE=missing_factor_2 [-DHINT_OUT=file] -P apply_mistake.cmake
 # The exercise must hold the solution (pasted into it); HINT_OUT receives the mistake's HINT.
+cmake_minimum_required(VERSION 3.25)  # the policies RtEdit.cmake is written for
 foreach(var TREE CHAPTER MISTAKE)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "apply_mistake.cmake: -D${var}=... is required")

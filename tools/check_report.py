@@ -151,6 +151,8 @@ def main():
                         help="a failing test of the chapter shows a hint matching REGEX")
     parser.add_argument("--differs", action="append", default=[], metavar="chNN",
                         help="a picture of the chapter differs from the reference")
+    parser.add_argument("--section-screenshots", action="store_true",
+                        help="also screenshot-chNN.png of each chapter's section (desktop width)")
     args = parser.parse_args()
     page = os.path.abspath(os.path.join(args.page_dir, "index.html"))
     if not os.path.isfile(page):
@@ -189,13 +191,27 @@ def main():
                                     "height": min(facts["height"], 16000), "scale": 1})
             with open(os.path.join(args.page_dir, "screenshot.png"), "wb") as f:
                 f.write(base64.b64decode(shot["data"]))
+            for section in facts["sections"] if args.section_screenshots else []:
+                box = json.loads(tools.call(
+                    "Runtime.evaluate", session, returnByValue=True,
+                    expression="(r => JSON.stringify([r.x, r.y + scrollY, r.width, r.height]))"
+                               "(document.getElementById('%s').getBoundingClientRect())"
+                               % section["id"])["result"]["value"])
+                shot = tools.call("Page.captureScreenshot", session, format="png",
+                                  captureBeyondViewport=True,
+                                  clip={"x": box[0], "y": box[1], "width": box[2],
+                                        "height": min(box[3], 8000), "scale": 1})
+                with open(os.path.join(args.page_dir, "screenshot-%s.png" % section["id"]),
+                          "wb") as f:
+                    f.write(base64.b64decode(shot["data"]))
             tools.call("Emulation.setDeviceMetricsOverride", session, width=PHONE_WIDTH,
                        height=844, deviceScaleFactor=1, mobile=True)
             phone = json.loads(tools.call("Runtime.evaluate", session, expression=PAGE_FACTS,
                                           returnByValue=True)["result"]["value"])
             shot = tools.call("Page.captureScreenshot", session, format="png",
-                              clip={"x": 0, "y": 0, "width": PHONE_WIDTH, "height": 2400,
-                                    "scale": 1})
+                              captureBeyondViewport=True,
+                              clip={"x": 0, "y": 0, "width": PHONE_WIDTH,
+                                    "height": min(phone["height"], 3000), "scale": 1})
             with open(os.path.join(args.page_dir, "screenshot-phone.png"), "wb") as f:
                 f.write(base64.b64decode(shot["data"]))
             errors = []

@@ -87,6 +87,25 @@ std::string link_to(const fs::path& target, const fs::path& out_dir) {
   return fs::relative(target, out_dir).generic_string();
 }
 
+// Text with each "docs/NN_page.md#section" in it a link to that page of the sources.
+std::string linked(const std::string& text, const fs::path& source, const fs::path& out) {
+  std::string result;
+  std::size_t done = 0;
+  for (std::size_t at = text.find("docs/"); at != std::string::npos;
+       at = text.find("docs/", at + 1)) {
+    if (at < done || (at > 0 && text[at - 1] != ' ' && text[at - 1] != '(')) continue;
+    std::size_t end = text.find_first_of(" ),;", at);
+    if (end == std::string::npos) end = text.size();
+    while (end > at && text[end - 1] == '.') --end;  // a sentence's full stop is no part of it
+    const std::string target = text.substr(at, end - at);
+    if (target.find(".md") == std::string::npos) continue;
+    result += html(text.substr(done, at - done)) + "<a href=\"" +
+              html(link_to(source, out) + "/" + target) + "\">" + html(target) + "</a>";
+    done = end;
+  }
+  return result + html(text.substr(done));
+}
+
 // How a chapter's run went.
 struct Run {
   int exit_code = 0;
@@ -287,16 +306,28 @@ std::string write_report(const ReportSetup& setup,
     body << "<p class=\"tests\">" << progress.passed << " of " << progress.tests
          << " exercise tests pass.</p>\n";
     if (!progress.wrong.empty()) {
-      body << "<p>Failing on results (" << progress.wrong.size()
-           << "), each with the first hint it printed:</p>\n<ul class=\"failing\">\n";
+      // Many tests of one mistake print the same hint: each hint once, with its tests.
+      std::vector<std::pair<std::string, std::vector<std::string>>> by_hint;
       for (std::size_t i = 0; i < progress.wrong.size(); ++i) {
-        body << "<li>FAILING: " << html(progress.wrong[i]);
-        if (!progress.hints[i].empty())
-          body << "<p class=\"hint\">" << html(progress.hints[i]) << "</p>";
-        body << "</li>\n";
+        auto same = std::find_if(by_hint.begin(), by_hint.end(),
+                                 [&](const auto& h) { return h.first == progress.hints[i]; });
+        if (same == by_hint.end()) same = by_hint.insert(by_hint.end(), {progress.hints[i], {}});
+        same->second.push_back(progress.wrong[i]);
       }
-      body << "</ul>\n<p>See all it says: <code>ctest --test-dir " << html(setup.build_dir)
-           << " -L " << id << " --output-on-failure</code></p>\n";
+      body << "<p>" << progress.wrong.size()
+           << " tests fail on results; the first hint each printed:</p>\n";
+      for (const auto& [hint, tests] : by_hint) {
+        body << "<div class=\"failing\">";
+        if (!hint.empty())
+          body << "<p class=\"hint\">" << linked(hint, source, out) << "</p>";
+        else
+          body << "<p class=\"hint\">(no hint printed)</p>";
+        body << "<p>FAILING with this hint (" << tests.size() << "):</p><ul>";
+        for (const std::string& t : tests) body << "<li>" << html(t) << "</li>";
+        body << "</ul></div>\n";
+      }
+      body << "<p>See all they print: <code>ctest --test-dir " << html(setup.build_dir) << " -L "
+           << id << " --output-on-failure</code></p>\n";
     }
     if (!progress.missing.empty()) {
       body << "<ul class=\"exercises\">\n";
@@ -331,6 +362,18 @@ std::string write_report(const ReportSetup& setup,
         names.push_back(name);
     }
     std::sort(names.begin(), names.end());
+    std::vector<Picture> pictures;
+    int rendered = 0, same = 0;
+    for (const std::string& name : names) {
+      pictures.push_back(
+          compare_picture(name, docs_images / name, yours_dir / name, out / "difference" / name));
+      const Picture& p = pictures.back();
+      if (p.reference) fs::copy_file(docs_images / name, out / "reference" / name);
+      rendered += p.yours;
+      same += p.compared && p.differing == 0;
+    }
+    pictures_total += int(pictures.size());
+    pictures_same += same;
     // Why the chapter's pictures are missing: once for the chapter, briefly for each picture.
     std::string why_not = "not rendered: the chapter's program ran but did not write it.";
     std::string chapter_note;
@@ -348,14 +391,14 @@ std::string write_report(const ReportSetup& setup,
                      "): <code>" + html(run.last_error) +
                      "</code>; all it printed is in <code>yours/" + chapter.number + "/</code>.";
     }
-    body << "<p class=\"run\">" << names.size() << (names.size() == 1 ? " picture." : " pictures.");
+    body << "<p class=\"run\">" << names.size() << (names.size() == 1 ? " picture" : " pictures");
+    if (!names.empty())
+      body << ", " << rendered << " rendered, " << same << " the same as the reference";
+    body << ".";
     if (!chapter_note.empty()) body << " " << chapter_note;
     body << "</p>\n";
-    for (const std::string& name : names) {
-      const Picture p =
-          compare_picture(name, docs_images / name, yours_dir / name, out / "difference" / name);
-      if (p.reference) fs::copy_file(docs_images / name, out / "reference" / name);
-      ++pictures_total;
+    for (const Picture& p : pictures) {
+      const std::string& name = p.name;
       std::string verdict;
       if (!p.yours)
         verdict = why_not;
@@ -369,7 +412,6 @@ std::string write_report(const ReportSetup& setup,
                   " of 255.";
       else
         verdict = html(p.note) + ".";
-      if (p.compared && p.differing == 0) ++pictures_same;
       body << "<div class=\"picture\" data-name=\"" << html(name) << "\" data-rendered=\""
            << (p.yours ? "yes" : "no") << "\" data-differing=\""
            << (p.compared ? std::to_string(p.differing) : std::string("-")) << "\">\n<h3>"
