@@ -116,6 +116,16 @@ add_custom_target(report
   USES_TERMINAL
   VERBATIM)
 add_dependencies(report ${rt_all_executables})
+# The same page, then opened in headless Chromium (tools/check_report.py: every picture loads,
+# no console error, each chapter shows its tests' status; skipped where no browser is installed).
+find_program(RT_PYTHON3 python3)
+if(RT_PYTHON3)
+  add_custom_target(report-check
+    COMMAND "${RT_PYTHON3}" "${PROJECT_SOURCE_DIR}/tools/check_report.py" "${CMAKE_BINARY_DIR}/report"
+    USES_TERMINAL
+    VERBATIM)
+  add_dependencies(report-check report)
+endif()
 
 # clang-tidy and cppcheck on this build's sources (tools/lint.sh; best with the clang preset).
 add_custom_target(lint
