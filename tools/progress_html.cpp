@@ -155,8 +155,10 @@ Picture compare_picture(const std::string& name, const fs::path& reference, cons
   p.plot = fs::path(name).extension() == ".svg";
   if (!p.reference || !p.yours) return p;
   if (p.plot) {  // a plot is compared by eye; the page says whether the file is the same
-    p.note = read_text(reference) == read_text(yours) ? "the same file as the reference"
-                                                      : "differs from the reference file";
+    // The chapters' plots show measured times, which change from run to run.
+    p.note = read_text(reference) == read_text(yours)
+                 ? "a plot, the same file as the reference"
+                 : "a plot of measured numbers (times change from run to run): compare it by eye";
     return p;
   }
   try {
@@ -363,7 +365,7 @@ std::string write_report(const ReportSetup& setup,
     }
     std::sort(names.begin(), names.end());
     std::vector<Picture> pictures;
-    int rendered = 0, same = 0;
+    int rendered = 0, same = 0, plots = 0;
     for (const std::string& name : names) {
       pictures.push_back(
           compare_picture(name, docs_images / name, yours_dir / name, out / "difference" / name));
@@ -371,8 +373,9 @@ std::string write_report(const ReportSetup& setup,
       if (p.reference) fs::copy_file(docs_images / name, out / "reference" / name);
       rendered += p.yours;
       same += p.compared && p.differing == 0;
+      plots += p.plot;
     }
-    pictures_total += int(pictures.size());
+    pictures_total += int(pictures.size()) - plots;
     pictures_same += same;
     // Why the chapter's pictures are missing: once for the chapter, briefly for each picture.
     std::string why_not = "not rendered: the chapter's program ran but did not write it.";
@@ -392,15 +395,21 @@ std::string write_report(const ReportSetup& setup,
                      "</code>; all it printed is in <code>yours/" + chapter.number + "/</code>.";
     }
     body << "<p class=\"run\">" << names.size() << (names.size() == 1 ? " picture" : " pictures");
-    if (!names.empty())
+    if (!names.empty()) {
       body << ", " << rendered << " rendered, " << same << " the same as the reference";
+      if (plots) body << " (and " << plots << " plots, compared by eye)";
+    }
     body << ".";
     if (!chapter_note.empty()) body << " " << chapter_note;
     body << "</p>\n";
     for (const Picture& p : pictures) {
       const std::string& name = p.name;
       std::string verdict;
-      if (!p.yours)
+      if (!p.yours && p.plot && run.exit_code == 0)
+        verdict =
+            "a plot the chapter's program does not write: a benchmark of the chapter "
+            "makes it, which the page does not run (it measures times).";
+      else if (!p.yours)
         verdict = why_not;
       else if (!p.reference)
         verdict = "no reference picture of this name in docs/images.";
@@ -450,7 +459,7 @@ std::string write_report(const ReportSetup& setup,
        << "), compiler " << html(setup.compiler) << ".</p>\n"
        << "<p class=\"summary\">" << passed << " of " << total << " exercise tests pass; "
        << pictures_same << " of " << pictures_total
-       << " pictures are the same as the reference.</p>\n";
+       << " pictures are the same as the reference (plots aside).</p>\n";
   int framework_failed = 0;
   for (const TestResult& t : framework) framework_failed += !t.passed;
   if (framework_failed) {
