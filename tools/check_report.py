@@ -232,7 +232,8 @@ def main():
         problems.append("console errors: " + "; ".join(errors[:5]))
     broken = [i["src"] for i in facts["images"] if not i["width"]]
     if broken:
-        problems.append("%d pictures do not load: %s" % (len(broken), ", ".join(broken[:5])))
+        problems.append("%d of %d pictures do not load: %s"
+                        % (len(broken), len(facts["images"]), ", ".join(broken[:5])))
     if phone["overflow"] > 0:
         problems.append("at %d px wide the page is %d px wider than the screen"
                         % (PHONE_WIDTH, phone["overflow"]))
