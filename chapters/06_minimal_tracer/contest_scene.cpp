@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <sstream>
 
@@ -321,10 +322,28 @@ vec3 contest_primary_direction(int size, real aov, int x, int y) {
   return glm::normalize(vec3(x - half, half / std::tan(aov / k_heckbert_360_over_pi), half - y));
 }
 
+namespace {
+
+// Below 2^53 every double's fraction is exact, so std::nearbyint (the default rounding mode,
+// to nearest, ties to even) rounds the value itself as printf's "%.0f" and std::to_chars do.
+constexpr double k_exact_integers = 0x1p53;
+
+// v as "%.0f" prints it, into [first, last): a minus sign whenever v's sign bit is set ("-0"
+// for -0.3), then the integer. The generic std::to_chars with a precision costs hundreds of
+// instructions a value; a picture's values are small integers after rounding.
+char* fixed_0(char* first, char* last, double v) {
+  if (!(std::abs(v) < k_exact_integers))
+    return std::to_chars(first, last, v, std::chars_format::fixed, 0).ptr;
+  if (std::signbit(v)) *first++ = '-';
+  return std::to_chars(first, last, static_cast<std::uint64_t>(std::abs(std::nearbyint(v)))).ptr;
+}
+
+}  // namespace
+
 std::string to_ascii_picture(const ContestPicture& picture) {
   std::string out = std::to_string(picture.size) + " " + std::to_string(picture.size) + "\n";
-  // std::to_chars with a precision formats as printf's "%.0f" does (the standard says so), to
-  // the byte, without printf's per-call parsing and locale: one buffer for the whole picture.
+  // Each value as printf's "%.0f" formats it, to the byte (fixed_0), without printf's per-call
+  // parsing and locale: one buffer for the whole picture.
   out.reserve(out.size() + picture.values.size() * 12);  // "255 255 255\n" is 12 bytes
   char line[1024];  // room for three values up to DBL_MAX (309 digits each)
   for (std::size_t i = 0; i < picture.values.size(); ++i) {
@@ -336,7 +355,7 @@ std::string to_ascii_picture(const ContestPicture& picture) {
     }
     char* end = line;
     for (int c = 0; c < 3; ++c) {
-      end = std::to_chars(end, line + sizeof line, v[c], std::chars_format::fixed, 0).ptr;
+      end = fixed_0(end, line + sizeof line, v[c]);
       *end++ = c < 2 ? ' ' : '\n';
     }
     out.append(line, std::size_t(end - line));

@@ -67,6 +67,19 @@ void write_png(const std::string& path, const Image& image, PngEncoding encoding
       for (int channel = 0; channel < 3; ++channel) bytes.push_back(to_byte(c[channel], encoding));
     }
 
+  // stb's encoder, set once (its settings are globals): no row filter, and deflate at level
+  // 5. Measured on test1 at 1024 x 1024 and the showcase at 1920 x 1080 (one run, medians of
+  // 5, 2-core VM): stb's default (level 8, each row tried with all five filters) took 0.166 s
+  // and 0.317 s for 184 and 276 kB; no filter at level 5 took 0.060 s and 0.097 s (2.8x and
+  // 3.3x faster) for 159 and 292 kB. The course's renders have wide flat areas that deflate
+  // matches as they are; trying five filters per row costs five passes and gains little here.
+  // Level 5 is stb's lowest (it raises any level below), and 8 saved only 0.1 % more.
+  static const bool configured = [] {
+    stbi_write_png_compression_level = 5;
+    stbi_write_force_png_filter = 0;
+    return true;
+  }();
+  (void)configured;
   std::string encoded;
   if (!stbi_write_png_to_func(append_bytes, &encoded, image.width(), image.height(), 3,
                               bytes.data(), image.width() * 3))

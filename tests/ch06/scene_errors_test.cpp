@@ -1,6 +1,7 @@
 // Chapter 06: bad scene files get one clear line: the file, where, what was expected.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <string>
@@ -345,6 +346,32 @@ TEST_CASE("a picture with a value that is not finite is never printed", "[ch06]"
                     "pixel (1, 1) is not a finite colour; refusing to print a broken picture");
   picture.values[3].y = k_infinity;
   CHECK_THROWS_AS(to_ascii_picture(picture), invalid_input);
+}
+
+TEST_CASE("the ASCII picture prints each value as printf's %.0f does, to the byte", "[ch06]") {
+  // Ties round to even, the sign of a negative that rounds to 0 stays ("-0"), and values
+  // beyond 2^53 or huge take the general path; then seeded random values of every size.
+  std::vector<double> values = {0.0,        -0.0,         0.5,        1.5,
+                                2.5,        -0.5,         -1.5,       0.49999999999999994,
+                                254.5,      255.49999999, 255.5,      1e-300,
+                                -1e-300,    0x1p52 + 0.5, 0x1p53 - 1, 0x1p53,
+                                0x1p53 + 2, -0x1p60,      1e30,       1.7e308};
+  Random rng(20261224);
+  for (int i = 0; i < 3000; ++i) {
+    const double magnitude = std::ldexp(1.0, int(rng.uniform(-20, 70)));
+    values.push_back(rng.uniform(-1, 1) * magnitude);
+  }
+  while (values.size() % 3) values.push_back(1);
+  ContestPicture picture{1, {}};
+  std::string expected;
+  for (std::size_t i = 0; i < values.size(); i += 3) {
+    picture.values.emplace_back(values[i], values[i + 1], values[i + 2]);
+    char line[1024];
+    std::snprintf(line, sizeof line, "%.0f %.0f %.0f\n", values[i], values[i + 1], values[i + 2]);
+    expected += line;
+  }
+  const std::string text = to_ascii_picture(picture);
+  CHECK(text.substr(text.find('\n') + 1) == expected);
 }
 
 TEST_CASE("the largest values a header may give still print in full and read back",
