@@ -46,7 +46,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   scene.objects.push_back(
       {rt::TriangleMesh{obj.triangles, rt::bounding_sphere(obj.triangles), obj.normals}, 0});
   rt::fuzz::require_renders(scene);
-  const rt::BvhSearch bvh(scene);
+  const rt::BvhSearch bvh(scene, true, 0);  // the tree, however few the primitives
   const rt::ListSearch list(scene);
   const rt::Ray ray{{0.1, 0.2, 10}, glm::normalize(rt::vec3(0.01, -0.02, -1))};
   const auto a = list.nearest(ray, rt::Interval::in_front()),

@@ -26,7 +26,7 @@ include(ch07/mistakes.cmake OPTIONAL)
 rt_chapter_tests(08 ch08/accuracy_test.cpp)
 include(ch08/mistakes.cmake OPTIONAL)
 
-rt_chapter_tests(09 ch09/box_test.cpp ch09/bvh_test.cpp ch09/obj_test.cpp)
+rt_chapter_tests(09 ch09/box_test.cpp ch09/bvh_test.cpp ch09/obj_test.cpp ch09/filters_test.cpp)
 target_compile_definitions(test_ch09_objects PRIVATE RT_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 include(ch09/mistakes.cmake OPTIONAL)
 

@@ -30,6 +30,9 @@ CommandLine tracer_command_line(TracerArgs& args) {
              "how rays find their hits: bvh (default, chapter 09) or every object in turn; the "
              "picture is the same",
              {"list", "bvh"});
+  cli.flag("--no-filters", args.no_filters,
+           "skip no object by a filter: every candidate goes to the chapters' routines; the "
+           "picture is the same");
   cli.option("--effects", args.effects, "auto|all",
              "auto: only what the scene calls for (default); all: every effect, every ray",
              {"auto", "all"});

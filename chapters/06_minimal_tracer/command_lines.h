@@ -28,6 +28,7 @@ struct TracerArgs {
   int threads = 0;               // 0: all; else 1..1024
   int size = 0;                  // 0: the scene's SIZE; else 1..k_max_square_side
   bool ap = false, compare = false, stats = false;
+  bool no_filters = false;  // ask the chapters' routines about every candidate object
 };
 CommandLine tracer_command_line(TracerArgs& args);
 

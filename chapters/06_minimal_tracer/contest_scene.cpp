@@ -316,10 +316,13 @@ ContestScene read_contest_scene(const std::string& path) {
 
 namespace rt {
 
-vec3 contest_primary_direction(int size, real aov, int x, int y) {
+ContestCamera::ContestCamera(int size, real aov) : half_(size / 2) {  // C's integer division
   constexpr real k_heckbert_360_over_pi = 114.5915590261;
-  const int half = size / 2;  // integer division, as in the contest
-  return glm::normalize(vec3(x - half, half / std::tan(aov / k_heckbert_360_over_pi), half - y));
+  depth_ = half_ / std::tan(aov / k_heckbert_360_over_pi);
+}
+
+vec3 contest_primary_direction(int size, real aov, int x, int y) {
+  return ContestCamera(size, aov).direction(x, y);
 }
 
 namespace {

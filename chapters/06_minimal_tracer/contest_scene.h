@@ -74,6 +74,18 @@ namespace rt {
 // 360 / pi): with it the reference pictures come out to the last digit.
 vec3 contest_primary_direction(int size, real aov, int x, int y);
 
+// The same camera with its tangent computed once, for a renderer that asks for every pixel:
+// direction(x, y) == contest_primary_direction(size, aov, x, y), bit for bit.
+class ContestCamera {
+ public:
+  ContestCamera(int size, real aov);
+  vec3 direction(int x, int y) const { return glm::normalize(vec3(x - half_, depth_, half_ - y)); }
+
+ private:
+  int half_;
+  real depth_;  // (size/2) / tan(aov/2), the distance to the picture plane in pixels
+};
+
 // The contest's picture format ("ascii picture", .ap): "xsize ysize", then one "r g b" line
 // per pixel in row-major order, each value 255 times the intensity, printed as C's "%.0f".
 struct ContestPicture {

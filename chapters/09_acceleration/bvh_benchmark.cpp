@@ -187,7 +187,7 @@ Row measure(std::size_t target, int size, int runs, int hardware, bool brute) {
   for (int r = 0; r < runs; ++r) builds.push_back(BvhSearch(scene).bvh().stats().build_seconds);
   std::sort(builds.begin(), builds.end());
   row.build_ms = 1e3 * builds[builds.size() / 2];
-  const BvhSearch bvh(scene);
+  const BvhSearch bvh(scene, true, 0);  // the tree, however few the primitives
   row.bytes_per_triangle = double(bvh.bvh().stats().bytes) / double(row.triangles);
   const Rays rays = make_rays(bvh, size);
   std::atomic<std::size_t> sink{0};  // so that no search is optimized away

@@ -26,8 +26,8 @@ real largest_magnitude(const Box& b) {
 
 }  // namespace
 
-BvhSearch::BvhSearch(const Scene& scene)
-    : scene_(scene), bvh_([&] {
+BvhSearch::BvhSearch(const Scene& scene, bool filters, std::size_t min_primitives)
+    : scene_(scene), filters_(filters), list_(scene, filters), as_list_(false), bvh_([&] {
         // The primitives in the order of the file, and the boxes of the bounded ones.
         std::vector<Box> boxes;
         for (std::size_t id = 0; id < scene.objects.size(); ++id) {
@@ -52,6 +52,7 @@ BvhSearch::BvhSearch(const Scene& scene)
         for (Box& b : boxes) b = padded(b, margin);
         return Bvh(boxes);
       }()) {
+  as_list_ = primitives_.size() < min_primitives;
   // The bounded primitives' data in slot order.
   slots_.reserve(bvh_.order().size());
   for (std::uint32_t id : bvh_.order()) {
@@ -63,11 +64,11 @@ BvhSearch::BvhSearch(const Scene& scene)
 }
 
 HitResult BvhSearch::hit_of(std::size_t primitive, const Ray& ray, const Interval& interval) const {
-  return intersect(ray, scene_.objects[primitives_[primitive].object], interval);
+  return intersect(ray, scene_.objects[primitives_[primitive].object], interval, filters_);
 }
 
 bool BvhSearch::is_hit(std::size_t primitive, const Ray& ray, const Interval& interval) const {
-  return rt::is_hit(ray, scene_.objects[primitives_[primitive].object], interval);
+  return rt::is_hit(ray, scene_.objects[primitives_[primitive].object], interval, filters_);
 }
 
 // A mesh triangle is tested from its copy in the slot (the same numbers as the mesh's own),
@@ -80,6 +81,7 @@ HitResult BvhSearch::slot_hit(const Slot& slot, const Ray& ray, const Interval& 
 }
 
 std::optional<NearestHit> BvhSearch::nearest(const Ray& ray, const Interval& interval) const {
+  if (as_list_) return list_.nearest(ray, interval);
   // The unbounded objects first, then the BVH up to their nearest hit. Both offer their hits
   // under the primitive's number, in the order of the file, so a tie goes to the smaller
   // object id (and, within a mesh, to the smaller triangle index) as in the list.
@@ -97,6 +99,7 @@ std::optional<NearestHit> BvhSearch::nearest(const Ray& ray, const Interval& int
 
 std::optional<std::size_t> BvhSearch::first_blocker(const Ray& ray, const Interval& interval,
                                                     std::size_t skip) const {
+  if (as_list_) return list_.first_blocker(ray, interval, skip);
   for (std::uint32_t p : unbounded_)
     if (primitives_[p].object != skip && is_hit(p, ray, interval)) return primitives_[p].object;
   const std::optional<std::size_t> found =
@@ -111,8 +114,11 @@ std::optional<std::size_t> BvhSearch::first_blocker(const Ray& ray, const Interv
 }
 
 std::string BvhSearch::statistics() const {
+  if (as_list_)
+    return list_.statistics() + " (a BVH pays only from " + std::to_string(k_bvh_min_primitives) +
+           " primitives)";
   return describe(bvh_.stats()) + "; " + std::to_string(unbounded_.size()) +
-         " unbounded objects (planes) tested by every ray";
+         " unbounded objects (planes) tested by every ray" + (filters_ ? "" : ", no filters");
 }
 
 }  // namespace rt

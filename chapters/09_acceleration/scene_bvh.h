@@ -20,9 +20,20 @@ namespace rt {
 // below anything that changes which nodes a ray visits.
 inline constexpr real k_box_margin_relative = 1024 * k_epsilon;
 
+// Up to this many primitives a scene is searched as a list (ListSearch, the same picture):
+// the sphere filter (filters.h) rejects a sphere in about two dozen instructions, fewer than
+// the careful box tests of a BVH's nodes. Measured with valgrind --tool=callgrind on seeded
+// random contest scenes at 128 x 128 (tracer S.h --size 128 --threads 1 --accel list|bvh):
+// the list takes 0.68x the BVH's instructions at 4 spheres, 0.74x at 12, 0.86x at 16 and
+// 1.11x at 32.
+inline constexpr std::size_t k_bvh_min_primitives = 17;
+
 class BvhSearch final : public SceneSearch {
  public:
-  explicit BvhSearch(const Scene& scene);
+  // With filters = false every candidate object goes to the chapters' routines. A scene of
+  // fewer than min_primitives primitives is searched as a list (0: always the tree).
+  explicit BvhSearch(const Scene& scene, bool filters = true,
+                     std::size_t min_primitives = k_bvh_min_primitives);
   std::optional<NearestHit> nearest(const Ray& ray, const Interval& interval) const override;
   std::optional<std::size_t> first_blocker(const Ray& ray, const Interval& interval,
                                            std::size_t skip) const override;
@@ -47,6 +58,9 @@ class BvhSearch final : public SceneSearch {
   HitResult slot_hit(const Slot& slot, const Ray& ray, const Interval& interval) const;
 
   const Scene& scene_;
+  bool filters_;
+  ListSearch list_;  // the search of a scene of fewer than min_primitives primitives
+  bool as_list_;
   std::vector<Primitive> primitives_;       // in the order of the file
   std::vector<std::uint32_t> unbounded_;    // the primitives outside the BVH (planes)
   std::vector<std::uint32_t> bounded_ids_;  // BVH primitive i is primitives_[bounded_ids_[i]]

@@ -10,7 +10,8 @@
 #include "09_acceleration/scene_bvh.h"
 
 int main(int argc, char** argv) {
-  const rt::SceneSearches searches{
-      {"bvh", [](const rt::Scene& scene) { return std::make_unique<rt::BvhSearch>(scene); }}};
+  const rt::SceneSearches searches{{"bvh", [](const rt::Scene& scene, bool filters) {
+                                      return std::make_unique<rt::BvhSearch>(scene, filters);
+                                    }}};
   return rt::tracer_main(argc, argv, rt::more_primitive_kinds(), rt::obj_mesh_sources(), searches);
 }

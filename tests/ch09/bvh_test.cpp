@@ -46,7 +46,7 @@ std::string list_against_bvh(const Scene& scene) {
   options.threads = 1;
   options.progress = false;
   const Render list = render(scene, options);
-  const BvhSearch bvh(scene);
+  const BvhSearch bvh(scene, true, 0);  // the tree, however few the primitives
   options.search = &bvh;
   const Render fast = render(scene, options);
   for (std::size_t i = 0; i < list.pixels.size(); ++i)
@@ -250,7 +250,7 @@ TEST_CASE("a tie between two objects goes to the smaller id, with the BVH as wit
       { "triangle": { "a": [-1, -1, 0], "b": [0, 0, 0], "c": [-1, 0, 0] }, "material": "b" },
       { "sphere": { "centre": [0, 4, 6], "radius": 0.5 }, "material": "lamp" } ] })";
   const Scene scene = parse_json_scene(text, "ties", more_primitive_kinds());
-  const BvhSearch bvh(scene);
+  const BvhSearch bvh(scene, true, 0);  // the tree, however few the primitives
   const ListSearch list(scene);
   const Ray to_sphere{vec3(0.5, 0.5, 5), vec3(0, 0, -1)};
   const Ray to_edge{vec3(-0.5, -0.5, 5), vec3(0, 0, -1)};
@@ -272,7 +272,7 @@ TEST_CASE("a shadow ray through the BVH is blocked exactly when the list finds a
   Random random(77);
   for (int k = 0; k < 20; ++k) {
     const Scene scene = parse_json_scene(random_scene(random), "random", more_primitive_kinds());
-    const BvhSearch bvh(scene);
+    const BvhSearch bvh(scene, true, 0);  // the tree, however few the primitives
     const ListSearch list(scene);
     int disagree = 0;
     for (int i = 0; i < 300; ++i) {

@@ -16,7 +16,7 @@ inline bool may_hit(const Ray& ray, const TriangleMesh& mesh, const Interval& in
       .has_value();
 }
 
-// Chapter 02's cheap conservative test (filters.h) needs the interval to start at 0 or later.
+// The cheap conservative sphere test (filters.h) needs the interval to start at 0 or later.
 inline bool clearly_misses(const Ray& ray, const Sphere& sphere, const Interval& interval) {
   return interval.min >= 0 && clearly_missed(ray, sphere, interval.min);
 }
@@ -49,20 +49,24 @@ inline HitResult intersect(const Ray& ray, const TriangleMesh& mesh, std::size_t
 
 // The object's intersection, with the contract of rt::intersect (the nearest hit in the
 // interval, or std::nullopt): chapter 02's sphere, 03's plane, 05's triangle (a mesh: its
-// nearest triangle, ties to the first), or the shape's own. For a bounded object it first
-// asks a filter (filters.h) that may only skip rays it proves cannot hit.
-inline HitResult intersect(const Ray& ray, const SceneObject& object, const Interval& interval) {
+// nearest triangle, ties to the first), or the shape's own. With `filters` it first asks,
+// for a sphere or a mesh, a filter (filters.h) that may only skip rays it proves cannot hit;
+// without, the picture is the same, bit for bit (the tests compare them).
+inline HitResult intersect(const Ray& ray, const SceneObject& object, const Interval& interval,
+                           bool filters) {
   struct Visit {
     const Ray& ray;
     const Interval& interval;
+    bool filters;
     HitResult operator()(const Sphere& s) const {
-      return scene_detail::clearly_misses(ray, s, interval) ? std::nullopt
-                                                            : intersect(ray, s, interval);
+      return filters && scene_detail::clearly_misses(ray, s, interval)
+                 ? std::nullopt
+                 : intersect(ray, s, interval);
     }
     HitResult operator()(const Plane& p) const { return intersect(ray, p, interval); }
     HitResult operator()(const Triangle& t) const { return intersect(ray, t, interval); }
     HitResult operator()(const TriangleMesh& mesh) const {
-      if (!scene_detail::may_hit(ray, mesh, interval)) return std::nullopt;
+      if (filters && !scene_detail::may_hit(ray, mesh, interval)) return std::nullopt;
       const std::optional<NearestHit> found = nearest(
           mesh.triangles.size(), interval,
           [&](std::size_t i, const Interval& within) { return intersect(ray, mesh, i, within); });
@@ -70,20 +74,21 @@ inline HitResult intersect(const Ray& ray, const SceneObject& object, const Inte
     }
     HitResult operator()(const ShapeHandle& shape) const { return shape->intersect(ray, interval); }
   };
-  return std::visit(Visit{ray, interval}, object.shape);
+  return std::visit(Visit{ray, interval, filters}, object.shape);
 }
 
 // True when the object has any hit in the interval (a mesh stops at its first triangle hit).
-inline bool is_hit(const Ray& ray, const SceneObject& object, const Interval& interval) {
+inline bool is_hit(const Ray& ray, const SceneObject& object, const Interval& interval,
+                   bool filters) {
   if (const TriangleMesh* mesh = std::get_if<TriangleMesh>(&object.shape)) {
-    if (!scene_detail::may_hit(ray, *mesh, interval)) return false;
+    if (filters && !scene_detail::may_hit(ray, *mesh, interval)) return false;
     return first_blocker(mesh->triangles.size(), interval,
                          [&](std::size_t i, const Interval& within) {
                            return intersect(ray, mesh->triangles[i], within).has_value();
                          })
         .has_value();
   }
-  return intersect(ray, object, interval).has_value();
+  return intersect(ray, object, interval, filters).has_value();
 }
 
 }  // namespace rt

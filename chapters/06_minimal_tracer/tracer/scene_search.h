@@ -25,10 +25,11 @@ class SceneSearch {
   virtual std::string statistics() const = 0;
 };
 
-// Every object in turn, in the order of the file (scene_intersect.h): the reference.
+// Every object in turn, in the order of the file (scene_intersect.h): the reference. With
+// filters = false it asks the chapters' routines about every object (tracer --no-filters).
 class ListSearch final : public SceneSearch {
  public:
-  explicit ListSearch(const Scene& scene) : scene_(scene) {}
+  explicit ListSearch(const Scene& scene, bool filters = true) : scene_(scene), filters_(filters) {}
   std::optional<NearestHit> nearest(const Ray& ray, const Interval& interval) const override;
   std::optional<std::size_t> first_blocker(const Ray& ray, const Interval& interval,
                                            std::size_t skip) const override;
@@ -36,6 +37,7 @@ class ListSearch final : public SceneSearch {
 
  private:
   const Scene& scene_;
+  bool filters_;
 };
 
 }  // namespace rt

@@ -68,7 +68,8 @@ class Tracer {
         search_(search),
         hits_(scene.contest_size ? k_contest_hits : Interval::in_front()),
         lift_(scene.contest_size ? 0 : k_spawn_relative),
-        lights_(last_to_first(scene.lights())) {}
+        lights_(last_to_first(scene.lights())),
+        contest_camera_(scene.contest_size, scene.contest_aov) {}
 
   // The kernel for one set of effects, chosen once per render.
   template <bool Shadows, bool Reflection, bool Refraction>
@@ -127,8 +128,7 @@ class Tracer {
   }
 
   Ray primary(const CameraFrame& frame, int x, int y) const {
-    if (scene_.contest_size)
-      return {vec3(0), contest_primary_direction(scene_.contest_size, scene_.contest_aov, x, y)};
+    if (scene_.contest_size) return {vec3(0), contest_camera_.direction(x, y)};
     return primary_ray(frame, x, y);
   }
 
@@ -184,6 +184,7 @@ class Tracer {
   const real
       lift_;  // secondary rays start this much times the sizes behind the point off the surface
   std::vector<std::size_t> lights_;
+  ContestCamera contest_camera_;  // its tangent once per render, not once per pixel
 };
 
 template <bool S, bool R, bool T>
@@ -225,7 +226,7 @@ Render render(const Scene& scene, const RenderOptions& options) {
   validate_image_size(out.width, out.height, "render");
   out.pixels.assign(std::size_t(out.width) * std::size_t(out.height), radiance(0));
   const CameraFrame frame = scene.contest_size ? CameraFrame{} : camera_frame(scene.camera);
-  const ListSearch list(scene);
+  const ListSearch list(scene, options.filters);
   const Tracer tracer(scene, options, options.search ? *options.search : list);
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const int threads =

@@ -40,6 +40,9 @@ struct RenderOptions {
   // How rays find their hits: nullptr is every object in turn (ListSearch); chapter 09's
   // BVH gives the same picture, bit for bit, faster. It must be made for this scene.
   const SceneSearch* search = nullptr;
+  // For the search made when `search` is nullptr: whether it asks the filters (filters.h)
+  // before the chapters' routines. The picture is the same either way.
+  bool filters = true;
 };
 
 struct Render {

@@ -55,13 +55,14 @@ rt::Scene read_scene_for(Job& job, const rt::ObjectKinds& more, const rt::MeshSo
 }
 
 // --accel: every object in turn ("list"), or a search the linking chapter offers.
-std::unique_ptr<rt::SceneSearch> make_search(const std::string& accel, const rt::Scene& scene,
+std::unique_ptr<rt::SceneSearch> make_search(const rt::TracerArgs& args, const rt::Scene& scene,
                                              const rt::SceneSearches& searches) {
-  if (accel == "list") return std::make_unique<rt::ListSearch>(scene);
-  const auto maker = searches.find(accel);
+  const bool filters = !args.no_filters;
+  if (args.accel == "list") return std::make_unique<rt::ListSearch>(scene, filters);
+  const auto maker = searches.find(args.accel);
   if (maker == searches.end())
-    throw rt::usage_error("--accel " + accel + ": not in this build; expected --accel list");
-  return maker->second(scene);
+    throw rt::usage_error("--accel " + args.accel + ": not in this build; expected --accel list");
+  return maker->second(scene, filters);
 }
 
 // Render: --effects, --threads and --shading as options of rt::render.
@@ -123,7 +124,7 @@ int rt::tracer_main(int argc, char** argv, const ObjectKinds& more, const MeshSo
     job.diff = args.diff;
 
     const rt::Scene scene = read_scene_for(job, more, meshes);
-    const std::unique_ptr<rt::SceneSearch> search = make_search(args.accel, scene, searches);
+    const std::unique_ptr<rt::SceneSearch> search = make_search(args, scene, searches);
     const rt::Render result = rt::render(scene, render_options(args, scene, *search));
 
     // Write: the contest's ASCII picture, the PNG, the statistics, the comparison.

@@ -12,8 +12,10 @@
 namespace rt {
 
 // The searches `--accel NAME` may choose besides "list" (every object in turn): chapter 09
-// adds "bvh". Each makes its search for one scene, which outlives it.
-using SceneSearchMaker = std::function<std::unique_ptr<SceneSearch>(const Scene& scene)>;
+// adds "bvh". Each makes its search for one scene, which outlives it, with the filters
+// (filters.h) or without (--no-filters).
+using SceneSearchMaker =
+    std::function<std::unique_ptr<SceneSearch>(const Scene& scene, bool filters)>;
 using SceneSearches = std::map<std::string, SceneSearchMaker>;
 
 // Runs `tracer` with argv; JSON scenes may use the kinds in `more` besides sphere, plane,
