@@ -51,12 +51,13 @@ inline bool clearly_missed(const Ray& ray, const Sphere& sphere, real t_min = 0)
   // the sphere at more than r (1 + 3 epsilon), a miss for any routine whose distance from
   // the centre to the line is right to within 3 epsilon of |f| + r (the reference's is).
   if (b * b - a * c < -(k_filter_guard * (b * b + a * (ff + rr)) + k_filter_tiny))
-    return true;  // the line misses it
+    return true;               // the line misses it
+  if (!(b > 0)) return false;  // towards the centre, or not clearly away: the routine decides
   const real b_error =
       k_filter_guard * (std::abs(f.x * d.x) + std::abs(f.y * d.y) + std::abs(f.z * d.z)) +
       k_filter_tiny;
   const real b_low = b - b_error;
-  if (!(b_low > 0)) return false;  // maybe moving towards the centre: the routine decides
+  if (!(b_low > 0)) return false;  // maybe moving towards the centre
   // -c_exact <= c_error - c; the root ahead is at most that over 2 b_low, or none when it is <= 0.
   return c_error - c < 2 * b_low * t_min * (1 - k_filter_t_relative);
 }
