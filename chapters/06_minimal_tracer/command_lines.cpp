@@ -55,7 +55,10 @@ CommandLine tracer_command_line(TracerArgs& args) {
 }
 
 CommandLine benchmark_command_line(BenchmarkArgs& args) {
-  CommandLine cli("ch06_benchmark", "Times test1 with the minimal tracer and the course tracer.");
+  CommandLine cli("ch06_benchmark",
+                  "Times test1 with the minimal tracer and the course tracer (the render alone, "
+                  "and the whole\nrun of the programs beside it), and the showcase at 1920 x "
+                  "1080, depth 5.");
   cli.option("--size", args.size, "N", "picture size (default 1024)", 1, k_max_square_side);
   cli.option("--runs", args.runs, "N", "runs per measurement, the median is reported (default 3)",
              1, 100);

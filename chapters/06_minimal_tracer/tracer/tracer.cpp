@@ -261,6 +261,7 @@ Render render(const Scene& scene, const RenderOptions& options) {
 
 ContestPicture to_contest_picture(const Render& render) {
   ContestPicture p{render.width, {}};
+  p.values.reserve(render.pixels.size());
   for (const radiance& c : render.pixels) p.values.push_back(255.0 * c);
   return p;
 }
