@@ -40,11 +40,12 @@ inline constexpr real k_filter_t_relative = 1e-6;
 // exact b and c lie within their error bounds of the computed ones, so the bound is taken with
 // b at its smallest and -c at its largest. About two dozen flops, no division, no square root.
 // False for NaN or infinite input (the comparisons fail): the routine decides.
-inline bool clearly_missed(const Ray& ray, const Sphere& sphere, real t_min = 0) {
-  const vec3 f = ray.origin - sphere.centre;
+// The same test with what a search computes once: a = d.d for the ray, rr = r * r for the
+// sphere (the same numbers, so the same answers).
+inline bool clearly_missed(const Ray& ray, real a, const vec3& centre, real rr, real t_min) {
+  const vec3 f = ray.origin - centre;
   const vec3& d = ray.direction;
-  const real a = glm::dot(d, d), b = glm::dot(f, d), ff = glm::dot(f, f),
-             rr = sphere.radius * sphere.radius;
+  const real b = glm::dot(f, d), ff = glm::dot(f, f);
   const real c = ff - rr;
   const real c_error = k_filter_guard * (ff + rr) + k_filter_tiny;
   // The exact discriminant is then below -7 epsilon (b^2 + a (f.f + r^2)): the line passes
@@ -60,6 +61,11 @@ inline bool clearly_missed(const Ray& ray, const Sphere& sphere, real t_min = 0)
   if (!(b_low > 0)) return false;  // maybe moving towards the centre
   // -c_exact <= c_error - c; the root ahead is at most that over 2 b_low, or none when it is <= 0.
   return c_error - c < 2 * b_low * t_min * (1 - k_filter_t_relative);
+}
+
+inline bool clearly_missed(const Ray& ray, const Sphere& sphere, real t_min = 0) {
+  return clearly_missed(ray, glm::dot(ray.direction, ray.direction), sphere.centre,
+                        sphere.radius * sphere.radius, t_min);
 }
 
 }  // namespace rt

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "06_minimal_tracer/tracer/scene.h"
 #include "rt/search.h"
@@ -29,15 +30,23 @@ class SceneSearch {
 // filters = false it asks the chapters' routines about every object (tracer --no-filters).
 class ListSearch final : public SceneSearch {
  public:
-  explicit ListSearch(const Scene& scene, bool filters = true) : scene_(scene), filters_(filters) {}
+  explicit ListSearch(const Scene& scene, bool filters = true);
   std::optional<NearestHit> nearest(const Ray& ray, const Interval& interval) const override;
   std::optional<std::size_t> first_blocker(const Ray& ray, const Interval& interval,
                                            std::size_t skip) const override;
   std::string statistics() const override;
 
  private:
+  // An object as the filtered search sees it: a sphere's centre and r^2 side by side with
+  // the others', so that a ray the filter turns away costs no call and no Hit record.
+  struct Candidate {
+    vec3 centre{};
+    real rr = 0;
+    const Sphere* sphere = nullptr;  // nullptr for any other kind of object
+  };
   const Scene& scene_;
   bool filters_;
+  std::vector<Candidate> candidates_;  // one per object, in the order of the file
 };
 
 }  // namespace rt
