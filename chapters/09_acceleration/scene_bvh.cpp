@@ -113,6 +113,16 @@ std::optional<std::size_t> BvhSearch::first_blocker(const Ray& ray, const Interv
   return primitives_[bounded_ids_[*found]].object;
 }
 
+std::unique_ptr<SceneSearch> bvh_or_list(const Scene& scene, bool filters) {
+  std::size_t primitives = 0;
+  for (const SceneObject& object : scene.objects) {
+    const TriangleMesh* mesh = std::get_if<TriangleMesh>(&object.shape);
+    primitives += mesh ? mesh->triangles.size() : 1;
+  }
+  if (primitives < k_bvh_min_primitives) return std::make_unique<ListSearch>(scene, filters);
+  return std::make_unique<BvhSearch>(scene, filters);
+}
+
 std::string BvhSearch::statistics() const {
   if (as_list_)
     return list_.statistics() + " (a BVH pays only from " + std::to_string(k_bvh_min_primitives) +

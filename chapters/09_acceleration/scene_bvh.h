@@ -6,6 +6,7 @@
 // their order inside it), so "the smaller id wins a tie" picks the same object, and the same
 // triangle of a mesh, as the list does: the picture is the list's, bit for bit.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "06_minimal_tracer/tracer/scene_search.h"
@@ -67,5 +68,9 @@ class BvhSearch final : public SceneSearch {
   Bvh bvh_;
   std::vector<Slot> slots_;  // BVH slot i
 };
+
+// What tracer --accel bvh searches with: the BVH, or for a scene of fewer than
+// k_bvh_min_primitives primitives the list itself (no BVH built, no call through it).
+std::unique_ptr<SceneSearch> bvh_or_list(const Scene& scene, bool filters);
 
 }  // namespace rt

@@ -11,7 +11,7 @@
 
 int main(int argc, char** argv) {
   const rt::SceneSearches searches{{"bvh", [](const rt::Scene& scene, bool filters) {
-                                      return std::make_unique<rt::BvhSearch>(scene, filters);
+                                      return rt::bvh_or_list(scene, filters);
                                     }}};
   return rt::tracer_main(argc, argv, rt::more_primitive_kinds(), rt::obj_mesh_sources(), searches);
 }
