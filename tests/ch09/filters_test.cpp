@@ -1,5 +1,5 @@
-// The course tracer's filters (chapter 06's tracer/filters.h, the BVH's list below a few
-// primitives) only skip work they prove cannot change the picture: every picture is the same,
+// The course tracer's filters (chapter 06's tracer/filters.h for spheres, a mesh's bounding
+// sphere) only skip work they prove cannot change the picture: every picture is the same,
 // bit for bit, with and without them (tracer --no-filters), with every effect or only those
 // the scene needs, through the list and through the BVH, on every example scene, every
 // contest scene and a few hundred seeded random contest scenes of the hard kinds.
