@@ -7,6 +7,7 @@
 // prints what it measured, the median of several runs, the ratios measured in this same run,
 // the machine, its load and the command, and never fails on a time. On a shared machine the
 // ratios and the CPU time beside each time say more than the times.
+#include <stdlib.h>  // mkdtemp
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -95,6 +96,23 @@ Run run_program(int runs, const std::string& command_line, const std::string& ou
   return {{seconds, cpu_total / runs}, renders.empty() ? 0 : renders[renders.size() / 2]};
 }
 
+// A folder of this run's own in the temporary folder (mkdtemp: no other run shares it), and
+// everything in it removed at the end, also when a measurement throws.
+struct ScratchFolder {
+  std::filesystem::path path;
+  ScratchFolder() {
+    std::string name = (std::filesystem::temp_directory_path() / "ch06_benchmark.XXXXXX").string();
+    if (!mkdtemp(name.data())) throw rt::io_error(name + ": cannot make a scratch folder");
+    path = name;
+  }
+  ~ScratchFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  ScratchFolder(const ScratchFolder&) = delete;
+  ScratchFolder& operator=(const ScratchFolder&) = delete;
+};
+
 // The first line of /proc/loadavg: how busy the machine was (others' work included).
 std::string load_average() {
   std::ifstream in("/proc/loadavg");
@@ -117,9 +135,10 @@ int main(int argc, char** argv) {
     const std::string test1_path = scenes + "/contest/test1.h";
     const std::string showcase_path = scenes + "/showcase.json";
     const int hardware = int(std::max(1u, std::thread::hardware_concurrency()));
-    const std::filesystem::path scratch = std::filesystem::temp_directory_path();
-    const std::string ascii_path = (scratch / "ch06_benchmark_test1.ap").string();
-    const std::string png_path = (scratch / "ch06_benchmark_showcase.png").string();
+    const ScratchFolder folder;
+    const std::filesystem::path& scratch = folder.path;
+    const std::string ascii_path = (scratch / "test1.ap").string();
+    const std::string png_path = (scratch / "showcase.png").string();
 
     std::printf("%s: median of %d runs; on %s; load average before: %s\n", command.c_str(), runs,
                 rt::machine_description().c_str(), load_average().c_str());
@@ -159,7 +178,7 @@ int main(int argc, char** argv) {
     const std::string sz = " --size " + std::to_string(size);
     const std::string t1 = " --threads 1", tn = " --threads " + std::to_string(hardware);
     const std::string test1 = quoted(test1_path), png = quoted(png_path);
-    const std::string text_path = (scratch / "ch06_benchmark_stdout.txt").string();
+    const std::string text_path = (scratch / "stdout.txt").string();
     Run minimal_whole, ap_one, ap_all, only_all, png_all, only_one;
     Run show_png_one, show_png_all, show_only_one, show_only_all;
     if (programs) {
@@ -171,7 +190,6 @@ int main(int argc, char** argv) {
       png_all = run_program(runs, tracer + " --png " + png + tn, text_path);
       only_one = run_program(runs, tracer + t1, text_path);
     }
-    std::filesystem::remove(ascii_path);
     const double pixels = double(size) * size;
     const auto line = [&](const char* name, const Measured& m, int threads, double rays) {
       std::printf("  %-34s %2d thread%s %8.3f s (cpu %6.3f s)", name, threads,
@@ -211,7 +229,7 @@ int main(int argc, char** argv) {
       showcase["camera"]["width"] = 1920;
       showcase["camera"]["height"] = 1080;
       showcase["depth"] = 5;
-      const std::string showcase_big = (scratch / "ch06_benchmark_showcase.json").string();
+      const std::string showcase_big = (scratch / "showcase.json").string();
       rt::write_file(showcase_big, showcase.dump(2));
       const std::string tracer = quoted(tracer_exe) + " " + quoted(showcase_big) + " --png " + png;
       show_png_one = run_program(runs, tracer + t1, text_path);
@@ -219,15 +237,12 @@ int main(int argc, char** argv) {
       const std::string render_only = quoted(tracer_exe) + " " + quoted(showcase_big);
       show_only_one = run_program(runs, render_only + t1, text_path);
       show_only_all = run_program(runs, render_only + tn, text_path);
-      std::filesystem::remove(showcase_big);
       std::printf("showcase.json at 1920 x 1080, depth 5, the whole run:\n");
       program("tracer showcase.json --png F", show_png_one, 1);
       program("tracer showcase.json --png F", show_png_all, hardware);
       program("tracer showcase.json (render only)", show_only_one, 1);
       program("tracer showcase.json (render only)", show_only_all, hardware);
     }
-    std::filesystem::remove(png_path);
-    std::filesystem::remove(text_path);
 
     std::printf("ratios, measured in this run:\n");
     std::printf("  render, one thread: course / minimal %.2fx faster (target 1.5x)\n",
