@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ctime>
 #include <limits>
 
 #include "02_sphere/sphere.h"
@@ -350,23 +349,6 @@ Leaks measure_leaks(const Variant& v, double offset, std::uint64_t seed) {
 }
 
 namespace {
-
-// The per-test times are this thread's CPU time, not wall time: on a shared machine the
-// process is often waiting for a core (a load of 10 on 2 cores while others build), and a
-// run of a few milliseconds that waits is not a slower test. What the others do to the caches
-// and the branch predictors stays in.
-class CpuTimer {
- public:
-  double seconds() const { return now() - start_; }
-
- private:
-  static double now() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-  }
-  double start_ = now();
-};
 
 // The timing set: the first k_timing_cases inputs that hit (in T, about 100 to 200 KB: in
 // the L2 cache), each run going over them k_timing_passes times.

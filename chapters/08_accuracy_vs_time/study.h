@@ -4,6 +4,7 @@
 // self-intersection, time. Every input is exactly representable in float, so that float and
 // double answer the same question and the reference is exact for both.
 #include <cstdint>
+#include <ctime>  // clock_gettime, CLOCK_THREAD_CPUTIME_ID (POSIX)
 #include <string>
 #include <vector>
 
@@ -104,6 +105,23 @@ struct Timing {
 Timing measure_time(const Variant& v, const std::vector<SphereCase>& s,
                     const std::vector<PlaneCase>& p, const std::vector<TriangleCase>& t,
                     bool shuffled, int runs);
+
+// This thread's CPU time since construction, which every time above is: not wall time, since
+// on a shared machine the process is often waiting for a core (a load of 10 on 2 cores while
+// others build), and a run of a few milliseconds that waits is not a slower test. What the
+// others do to the caches and the branch predictors stays in.
+class CpuTimer {
+ public:
+  double seconds() const { return now() - start_; }
+
+ private:
+  static double now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  }
+  double start_ = now();
+};
 
 // The machine's scalar rates in ns per operation, measured with independent chains: one
 // addition or multiplication (of a multiply-add mix), one division, one square root.

@@ -1,5 +1,8 @@
 # The chapter's exercise: the ray-box slab test (box.h), its naive variant and the measurement.
 rt_chapter(NUMBER 09 NAME acceleration SOURCES box.cpp FRAMEWORK box_variants.cpp DEPENDS rt_ch01 rt_ch09_bvh)
+# The chapter's program compares the BVH's slab test with chapter 08's scalar bound (study.h);
+# only the program: the chapter's tests and mistakes need nothing of chapter 08.
+target_link_libraries(ch09_acceleration PRIVATE rt_ch08)
 
 # Chapter 09: acceleration. For now it is where the course tracer is made: `tracer` needs every
 # chapter's shapes (02-05, 07's cylinders, cones and tori) and chapter 06's shading, so it is

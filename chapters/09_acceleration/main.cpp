@@ -8,8 +8,10 @@
 #include "01_rays/render.h"
 #include "06_minimal_tracer/tracer/tracer.h"
 #include "07_more_primitives/more_primitives.h"
+#include "08_accuracy_vs_time/study.h"
 #include "09_acceleration/box.h"
 #include "09_acceleration/box_variants.h"
+#include "09_acceleration/bvh.h"
 #include "09_acceleration/obj_mesh.h"
 #include "09_acceleration/scene_bvh.h"
 #include "rt/cli.h"
@@ -122,6 +124,52 @@ void measure_cost() {
       rt::machine_description().c_str());
 }
 
+// Step 3, continued: may_enter (bvh.h), the slab test a traversal runs at every node, against
+// chapter 08's scalar bound (study.h): its FLOPs at the rate this core adds and multiplies.
+// Counted on the hit path, per axis: 2 subtractions (near - o, far - o), 2 multiplications by
+// 1 / d, 2 for the slack (k_bvh_span_slack |t|; |t| is a sign bit, not counted), 1 subtraction
+// and 1 addition to widen: 8, so 24 (comparisons and selects are not counted).
+constexpr int k_may_enter_flops = 24;
+// As chapter 08 times its variants: a set in the L2 cache (2048 x 56 bytes), many passes per run,
+// this thread's CPU time, the median run.
+constexpr std::size_t k_bound_rays = 2048;
+constexpr int k_bound_passes = 64, k_bound_runs = 9;
+
+void measure_may_enter_bound() {
+  const rt::Box box{{-0.5, -0.35, -0.45}, {0.5, 0.35, 0.45}};
+  // Rays that enter the box, their reciprocals computed once per ray, as a traversal does.
+  std::vector<rt::BvhRay> rays;
+  for (const rt::Ray& ray : rt::rays_at_box_edges(box, {3, 2.5, 4}, 1.5, 4 * k_bound_rays, 0x09e2))
+    if (rays.size() < k_bound_rays && rt::may_enter(rt::BvhRay(ray), box, 0, rt::k_infinity))
+      rays.emplace_back(ray);
+  std::vector<double> ns;
+  volatile int checksum = 0;
+  for (int run = 0; run < k_bound_runs; ++run) {
+    rt::study::CpuTimer timer;
+    int entered = 0;
+    for (int pass = 0; pass < k_bound_passes; ++pass) {
+      // Each pass reads the rays and the box again: the compiler cannot fold the passes.
+      asm volatile("" : : "g"(rays.data()) : "memory");
+      for (const rt::BvhRay& ray : rays) entered += rt::may_enter(ray, box, 0, rt::k_infinity);
+    }
+    ns.push_back(timer.seconds() * 1e9 / (double(rays.size()) * k_bound_passes));
+    checksum = checksum + entered;
+  }
+  std::sort(ns.begin(), ns.end());
+  const double measured_ns = ns[ns.size() / 2];
+  rt::study::Variant slab;
+  slab.precision = "double";
+  slab.flops = k_may_enter_flops;
+  const rt::study::MachineRates machine = rt::study::measure_machine(k_bound_runs);
+  const double bound_ns = rt::study::scalar_bound_ns(slab, machine);
+  std::printf(
+      "  may_enter (bvh.h, the BVH traversal's test): %.2f ns per test over %zu rays that "
+      "enter (thread CPU time, median of %d runs of %d passes); scalar bound %d FLOPs x %.3f "
+      "ns = %.2f ns (chapter 08); measured / bound %.2f\n",
+      measured_ns, rays.size(), k_bound_runs, k_bound_passes, k_may_enter_flops, machine.flop_ns,
+      bound_ns, measured_ns / bound_ns);
+}
+
 // Step 4: models from OBJ files (scenes/models.json) rendered by the course tracer through the
 // BVH, and through every object in turn: the same picture, bit for bit, in less time.
 void render_models(const std::string& path) {
@@ -158,6 +206,7 @@ int main(int argc, char** argv) {
     const double render_ms = render_boxes(boxes, width, height);
     measure_grazing_misses();
     measure_cost();
+    measure_may_enter_bound();
     render_models(models);
     std::printf(
         "ch09_acceleration: %zu boxes by the slab test, %d x %d rays -> %s in %.0f ms; "
