@@ -263,192 +263,275 @@ ReportSetup read_report_setup(const std::string& path) {
   return setup;
 }
 
-std::string write_report(const ReportSetup& setup,
-                         const std::map<std::string, ChapterProgress>& chapters,
-                         const std::vector<TestResult>& framework, const std::string& out_dir) {
-  const fs::path out = fs::absolute(out_dir).lexically_normal();
-  const fs::path source = fs::absolute(setup.source_dir).lexically_normal();
-  const fs::path docs_images = source / "docs" / "images";
-  // Only what this page made before is removed: the folder may hold the student's own files.
+namespace {
+
+// Where the page is written and what it shows and links to.
+struct Places {
+  fs::path out;          // the page's folder
+  fs::path source;       // the sources, which its links point into
+  fs::path docs_images;  // the reference pictures
+};
+
+// Totals over the chapters, for the summary at the top.
+struct Totals {
+  int tests = 0, passed = 0;            // exercise tests
+  int pictures = 0, pictures_same = 0;  // pictures compared pixel by pixel (plots aside)
+};
+
+// Only what this page made before is removed: the folder may hold the student's own files.
+void clear_made_folders(const fs::path& out) {
   for (const char* made : {"yours", "reference", "difference"}) fs::remove_all(out / made);
   fs::create_directories(out / "reference");
   fs::create_directories(out / "difference");
+}
 
+// The short commit of the sources, "... with local changes" when tracked files differ.
+std::string source_commit(const fs::path& source) {
   std::string commit = first_line_of("git -C " + shell_quote(source.string()) +
                                      " rev-parse --short=12 HEAD 2>/dev/null");
-  if (commit.empty())
-    commit = "unknown (not a git checkout)";
-  else if (!first_line_of("git -C " + shell_quote(source.string()) +
-                          " status --porcelain --untracked-files=no 2>/dev/null")
-                .empty())
+  if (commit.empty()) return "unknown (not a git checkout)";
+  if (!first_line_of("git -C " + shell_quote(source.string()) +
+                     " status --porcelain --untracked-files=no 2>/dev/null")
+           .empty())
     commit += " with local changes";
+  return commit;
+}
 
-  std::ostringstream body;
-  std::ostringstream nav;
-  int total = 0, passed = 0, pictures_total = 0, pictures_same = 0;
-  for (const ReportChapter& chapter : setup.chapters) {
-    const std::string id = "ch" + chapter.number;
-    const auto found = chapters.find(id);
-    const ChapterProgress progress = found == chapters.end() ? ChapterProgress{} : found->second;
-    const std::string status = status_of(id, progress);
-    std::string status_class = status;
-    std::replace(status_class.begin(), status_class.end(), ' ', '-');
-    total += progress.tests;
-    passed += progress.passed;
-    const fs::path page = source / "docs" / (chapter.folder + ".md");
-    const std::string title =
-        "Chapter " + chapter.number + ": " + chapter.folder.substr(chapter.folder.find('_') + 1);
+// A link to a section of the sources' pages ("docs/NN_page.md#section").
+std::string section_link(const std::string& section, const Places& at) {
+  return "<a href=\"" + html(link_to(at.source, at.out) + "/" + section) + "\">" + html(section) +
+         "</a>";
+}
 
-    nav << "<li><a href=\"#" << id << "\">" << html(title) << "</a>: " << status_label(status)
-        << ", " << progress.passed << " of " << progress.tests << " tests pass</li>\n";
-    body << "<section class=\"chapter " << status_class << "\" id=\"" << id << "\" data-status=\""
-         << status << "\" data-tests=\"" << progress.tests << "\" data-passed=\"" << progress.passed
-         << "\">\n<h2><a href=\"" << html(link_to(page, out)) << "\">" << html(title)
-         << "</a> <span class=\"status\">" << status_label(status) << "</span></h2>\n";
-    body << "<p class=\"tests\">" << progress.passed << " of " << progress.tests
-         << " exercise tests pass.</p>\n";
-    if (!progress.wrong.empty()) {
-      // Many tests of one mistake print the same hint: each hint once, with its tests.
-      std::vector<std::pair<std::string, std::vector<std::string>>> by_hint;
-      for (std::size_t i = 0; i < progress.wrong.size(); ++i) {
-        auto same = std::find_if(by_hint.begin(), by_hint.end(),
-                                 [&](const auto& h) { return h.first == progress.hints[i]; });
-        if (same == by_hint.end()) same = by_hint.insert(by_hint.end(), {progress.hints[i], {}});
-        same->second.push_back(progress.wrong[i]);
-      }
-      body << "<p>" << progress.wrong.size()
-           << " tests fail on results; the first hint each printed:</p>\n";
-      for (const auto& [hint, tests] : by_hint) {
-        body << "<div class=\"failing\">";
-        if (!hint.empty())
-          body << "<p class=\"hint\">" << linked(hint, source, out) << "</p>";
-        else
-          body << "<p class=\"hint\">(no hint printed)</p>";
-        body << "<p>FAILING with this hint (" << tests.size() << "):</p><ul>";
-        for (const std::string& t : tests) body << "<li>" << html(t) << "</li>";
-        body << "</ul></div>\n";
-      }
-      body << "<p>See all they print: <code>ctest --test-dir " << html(setup.build_dir) << " -L "
-           << id << " --output-on-failure</code></p>\n";
-    }
-    if (!progress.missing.empty()) {
-      body << "<ul class=\"exercises\">\n";
-      for (const Unimplemented& u : progress.missing) {
-        if ("ch" + u.chapter == id)
-          body << "<li>NOT IMPLEMENTED: <code>" << html(u.function) << "</code>; read <a href=\""
-               << html(link_to(source, out) + "/" + u.section) << "\">" << html(u.section)
-               << "</a></li>\n";
-        else
-          body << "<li>Waiting for <code>" << html(u.function) << "</code> (chapter "
-               << html(u.chapter) << "'s exercise)</li>\n";
-      }
-      body << "</ul>\n";
-    }
-
-    // The pictures: the chapter run into yours/NN, each beside the reference of its name.
-    const fs::path yours_dir = out / "yours" / chapter.number;
-    const Run run = run_chapter(chapter, yours_dir);
-    std::vector<std::string> names;
-    if (fs::is_directory(docs_images))
-      for (const auto& entry : fs::directory_iterator(docs_images)) {
-        const std::string name = entry.path().filename().string();
-        const std::string ext = entry.path().extension().string();
-        if (name.rfind(chapter.number + "_", 0) == 0 && (ext == ".png" || ext == ".svg"))
-          names.push_back(name);
-      }
-    for (const auto& entry : fs::directory_iterator(yours_dir)) {
-      const std::string name = entry.path().filename().string();
-      const std::string ext = entry.path().extension().string();
-      if ((ext == ".png" || ext == ".svg") &&
-          std::find(names.begin(), names.end(), name) == names.end())
-        names.push_back(name);
-    }
-    std::sort(names.begin(), names.end());
-    std::vector<Picture> pictures;
-    int rendered = 0, same = 0, plots = 0;
-    for (const std::string& name : names) {
-      pictures.push_back(
-          compare_picture(name, docs_images / name, yours_dir / name, out / "difference" / name));
-      const Picture& p = pictures.back();
-      if (p.reference) fs::copy_file(docs_images / name, out / "reference" / name);
-      rendered += p.yours;
-      same += p.compared && p.differing == 0;
-      plots += p.plot;
-    }
-    pictures_total += int(pictures.size()) - plots;
-    pictures_same += same;
-    // Why the chapter's pictures are missing: once for the chapter, briefly for each picture.
-    std::string why_not = "not rendered: the chapter's program ran but did not write it.";
-    std::string chapter_note;
-    if (!run.stopped_at.empty()) {
-      const Unimplemented& u = run.stopped_at.front();
-      why_not = "not rendered: waits for <code>" + html(u.function) + "</code> (chapter " +
-                html(u.chapter) + "'s exercise).";
-      chapter_note = "Not rendered yet: the chapter's program stops at <code>" + html(u.function) +
-                     "</code>, chapter " + html(u.chapter) + "'s exercise (read <a href=\"" +
-                     html(link_to(source, out) + "/" + u.section) + "\">" + html(u.section) +
-                     "</a>); its pictures appear once that is written.";
-    } else if (run.exit_code != 0) {
-      why_not = "not rendered: the chapter's program failed.";
-      chapter_note = "The chapter's program failed (exit code " + std::to_string(run.exit_code) +
-                     "): <code>" + html(run.last_error) +
-                     "</code>; all it printed is in <code>yours/" + chapter.number + "/</code>.";
-    }
-    body << "<p class=\"run\">" << names.size() << (names.size() == 1 ? " picture" : " pictures");
-    if (!names.empty()) {
-      body << ", " << rendered << " rendered, " << same << " the same as the reference";
-      if (plots) body << " (and " << plots << " plots, compared by eye)";
-    }
-    body << ".";
-    if (!chapter_note.empty()) body << " " << chapter_note;
-    body << "</p>\n";
-    for (const Picture& p : pictures) {
-      const std::string& name = p.name;
-      std::string verdict;
-      if (!p.yours && p.plot && run.exit_code == 0)
-        verdict =
-            "a plot the chapter's program does not write: a benchmark of the chapter "
-            "makes it, which the page does not run (it measures times).";
-      else if (!p.yours)
-        verdict = why_not;
-      else if (!p.reference)
-        verdict = "no reference picture of this name in docs/images.";
-      else if (p.compared && p.differing == 0)
-        verdict = "the same as the reference: 0 of " + std::to_string(p.pixels) + " pixels differ.";
-      else if (p.compared)
-        verdict = std::to_string(p.differing) + " of " + std::to_string(p.pixels) +
-                  " pixels differ; the largest difference is " + std::to_string(p.largest) +
-                  " of 255.";
-      else
-        verdict = html(p.note) + ".";
-      body << "<div class=\"picture\" data-name=\"" << html(name) << "\" data-rendered=\""
-           << (p.yours ? "yes" : "no") << "\" data-differing=\""
-           << (p.compared ? std::to_string(p.differing) : std::string("-")) << "\">\n<h3>"
-           << html(name) << "</h3>\n<p class=\"verdict\">" << verdict << "</p>\n";
-      body << "<div class=\"trio\">\n";
-      const auto figure = [&](bool present, const std::string& src, const std::string& caption,
-                              const std::string& absent) {
-        body << "<figure>";
-        if (present)
-          body << "<img src=\"" << html(src) << "\" alt=\"" << html(caption + ": " + name) << "\">";
-        else
-          body << "<div class=\"missing\">" << absent << "</div>";
-        body << "<figcaption>" << caption << "</figcaption></figure>\n";
-      };
-      figure(p.yours, "yours/" + chapter.number + "/" + name, "yours", "not rendered");
-      figure(p.reference, "reference/" + name, "reference (docs/images)", "no reference");
-      if (p.plot)
-        figure(false, "", "difference", "a plot: compare it by eye");
-      else
-        figure(p.compared && p.differing > 0, "difference/" + name,
-               "difference, |yours - reference| x 10",
-               p.compared ? "none: the pictures are the same" : "not compared");
-      body << "</div>\n</div>\n";
-    }
-    body << "</section>\n";
+// Many tests of one mistake print the same hint: each hint once, with its tests, in the order
+// the hints first appear.
+std::vector<std::pair<std::string, std::vector<std::string>>> tests_by_hint(
+    const ChapterProgress& progress) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> by_hint;
+  for (std::size_t i = 0; i < progress.wrong.size(); ++i) {
+    auto same = std::find_if(by_hint.begin(), by_hint.end(),
+                             [&](const auto& h) { return h.first == progress.hints[i]; });
+    if (same == by_hint.end()) same = by_hint.insert(by_hint.end(), {progress.hints[i], {}});
+    same->second.push_back(progress.wrong[i]);
   }
+  return by_hint;
+}
 
-  std::ostringstream page;
+void write_failing_tests(std::ostream& body, const std::string& id, const ChapterProgress& progress,
+                         const std::string& build_dir, const Places& at) {
+  body << "<p>" << progress.wrong.size()
+       << " tests fail on results; the first hint each printed:</p>\n";
+  for (const auto& [hint, tests] : tests_by_hint(progress)) {
+    body << "<div class=\"failing\">";
+    if (!hint.empty())
+      body << "<p class=\"hint\">" << linked(hint, at.source, at.out) << "</p>";
+    else
+      body << "<p class=\"hint\">(no hint printed)</p>";
+    body << "<p>FAILING with this hint (" << tests.size() << "):</p><ul>";
+    for (const std::string& t : tests) body << "<li>" << html(t) << "</li>";
+    body << "</ul></div>\n";
+  }
+  body << "<p>See all they print: <code>ctest --test-dir " << html(build_dir) << " -L " << id
+       << " --output-on-failure</code></p>\n";
+}
+
+void write_unfinished_exercises(std::ostream& body, const std::string& id,
+                                const std::vector<Unimplemented>& missing, const Places& at) {
+  body << "<ul class=\"exercises\">\n";
+  for (const Unimplemented& u : missing) {
+    if ("ch" + u.chapter == id)
+      body << "<li>NOT IMPLEMENTED: <code>" << html(u.function) << "</code>; read "
+           << section_link(u.section, at) << "</li>\n";
+    else
+      body << "<li>Waiting for <code>" << html(u.function) << "</code> (chapter " << html(u.chapter)
+           << "'s exercise)</li>\n";
+  }
+  body << "</ul>\n";
+}
+
+// The chapter's exercise tests: how many pass, the failing ones by hint, the unwritten
+// exercises.
+void write_tests(std::ostream& body, const std::string& id, const ChapterProgress& progress,
+                 const std::string& build_dir, const Places& at) {
+  body << "<p class=\"tests\">" << progress.passed << " of " << progress.tests
+       << " exercise tests pass.</p>\n";
+  if (!progress.wrong.empty()) write_failing_tests(body, id, progress, build_dir, at);
+  if (!progress.missing.empty()) write_unfinished_exercises(body, id, progress.missing, at);
+}
+
+bool is_picture_file(const fs::path& path) {
+  const std::string ext = path.extension().string();
+  return ext == ".png" || ext == ".svg";
+}
+
+// The chapter's reference pictures (docs/images/NN_*) and whatever else it rendered, sorted.
+std::vector<std::string> picture_names(const std::string& number, const fs::path& docs_images,
+                                       const fs::path& yours_dir) {
+  std::vector<std::string> names;
+  if (fs::is_directory(docs_images))
+    for (const auto& entry : fs::directory_iterator(docs_images)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(number + "_", 0) == 0 && is_picture_file(entry.path())) names.push_back(name);
+    }
+  for (const auto& entry : fs::directory_iterator(yours_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (is_picture_file(entry.path()) && std::find(names.begin(), names.end(), name) == names.end())
+      names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// Each picture beside its reference, which is copied next to the page.
+std::vector<Picture> compare_pictures(const std::vector<std::string>& names,
+                                      const fs::path& yours_dir, const Places& at) {
+  std::vector<Picture> pictures;
+  for (const std::string& name : names) {
+    pictures.push_back(compare_picture(name, at.docs_images / name, yours_dir / name,
+                                       at.out / "difference" / name));
+    if (pictures.back().reference)
+      fs::copy_file(at.docs_images / name, at.out / "reference" / name);
+  }
+  return pictures;
+}
+
+// Why the chapter's pictures are missing: once for the chapter (empty when it ran), briefly
+// for each picture.
+struct WhyNotRendered {
+  std::string picture = "not rendered: the chapter's program ran but did not write it.";
+  std::string chapter;
+};
+
+WhyNotRendered why_not_rendered(const Run& run, const std::string& number, const Places& at) {
+  WhyNotRendered why;
+  if (!run.stopped_at.empty()) {
+    const Unimplemented& u = run.stopped_at.front();
+    why.picture = "not rendered: waits for <code>" + html(u.function) + "</code> (chapter " +
+                  html(u.chapter) + "'s exercise).";
+    why.chapter = "Not rendered yet: the chapter's program stops at <code>" + html(u.function) +
+                  "</code>, chapter " + html(u.chapter) + "'s exercise (read " +
+                  section_link(u.section, at) + "); its pictures appear once that is written.";
+  } else if (run.exit_code != 0) {
+    why.picture = "not rendered: the chapter's program failed.";
+    why.chapter = "The chapter's program failed (exit code " + std::to_string(run.exit_code) +
+                  "): <code>" + html(run.last_error) +
+                  "</code>; all it printed is in <code>yours/" + number + "/</code>.";
+  }
+  return why;
+}
+
+// "N pictures, R rendered, S the same as the reference ...", and why they are not rendered.
+void write_pictures_summary(std::ostream& body, const std::vector<Picture>& pictures,
+                            const std::string& chapter_note) {
+  int rendered = 0, same = 0, plots = 0;
+  for (const Picture& p : pictures) {
+    rendered += p.yours;
+    same += p.compared && p.differing == 0;
+    plots += p.plot;
+  }
+  body << "<p class=\"run\">" << pictures.size()
+       << (pictures.size() == 1 ? " picture" : " pictures");
+  if (!pictures.empty()) {
+    body << ", " << rendered << " rendered, " << same << " the same as the reference";
+    if (plots) body << " (and " << plots << " plots, compared by eye)";
+  }
+  body << ".";
+  if (!chapter_note.empty()) body << " " << chapter_note;
+  body << "</p>\n";
+}
+
+// One line on a picture: missing and why, or how far it is from the reference.
+std::string verdict_of(const Picture& p, const Run& run, const std::string& why_not) {
+  if (!p.yours && p.plot && run.exit_code == 0)
+    return "a plot the chapter's program does not write: a benchmark of the chapter "
+           "makes it, which the page does not run (it measures times).";
+  if (!p.yours) return why_not;
+  if (!p.reference) return "no reference picture of this name in docs/images.";
+  if (p.compared && p.differing == 0)
+    return "the same as the reference: 0 of " + std::to_string(p.pixels) + " pixels differ.";
+  if (p.compared)
+    return std::to_string(p.differing) + " of " + std::to_string(p.pixels) +
+           " pixels differ; the largest difference is " + std::to_string(p.largest) + " of 255.";
+  return html(p.note) + ".";
+}
+
+// One of the three pictures side by side, or what stands in its place.
+void write_figure(std::ostream& body, const std::string& name, bool present, const std::string& src,
+                  const std::string& caption, const std::string& absent) {
+  body << "<figure>";
+  if (present)
+    body << "<img src=\"" << html(src) << "\" alt=\"" << html(caption + ": " + name) << "\">";
+  else
+    body << "<div class=\"missing\">" << absent << "</div>";
+  body << "<figcaption>" << caption << "</figcaption></figure>\n";
+}
+
+// A picture: its name and verdict, then yours, the reference and their difference.
+void write_picture(std::ostream& body, const Picture& p, const std::string& number,
+                   const std::string& verdict) {
+  const std::string& name = p.name;
+  body << "<div class=\"picture\" data-name=\"" << html(name) << "\" data-rendered=\""
+       << (p.yours ? "yes" : "no") << "\" data-differing=\""
+       << (p.compared ? std::to_string(p.differing) : std::string("-")) << "\">\n<h3>" << html(name)
+       << "</h3>\n<p class=\"verdict\">" << verdict << "</p>\n";
+  body << "<div class=\"trio\">\n";
+  write_figure(body, name, p.yours, "yours/" + number + "/" + name, "yours", "not rendered");
+  write_figure(body, name, p.reference, "reference/" + name, "reference (docs/images)",
+               "no reference");
+  if (p.plot)
+    write_figure(body, name, false, "", "difference", "a plot: compare it by eye");
+  else
+    write_figure(body, name, p.compared && p.differing > 0, "difference/" + name,
+                 "difference, |yours - reference| x 10",
+                 p.compared ? "none: the pictures are the same" : "not compared");
+  body << "</div>\n</div>\n";
+}
+
+// The pictures: the chapter run into yours/NN, each beside the reference of its name.
+void write_pictures(std::ostream& body, const ReportChapter& chapter, const Places& at,
+                    Totals& totals) {
+  const fs::path yours_dir = at.out / "yours" / chapter.number;
+  const Run run = run_chapter(chapter, yours_dir);
+  const std::vector<Picture> pictures =
+      compare_pictures(picture_names(chapter.number, at.docs_images, yours_dir), yours_dir, at);
+  for (const Picture& p : pictures) {
+    totals.pictures += !p.plot;
+    totals.pictures_same += p.compared && p.differing == 0;
+  }
+  const WhyNotRendered why = why_not_rendered(run, chapter.number, at);
+  write_pictures_summary(body, pictures, why.chapter);
+  for (const Picture& p : pictures)
+    write_picture(body, p, chapter.number, verdict_of(p, run, why.picture));
+}
+
+// A chapter: its line in the contents, and its section (heading, tests, pictures).
+void write_chapter(std::ostream& nav, std::ostream& body, const ReportChapter& chapter,
+                   const ChapterProgress& progress, const std::string& build_dir, const Places& at,
+                   Totals& totals) {
+  const std::string id = "ch" + chapter.number;
+  const std::string status = status_of(id, progress);
+  std::string status_class = status;
+  std::replace(status_class.begin(), status_class.end(), ' ', '-');
+  totals.tests += progress.tests;
+  totals.passed += progress.passed;
+  const fs::path page = at.source / "docs" / (chapter.folder + ".md");
+  const std::string title =
+      "Chapter " + chapter.number + ": " + chapter.folder.substr(chapter.folder.find('_') + 1);
+
+  nav << "<li><a href=\"#" << id << "\">" << html(title) << "</a>: " << status_label(status) << ", "
+      << progress.passed << " of " << progress.tests << " tests pass</li>\n";
+  body << "<section class=\"chapter " << status_class << "\" id=\"" << id << "\" data-status=\""
+       << status << "\" data-tests=\"" << progress.tests << "\" data-passed=\"" << progress.passed
+       << "\">\n<h2><a href=\"" << html(link_to(page, at.out)) << "\">" << html(title)
+       << "</a> <span class=\"status\">" << status_label(status) << "</span></h2>\n";
+  write_tests(body, id, progress, build_dir, at);
+  write_pictures(body, chapter, at, totals);
+  body << "</section>\n";
+}
+
+// The page's head and header: when and from what it was made, the totals.
+void write_header(std::ostream& page, const ReportSetup& setup, const std::string& commit,
+                  const Totals& totals) {
   page << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        << "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
        << "<title>intersect: your progress and pictures</title>\n<style>" << k_style
@@ -457,30 +540,63 @@ std::string write_report(const ReportSetup& setup,
        << "<p class=\"made\">Made " << now_utc() << " from commit " << html(commit)
        << ", build <code>" << html(setup.build_dir) << "</code> (" << html(setup.build)
        << "), compiler " << html(setup.compiler) << ".</p>\n"
-       << "<p class=\"summary\">" << passed << " of " << total << " exercise tests pass; "
-       << pictures_same << " of " << pictures_total
+       << "<p class=\"summary\">" << totals.passed << " of " << totals.tests
+       << " exercise tests pass; " << totals.pictures_same << " of " << totals.pictures
        << " pictures are the same as the reference (plots aside).</p>\n";
-  int framework_failed = 0;
-  for (const TestResult& t : framework) framework_failed += !t.passed;
-  if (framework_failed) {
-    page << "<p class=\"framework\"><strong>" << framework_failed
-         << " framework tests fail</strong> (not your exercise; please report it):</p>\n<ul>\n";
-    for (const TestResult& t : framework)
-      if (!t.passed) page << "<li>" << html(t.name) << "</li>\n";
-    page << "</ul>\n";
+}
+
+// Listed first: they are not the student's.
+void write_framework_failures(std::ostream& page, const std::vector<TestResult>& framework) {
+  int failed = 0;
+  for (const TestResult& t : framework) failed += !t.passed;
+  if (!failed) return;
+  page << "<p class=\"framework\"><strong>" << failed
+       << " framework tests fail</strong> (not your exercise; please report it):</p>\n<ul>\n";
+  for (const TestResult& t : framework)
+    if (!t.passed) page << "<li>" << html(t.name) << "</li>\n";
+  page << "</ul>\n";
+}
+
+// Whole or not at all: a reader never sees half a page.
+void write_file_atomically(const fs::path& path, const std::string& text) {
+  fs::path partial = path;
+  partial += ".partial";
+  {
+    std::ofstream file(partial, std::ios::binary);
+    file << text;
+    if (!file.flush()) throw io_error(partial.string() + ": cannot be written");
   }
+  fs::rename(partial, path);
+}
+
+}  // namespace
+
+std::string write_report(const ReportSetup& setup,
+                         const std::map<std::string, ChapterProgress>& chapters,
+                         const std::vector<TestResult>& framework, const std::string& out_dir) {
+  Places at;
+  at.out = fs::absolute(out_dir).lexically_normal();
+  at.source = fs::absolute(setup.source_dir).lexically_normal();
+  at.docs_images = at.source / "docs" / "images";
+  clear_made_folders(at.out);
+  const std::string commit = source_commit(at.source);
+
+  std::ostringstream nav, body;
+  Totals totals;
+  for (const ReportChapter& chapter : setup.chapters) {
+    const auto found = chapters.find("ch" + chapter.number);
+    write_chapter(nav, body, chapter, found == chapters.end() ? ChapterProgress{} : found->second,
+                  setup.build_dir, at, totals);
+  }
+
+  std::ostringstream page;
+  write_header(page, setup, commit, totals);
+  write_framework_failures(page, framework);
   page << "<nav><ul>\n"
        << nav.str() << "</ul></nav>\n</header>\n<main>\n"
        << body.str() << "</main>\n</body>\n</html>\n";
-
-  const fs::path index = out / "index.html";
-  const fs::path partial = out / "index.html.partial";
-  {
-    std::ofstream file(partial, std::ios::binary);
-    file << page.str();
-    if (!file.flush()) throw io_error(partial.string() + ": cannot be written");
-  }
-  fs::rename(partial, index);
+  const fs::path index = at.out / "index.html";
+  write_file_atomically(index, page.str());
   return index.string();
 }
 
