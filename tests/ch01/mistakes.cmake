@@ -124,7 +124,7 @@ rt_mistake(CHAPTER 01 NAME y_flip_off_by_one FILE rays.cpp
   REPLACE "const real v = 1 - 2 * (real(y) + real(0.5)) / real(camera.height);"
           "const real v = 2 * (real(camera.height - y) + real(0.5)) / real(camera.height) - 1;"
   TEST "the centre pixel of an odd-sized image looks along forward"
-  HINT "your v is one row off")
+  HINT "your v is one row off, v = 1 - 2 .y - 0.5. / height .*y flipped as height - y")
 rt_mistake(CHAPTER 01 NAME eye_not_copied FILE rays.cpp
   REPLACE "frame.eye = spec.eye;" ""
   TEST "the frame keeps the eye and the image size"
@@ -204,3 +204,55 @@ rt_mistake(CHAPTER 01 NAME eye_subtracted FILE rays.cpp
   REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye, glm::normalize(through - camera.eye)};"
   TEST "the centre pixel of an odd-sized image looks along forward"
   HINT "the eye subtracted")
+
+# --- issue 15: a mutation sweep's slips (one of each kind a line of primary_ray allows) ---
+rt_mistake(CHAPTER 01 NAME quarter_pixel FILE rays.cpp
+  REPLACE "(real(x) + real(0.5))" "(real(x) + real(0.25))"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "in every pixel your ray passes x . 0.25, where the pixel's centre is x . 0.5")
+rt_mistake(CHAPTER 01 NAME v_minus_half FILE rays.cpp
+  REPLACE "(real(y) + real(0.5))" "(real(y) - real(0.5))"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "your v is one row off, v = 1 - 2 .y - 0.5. / height")
+rt_mistake(CHAPTER 01 NAME xy_exchanged FILE rays.cpp
+  REPLACE "2 * (real(x) + real(0.5)) / real(camera.width) - 1;" "2 * (real(y) + real(0.5)) / real(camera.width) - 1;"
+          "1 - 2 * (real(y) + real(0.5)) / real(camera.height);" "1 - 2 * (real(x) + real(0.5)) / real(camera.height);"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "your u is computed from the row y and v from the column x, x and y exchanged")
+rt_mistake(CHAPTER 01 NAME xy_exchanged_with_sizes FILE rays.cpp
+  REPLACE "2 * (real(x) + real(0.5)) / real(camera.width) - 1;" "2 * (real(y) + real(0.5)) / real(camera.height) - 1;"
+          "1 - 2 * (real(y) + real(0.5)) / real(camera.height);" "1 - 2 * (real(x) + real(0.5)) / real(camera.width);"
+  TEST "the top row looks up and the bottom row looks down"
+  HINT "x and y exchanged .with their sizes.")
+rt_mistake(CHAPTER 01 NAME u_plus_one FILE rays.cpp
+  REPLACE "/ real(camera.width) - 1;" "/ real(camera.width) + 1;"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "your u is 2 .x . 0.5. / width . 1, the - 1 written . 1")
+rt_mistake(CHAPTER 01 NAME v_one_plus FILE rays.cpp
+  REPLACE "const real v = 1 - 2 *" "const real v = 1 + 2 *"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "your v is 1 . 2 .y . 0.5. / height, the minus written")
+rt_mistake(CHAPTER 01 NAME u_precedence FILE rays.cpp
+  REPLACE "2 * (real(x) + real(0.5)) / real(camera.width) - 1;" "2 * (real(x) + real(0.5)) / (real(camera.width) - 1);"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "the - 1 inside the division")
+rt_mistake(CHAPTER 01 NAME v_precedence FILE rays.cpp
+  REPLACE "1 - 2 * (real(y) + real(0.5)) / real(camera.height);" "(1 - 2 * (real(y) + real(0.5))) / real(camera.height);"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "the 1 inside the division")
+rt_mistake(CHAPTER 01 NAME u_centre_over_width_minus_one FILE rays.cpp
+  REPLACE "(real(x) + real(0.5)) / real(camera.width)" "(real(x) + real(0.5)) / real(camera.width - 1)"
+  TEST "the centre pixel of an odd-sized image looks along forward"
+  HINT "the pixel's centre over width - 1")
+rt_mistake(CHAPTER 01 NAME right_from_look_at FILE rays.cpp
+  REPLACE "glm::cross(frame.forward, spec.up)" "glm::cross(spec.look_at, spec.up)"
+  TEST "right is forward x up, normalized: perpendicular to the view and to the given up, to the image's right"
+  HINT "your right is normalize.look_at x up.")
+rt_mistake(CHAPTER 01 NAME up_from_given_up FILE rays.cpp
+  REPLACE "glm::cross(frame.right, frame.forward)" "glm::cross(frame.right, spec.up)"
+  TEST "up' is right x forward: perpendicular to the view, on the side of the given up"
+  HINT "your up' is right x up, with the given up where forward was meant")
+rt_mistake(CHAPTER 01 NAME direction_forward FILE rays.cpp
+  REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye, camera.forward};"
+  TEST "the top row looks up and the bottom row looks down"
+  HINT "every ray of yours is forward, whatever the pixel")

@@ -109,6 +109,8 @@ enum class Slip {
   w_without_h,
   w_tan_of_scaled_angle,
   size_swapped,
+  right_from_look_at,
+  up_from_given_up,
   // primary_ray
   pixel_corner,
   y_not_flipped,
@@ -131,6 +133,14 @@ enum class Slip {
   forward_left_out,
   right_up_swapped,
   eye_subtracted,
+  u_plus_one,
+  v_one_plus,
+  xy_exchanged,
+  xy_exchanged_with_sizes,
+  u_precedence,
+  v_precedence,
+  u_centre_over_width_minus_one,
+  direction_forward,
 };
 
 const std::initializer_list<Slip> k_point_slips = {Slip::point_direction_normalized,
@@ -164,15 +174,38 @@ const std::initializer_list<Slip> k_frame_slips = {Slip::forward_not_normalized,
                                                    Slip::aspect_integer_division,
                                                    Slip::w_without_h,
                                                    Slip::w_tan_of_scaled_angle,
-                                                   Slip::size_swapped};
-const std::initializer_list<Slip> k_ray_slips = {
-    Slip::pixel_corner,         Slip::y_not_flipped,    Slip::x_flipped,
-    Slip::half_sizes_ignored,   Slip::eye_added,        Slip::direction_not_normalized,
-    Slip::origin_not_eye,       Slip::edges_to_edges,   Slip::u_edges_to_edges,
-    Slip::v_edges_to_edges,     Slip::v_over_width,     Slip::u_over_height,
-    Slip::y_flip_off_by_one,    Slip::w_h_swapped,      Slip::u_factor_two_missing,
-    Slip::v_factor_two_missing, Slip::u_int_division,   Slip::v_int_division,
-    Slip::forward_left_out,     Slip::right_up_swapped, Slip::eye_subtracted};
+                                                   Slip::size_swapped,
+                                                   Slip::right_from_look_at,
+                                                   Slip::up_from_given_up};
+const std::initializer_list<Slip> k_ray_slips = {Slip::pixel_corner,
+                                                 Slip::y_not_flipped,
+                                                 Slip::x_flipped,
+                                                 Slip::half_sizes_ignored,
+                                                 Slip::eye_added,
+                                                 Slip::direction_not_normalized,
+                                                 Slip::origin_not_eye,
+                                                 Slip::edges_to_edges,
+                                                 Slip::u_edges_to_edges,
+                                                 Slip::v_edges_to_edges,
+                                                 Slip::v_over_width,
+                                                 Slip::u_over_height,
+                                                 Slip::y_flip_off_by_one,
+                                                 Slip::w_h_swapped,
+                                                 Slip::u_factor_two_missing,
+                                                 Slip::v_factor_two_missing,
+                                                 Slip::u_int_division,
+                                                 Slip::v_int_division,
+                                                 Slip::forward_left_out,
+                                                 Slip::right_up_swapped,
+                                                 Slip::eye_subtracted,
+                                                 Slip::u_plus_one,
+                                                 Slip::v_one_plus,
+                                                 Slip::xy_exchanged,
+                                                 Slip::xy_exchanged_with_sizes,
+                                                 Slip::u_precedence,
+                                                 Slip::v_precedence,
+                                                 Slip::u_centre_over_width_minus_one,
+                                                 Slip::direction_forward};
 std::vector<Slip> all_camera_slips() {
   std::vector<Slip> slips(k_frame_slips);
   slips.insert(slips.end(), k_ray_slips.begin(), k_ray_slips.end());
@@ -289,6 +322,26 @@ const char* name_of(Slip s) {
       return "direction not normalized";
     case Slip::origin_not_eye:
       return "origin (0, 0, 0)";
+    case Slip::right_from_look_at:
+      return "right = normalize(look_at x up)";
+    case Slip::up_from_given_up:
+      return "up' = right x up";
+    case Slip::u_plus_one:
+      return "u = 2 (x + 0.5) / width + 1";
+    case Slip::v_one_plus:
+      return "v = 1 + 2 (y + 0.5) / height";
+    case Slip::xy_exchanged:
+      return "u from y, v from x";
+    case Slip::xy_exchanged_with_sizes:
+      return "u from y / height, v from x / width";
+    case Slip::u_precedence:
+      return "u = 2 (x + 0.5) / (width - 1)";
+    case Slip::v_precedence:
+      return "v = (1 - 2 (y + 0.5)) / height";
+    case Slip::u_centre_over_width_minus_one:
+      return "u = 2 (x + 0.5) / (width - 1) - 1";
+    case Slip::direction_forward:
+      return "direction = forward";
   }
   return "?";
 }
@@ -427,8 +480,8 @@ std::string hint_of(Slip s) {
              "width" +
              rays;
     case Slip::y_flip_off_by_one:
-      return "hint: your v is one row off: y flipped as height - y instead of height - 1 - y; "
-             "v = 1 - 2 (y + 0.5) / height" +
+      return "hint: your v is one row off, v = 1 - 2 (y - 0.5) / height (y - 0.5 for y + 0.5, "
+             "or y flipped as height - y instead of height - 1 - y): v = 1 - 2 (y + 0.5) / height" +
              rays;
     case Slip::w_h_swapped:
       return "hint: your ray goes through forward + u h right + v w up', w and h swapped: u "
@@ -521,6 +574,49 @@ std::string hint_of(Slip s) {
              rays;
     case Slip::origin_not_eye:
       return "hint: your ray starts at (0, 0, 0): every primary ray starts at camera.eye" + rays;
+    case Slip::right_from_look_at:
+      return "hint: your right is normalize(look_at x up), the point look_at where the view "
+             "direction was meant: right = normalize(forward x up), forward = normalize(look_at "
+             "- eye)" +
+             frame;
+    case Slip::up_from_given_up:
+      return "hint: your up' is right x up, with the given up where forward was meant: up' = "
+             "right x forward (perpendicular to both)" +
+             frame;
+    case Slip::u_plus_one:
+      return "hint: your u is 2 (x + 0.5) / width + 1, the - 1 written + 1: u then runs over [1, "
+             "3], off the image; u = 2 (x + 0.5) / width - 1 maps the columns onto [-1, 1]" +
+             rays;
+    case Slip::v_one_plus:
+      return "hint: your v is 1 + 2 (y + 0.5) / height, the minus written +: v then runs over [1, "
+             "3], off the image; v = 1 - 2 (y + 0.5) / height maps the rows onto [1, -1]" +
+             rays;
+    case Slip::xy_exchanged:
+      return "hint: your u is computed from the row y and v from the column x, x and y "
+             "exchanged: u = 2 (x + 0.5) / width - 1 goes with the column x, v = 1 - 2 (y + 0.5) "
+             "/ height with the row y" +
+             rays;
+    case Slip::xy_exchanged_with_sizes:
+      return "hint: your u is 2 (y + 0.5) / height - 1 and v is 1 - 2 (x + 0.5) / width, x and y "
+             "exchanged (with their sizes): u goes with the column x and width, v with the row y "
+             "and height" +
+             rays;
+    case Slip::u_precedence:
+      return "hint: your u is 2 (x + 0.5) / (width - 1), the - 1 inside the division (a missing "
+             "pair of brackets): u = 2 (x + 0.5) / width - 1, the 1 subtracted after dividing" +
+             rays;
+    case Slip::v_precedence:
+      return "hint: your v is (1 - 2 (y + 0.5)) / height, the 1 inside the division (brackets "
+             "around 1 - 2 (y + 0.5)): v = 1 - 2 (y + 0.5) / height, only 2 (y + 0.5) is divided" +
+             rays;
+    case Slip::u_centre_over_width_minus_one:
+      return "hint: your u is 2 (x + 0.5) / (width - 1) - 1, the pixel's centre over width - 1: "
+             "with x + 0.5 the columns span width, u = 2 (x + 0.5) / width - 1" +
+             rays;
+    case Slip::direction_forward:
+      return "hint: every ray of yours is forward, whatever the pixel: the direction is "
+             "normalize(forward + u w right + v h up'), through the pixel's own (u, v)" +
+             rays;
   }
   return "";
 }
@@ -561,13 +657,15 @@ CameraFrame model_frame(const CameraSpec& spec, Slip s) {
                                                : spec.look_at - spec.eye;
   if (s == Slip::forward_reversed) f.forward = -f.forward;
   if (s != Slip::forward_not_normalized) f.forward = glm::normalize(f.forward);
-  f.right =
-      s == Slip::left_handed ? glm::cross(spec.up, f.forward) : glm::cross(f.forward, spec.up);
+  f.right = s == Slip::left_handed          ? glm::cross(spec.up, f.forward)
+            : s == Slip::right_from_look_at ? glm::cross(spec.look_at, spec.up)
+                                            : glm::cross(f.forward, spec.up);
   if (s == Slip::right_from_zero_up) f.right = glm::cross(f.forward, vec3(0));
   if (s != Slip::right_not_normalized) f.right = glm::normalize(f.right);
   f.up = s == Slip::up_not_orthogonalized ? glm::normalize(spec.up)
          : s == Slip::up_as_given         ? spec.up
          : s == Slip::up_flipped          ? glm::cross(f.forward, f.right)
+         : s == Slip::up_from_given_up    ? glm::cross(f.right, spec.up)
                                           : glm::cross(f.right, f.forward);
   const real fov = radians(spec.vertical_fov_degrees);
   f.half_height = s == Slip::degrees_as_radians ? std::tan(spec.vertical_fov_degrees / 2)
@@ -609,6 +707,13 @@ Ray model_ray(const CameraFrame& c, int x, int y, Slip s) {
   if (s == Slip::v_factor_two_missing) v = 1 - py / down;
   if (s == Slip::u_int_division) u = real((2 * x + 1) / c.width) - 1;
   if (s == Slip::v_int_division) v = 1 - real((2 * y + 1) / c.height);
+  if (s == Slip::u_plus_one) u = 2 * px / across + 1;
+  if (s == Slip::v_one_plus) v = 1 + 2 * py / down;
+  if (s == Slip::xy_exchanged) u = 2 * py / across - 1, v = 1 - 2 * px / down;
+  if (s == Slip::xy_exchanged_with_sizes) u = 2 * py / down - 1, v = 1 - 2 * px / across;
+  if (s == Slip::u_precedence) u = 2 * px / (across - 1);
+  if (s == Slip::v_precedence) v = (1 - 2 * py) / down;
+  if (s == Slip::u_centre_over_width_minus_one) u = 2 * px / (across - 1) - 1;
   real w = s == Slip::half_sizes_ignored ? 1 : c.half_width;
   real h = s == Slip::half_sizes_ignored ? 1 : c.half_height;
   if (s == Slip::w_h_swapped) std::swap(w, h);
@@ -617,6 +722,7 @@ Ray model_ray(const CameraFrame& c, int x, int y, Slip s) {
                                                : c.forward + (u * w) * c.right + (v * h) * c.up;
   if (s == Slip::eye_added) through += c.eye;
   if (s == Slip::eye_subtracted) through -= c.eye;
+  if (s == Slip::direction_forward) through = c.forward;
   if (s != Slip::direction_not_normalized) through = glm::normalize(through);
   return {s == Slip::origin_not_eye ? vec3(0, 0, 0) : c.eye, through};
 }
@@ -798,18 +904,43 @@ std::string ray_shape(const std::vector<PixelCase>& cases, const std::vector<Ray
                               ") of " + std::to_string(c.spec.width) + " x " +
                               std::to_string(c.spec.height) + " your ray passes ";
     // The column (row) whose centre the ray passes: u = 2 (x' + 0.5) / width - 1.
-    const auto off = [](real got_index, int index, const char* unit) -> std::string {
+    const auto off = [&](real got_index, int index, const char* unit) -> std::string {
       const real shift = got_index - real(index);
       if (std::abs(shift) < k_pixel_shift_tolerance) return "";
+      // The point x + a of the pixel the ray passes (the centre is a = 0.5): when a is a
+      // quarter step within the pixel and the same on every case, it is what the code added.
+      const bool columns = std::string(unit) == "column";
+      const real within = real(0.5) + shift;
+      const auto within_of = [&](std::size_t j) {
+        const PlanePoint q = plane_point(cases[j], got[j]);
+        return columns ? (q.u + 1) * real(cases[j].spec.width) / 2 - real(cases[j].x)
+                       : (1 - q.v) * real(cases[j].spec.height) / 2 - real(cases[j].y);
+      };
+      bool same_everywhere =
+          std::abs(4 * within - std::round(4 * within)) < k_pixel_shift_tolerance && within >= -1 &&
+          within <= 2;
+      for (std::size_t j = 0; j < cases.size() && same_everywhere; ++j)
+        same_everywhere = std::abs(within_of(j) - within) < k_pixel_shift_tolerance;
+      std::string point;
+      if (same_everywhere) {
+        const real quarter = std::round(4 * within) / 4;  // printed without its rounding
+        const std::string letter = columns ? "x" : "y";
+        const std::string at = quarter == 0  ? letter
+                               : quarter < 0 ? letter + " - " + num(-quarter)
+                                             : letter + " + " + num(quarter);
+        point = ": in every pixel your ray passes " + at + (quarter == 0 ? ", its corner" : "") +
+                ", where the pixel's centre is " + letter + " + 0.5";
+      }
       const real halves = 2 * shift;
       if (std::abs(halves - std::round(halves)) < k_pixel_shift_tolerance) {
         const real n = std::round(std::abs(halves)) / 2;
         const std::string amount = n == real(0.5) ? std::string("half a ")
                                    : n == 1       ? std::string("one ")
                                                   : num(n) + " ";
-        return ": " + amount + unit + (n > 1 ? "s " : " ") + (shift > 0 ? "further along" : "back");
+        return point + ": " + amount + unit + (n > 1 ? "s " : " ") +
+               (shift > 0 ? "further along" : "back");
       }
-      return "";
+      return point;
     };
     if (!u_ok && v_ok) {
       const real column = (g.u + 1) * real(c.spec.width) / 2 - real(0.5);
