@@ -260,3 +260,23 @@ rt_mistake(CHAPTER 03 NAME direction_scaled_wrong_way FILE plane.cpp
           "const int k = direction_in_range ? 0 : -std::ilogb(steep);"
   TEST "a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does"
   HINT "a direction scaled the wrong way, dir' = dir 2\\^\\+k")
+
+# --- issue 15: a mutation sweep's slips (a quantity left unscaled, an exponent's sign, t <= 0) ---
+rt_mistake(CHAPTER 03 NAME normal_left_unscaled FILE plane.cpp
+  REPLACE "const vec3 n = in_range ? plane.normal : scale_by_power_of_two(plane.normal, exponent);"
+          "const vec3 n = plane.normal;"
+  TEST "tiny and huge plane normals still give the right hit and a unit normal"
+  HINT "your answers are those of d scaled by 2.-e with n left as given")
+rt_mistake(CHAPTER 03 NAME direction_exponent_sign FILE plane.cpp
+  REPLACE "scale_by_power_of_two(ray.direction, -k)" "scale_by_power_of_two(ray.direction, k)"
+  TEST "a direction 1e-300 short or 1e100 long hits a tiny or huge plane where the unit-sized one does"
+  HINT "your answers are those of dir' = dir 2.\\+k, the direction scaled with the wrong sign of k")
+rt_mistake(CHAPTER 03 NAME t_zero_and_negative_refused FILE plane.cpp
+  REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;"
+          "if (t <= 0 || !interval.contains(t) || !std::isfinite(t)) return std::nullopt;"
+  TEST "front_face is true exactly when the ray arrives on the side the normal points to"
+  HINT "you miss exactly the hits at t <= 0")
+rt_mistake(CHAPTER 03 NAME front_refused_as_parallel FILE plane.cpp
+  REPLACE "if (approach == 0) return std::nullopt;" "if (approach <= 0) return std::nullopt;"
+  TEST "a ray straight down hits the floor below its origin"
+  HINT "you miss exactly the hits from the front .n.dir < 0.*only n.dir == 0 is one")

@@ -81,6 +81,8 @@ enum class Slip {
   denominator_unscaled_dir,     // n.dir with the dir as given, t = t' 2^-k still
   direction_scaled_wrong_way,   // dir' = dir 2^+k, t = t' 2^+k: consistent, but under/overflows
   normal_scaled_wrong_way,      // n 2^+e instead of 2^-e
+  normal_not_scaled,            // n as given, d scaled by 2^-e: another plane
+  direction_only_wrong_way,     // dir' = dir 2^+k, t = t' 2^-k: the direction's exponent's sign
   distance_not_scaled,          // n scaled, d as given
   distance_scaled_wrong_way,    // n 2^-e, d 2^+e
   direction_not_scaled,         // n.dir in plain double for a tiny or huge dir
@@ -186,7 +188,7 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   const int e = in_range                                ? 0
                 : slip == Slip::normal_scaled_wrong_way ? std::ilogb(largest)
                                                         : -std::ilogb(largest);
-  vec3 n = scale_by_power_of_two(plane.normal, e);
+  vec3 n = slip == Slip::normal_not_scaled ? plane.normal : scale_by_power_of_two(plane.normal, e);
   real d = slip == Slip::distance_not_scaled         ? plane.distance
            : slip == Slip::distance_scaled_wrong_way ? std::ldexp(plane.distance, -e)
                                                      : std::ldexp(plane.distance, e);
@@ -198,7 +200,8 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   const int k = direction_in_range                         ? 0
                 : slip == Slip::direction_scaled_wrong_way ? -std::ilogb(steep)
                                                            : std::ilogb(steep);
-  const vec3 dir = scale_by_power_of_two(ray.direction, -k);
+  const vec3 dir =
+      scale_by_power_of_two(ray.direction, slip == Slip::direction_only_wrong_way ? k : -k);
 
   const bool swapped = slip == Slip::denominator_with_origin || slip == Slip::o_and_dir_swapped;
   const real approach =
@@ -426,6 +429,17 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "hint: your answers are those of n scaled by 2^-e and d by 2^+e, the opposite power: "
        "(s n, d / s) is another plane; scale d by the same power of two as n, (s n, s d); "
        "see " +
+           k_sec_scale},
+      {Slip::normal_not_scaled,
+       "hint: your answers are those of d scaled by 2^-e with n left as given: (n, s d) is "
+       "another plane; scale n by the same power of two, n' = n 2^-e, d' = d 2^-e, and use n' "
+       "and d' throughout; see " +
+           k_sec_scale},
+      {Slip::direction_only_wrong_way,
+       "hint: your answers are those of dir' = dir 2^+k, the direction scaled with the wrong "
+       "sign of k (k = ilogb(largest |dir_i|)) while t = t' 2^-k is undone rightly: a tiny dir "
+       "becomes tinier (0), a huge one infinite. dir' = dir 2^-k (std::ldexp(x, -k)), then "
+       "t = t' 2^-k; see " +
            k_sec_scale},
       {Slip::direction_not_scaled,
        "hint: your answers are those of n.dir in plain double for a tiny or huge dir: n.dir "
@@ -744,8 +758,10 @@ inline const std::vector<CaseKind>& case_kinds() {
       {"from behind the plane (n.dir > 0)",
        "a plane is hit from both sides; only n.dir == 0 is a miss, front_face tells the side",
        k_sec_side, [](const SeenCase& c) { return approach_sign(c.scene) > 0; }},
-      {"from the front (n.dir < 0)", "front_face = (n.dir < 0)", k_sec_side,
-       [](const SeenCase& c) { return approach_sign(c.scene) < 0; }},
+      {"from the front (n.dir < 0)",
+       "front_face = (n.dir < 0), and the test for a miss: only n.dir == 0 is one, a plane is hit "
+       "from both sides",
+       k_sec_side, [](const SeenCase& c) { return approach_sign(c.scene) < 0; }},
       {"on a tiny normal (largest |n_i| below 1e-100)",
        "the step that scales n and d (and every use of the scaled n')", k_sec_scale,
        [=](const SeenCase& c) { return tiny(c.scene.plane.normal); }},
@@ -780,6 +796,11 @@ inline const std::vector<CaseKind>& case_kinds() {
        k_sec_side,
        [=](const SeenCase& c) {
          return expected_t(c, [](real t, const Interval&) { return t == 0; });
+       }},
+      {"at t <= 0 (behind the origin, or at it)",
+       "t <= 0 counts where the interval includes it: only the interval decides", k_sec_side,
+       [=](const SeenCase& c) {
+         return expected_t(c, [](real t, const Interval&) { return t <= 0; });
        }},
       {"at a closed end of the interval", "a closed end includes its t (interval.contains)",
        k_sec_hit,
