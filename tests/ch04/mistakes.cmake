@@ -197,3 +197,27 @@ rt_mistake(CHAPTER 04 NAME axis_of_direction FILE triangle_implicit.cpp
   REPLACE "const int axis = dominant_axis(plane.normal);" "const int axis = dominant_axis(ray.direction);"
   TEST "triangles with a zero normal component are hit: the projection must drop the dominant axis"
   HINT "the dominant axis of the ray's direction")
+
+# --- issue 15: a mutation sweep's slips (the margin's length of a corner, the edge function) ---
+rt_mistake(CHAPTER 04 NAME margin_length_of_corner FILE triangle_implicit.cpp
+  REPLACE "-margin * glm::length(to - from)" "-margin * glm::length(to)"
+  TEST "the margin is a distance from each edge's line, whatever the edge's length"
+  HINT "your margin is multiplied by .b. for the edge ab .the length of a corner")
+rt_mistake(CHAPTER 04 NAME margin_length_of_from FILE triangle_implicit.cpp
+  REPLACE "-margin * glm::length(to - from)" "-margin * glm::length(from)"
+  TEST "the margin is a distance from each edge's line, whatever the edge's length"
+  HINT "your margin is multiplied by .a. for the edge ab")
+rt_mistake(CHAPTER 04 NAME edge_function_plus FILE triangle_implicit.cpp
+  REPLACE "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);"
+          "return (b.x - a.x) * (p.y - a.y) + (b.y - a.y) * (p.x - a.x);"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
+  HINT "a . where the cross product has a -")
+rt_mistake(CHAPTER 04 NAME edge_function_xy_swapped FILE triangle_implicit.cpp
+  REPLACE "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);"
+          "return (b.x - a.x) * (p.x - a.x) - (b.y - a.y) * (p.y - a.y);"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
+  HINT "x and y of p - a exchanged")
+rt_mistake(CHAPTER 04 NAME orientation_inverted FILE triangle_implicit.cpp
+  REPLACE "const real orientation = area > 0 ? 1 : -1;" "const real orientation = area > 0 ? -1 : 1;"
+  TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
+  HINT "your orientation has the opposite of the area's sign")

@@ -372,14 +372,29 @@ std::string inside_localised(const std::vector<InsideCase>& cases, const std::ve
   const vec2 shift{5.5, -3.25};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const InsideCase& c = cases[i];
-    if (inside_triangle_2d(c.p + shift, c.a + shift, c.b + shift, c.c + shift, c.margin) != got[i])
+    if (inside_triangle_2d(c.p + shift, c.a + shift, c.b + shift, c.c + shift, c.margin) == got[i])
+      continue;
+    // One more number before blaming the edge function: with margin 0 does moving change
+    // anything? If it never does, the margin term is what depends on where the triangle is.
+    bool moves_without_margin = false;
+    for (const InsideCase& d : cases)
+      moves_without_margin = moves_without_margin ||
+                             inside_triangle_2d(d.p + shift, d.a + shift, d.b + shift, d.c + shift,
+                                                0) != inside_triangle_2d(d.p, d.a, d.b, d.c, 0);
+    if (!moves_without_margin && c.margin > 0)
       return "hint: your answer changes when p and the corners are all moved by " + str2(shift) +
-             ": for p = " + str2(c.p) + " it is " + (got[i] ? "true" : "false") + ", moved it is " +
-             (got[i] ? "false" : "true") +
-             ". An edge function has only differences of coordinates, E_ab(p) = (b.x - a.x)(p.y "
-             "- a.y) - (b.y - a.y)(p.x - a.x): somewhere a coordinate (or the wrong one, y for "
-             "x) stands where p - a belongs; see "
-             "docs/04_triangle_implicit.md#inside-with-edge-functions";
+             ": for p = " + str2(c.p) + " with margin " + num(c.margin) + " it is " +
+             (got[i] ? "true" : "false") + ", moved it is " + (got[i] ? "false" : "true") +
+             "; with margin 0 moving changes none of your answers, so your margin term depends on "
+             "where the corners are: -margin * |b - a| uses the edge b - a, a difference of "
+             "corners (not |b| or |a|); see docs/04_triangle_implicit.md#the-seam-margin";
+    return "hint: your answer changes when p and the corners are all moved by " + str2(shift) +
+           ": for p = " + str2(c.p) + " it is " + (got[i] ? "true" : "false") + ", moved it is " +
+           (got[i] ? "false" : "true") +
+           ". An edge function has only differences of coordinates, E_ab(p) = (b.x - a.x)(p.y "
+           "- a.y) - (b.y - a.y)(p.x - a.x): somewhere a coordinate (or the wrong one, y for "
+           "x) stands where p - a belongs; see "
+           "docs/04_triangle_implicit.md#inside-with-edge-functions";
   }
   bool centroid_inside = false;
   for (const bool clockwise : {false, true}) {
@@ -462,10 +477,25 @@ void check_inside_cases(const std::string& property, const std::vector<InsideCas
                         const std::vector<Slip>& slips, const std::string& otherwise) {
   std::vector<bool> got;
   for (const InsideCase& c : cases) got.push_back(inside_triangle_2d(c.p, c.a, c.b, c.c, c.margin));
+  // A model must also give your answers on a grid of probe points around the test triangle
+  // (margin 0, both windings): two slips that both say "outside" for every case of a test (an
+  // inverted orientation, an edge function with + for -) differ there. The grid and the corners
+  // are dyadic, so every edge function on it is exact, in any order of operations.
+  std::vector<InsideCase> probes;
+  for (int i = -1; i <= 9; ++i)
+    for (int j = -4; j <= 7; ++j)
+      probes.push_back({{0.5 * i, 0.5 * j}, k_a, k_b, k_c, 0, false, "a probe"});
+  probes = both_windings(probes);
+  std::vector<bool> probe_got;
+  for (const InsideCase& c : probes) probe_got.push_back(inside_triangle_2d(c.p, c.a, c.b, c.c, 0));
   const auto reproduces = [&](Slip s) {
     for (std::size_t i = 0; i < cases.size(); ++i)
       if (test::model_inside_2d(cases[i].p, cases[i].a, cases[i].b, cases[i].c, cases[i].margin,
                                 s) != got[i])
+        return false;
+    for (std::size_t i = 0; i < probes.size(); ++i)
+      if (test::model_inside_2d(probes[i].p, probes[i].a, probes[i].b, probes[i].c, 0, s) !=
+          probe_got[i])
         return false;
     return true;
   };
@@ -505,8 +535,12 @@ const std::vector<Slip> k_inside_slips = {Slip::inside_ccw_only,
                                           Slip::inside_one_edge_length,
                                           Slip::edge_x_from_b,
                                           Slip::edge_y_from_b,
+                                          Slip::edge_plus,
+                                          Slip::edge_xy_swapped,
                                           Slip::inside_orientation_inverted,
-                                          Slip::inside_margin_divided};
+                                          Slip::inside_margin_divided,
+                                          Slip::inside_margin_length_of_to,
+                                          Slip::inside_margin_length_of_from};
 
 vec2 at(const vec3& w) { return w.x * k_a + w.y * k_b + w.z * k_c; }
 

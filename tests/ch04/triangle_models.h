@@ -56,6 +56,10 @@ enum class Slip {
   edge_y_from_b,
   inside_orientation_inverted,
   inside_margin_divided,
+  inside_margin_length_of_to,    // margin * |to|, the corner's distance from the origin
+  inside_margin_length_of_from,  // margin * |from|
+  edge_plus,                     // (b.x - a.x)(p.y - a.y) + (b.y - a.y)(p.x - a.x)
+  edge_xy_swapped,               // (b.x - a.x)(p.x - a.x) - (b.y - a.y)(p.y - a.y)
   // implicit::intersect
   wrong_axis_dropped,
   margin_absolute,
@@ -150,6 +154,24 @@ inline std::string hint_of(Slip s) {
              "edge inside. The edges go round the triangle, E_ab(p), E_bc(p), E_ca(p); see " +
              page + "#inside-with-edge-functions";
     }
+    case Slip::inside_margin_length_of_to:
+    case Slip::inside_margin_length_of_from:
+      return std::string("hint: your margin is multiplied by |") +
+             (s == Slip::inside_margin_length_of_to ? "b" : "a") +
+             "| for the edge ab (the length of a corner, its distance from the origin), not by "
+             "the edge's length |b - a|: compare orientation * E_ab(p) >= -margin * |b - a|, a "
+             "difference of corners, so that moving the triangle changes nothing; see " +
+             page + "#the-seam-margin";
+    case Slip::edge_plus:
+      return "hint: your edge function is (b.x - a.x)(p.y - a.y) + (b.y - a.y)(p.x - a.x), a + "
+             "where the cross product has a -: E_ab(p) = (b.x - a.x)(p.y - a.y) - (b.y - a.y)(p.x "
+             "- a.x), the 2D cross product (b - a) x (p - a); see " +
+             page + "#inside-with-edge-functions";
+    case Slip::edge_xy_swapped:
+      return "hint: your edge function is (b.x - a.x)(p.x - a.x) - (b.y - a.y)(p.y - a.y), x and "
+             "y of p - a exchanged (a dot product's pattern): E_ab(p) = (b.x - a.x)(p.y - a.y) - "
+             "(b.y - a.y)(p.x - a.x), each x times the other's y; see " +
+             page + "#inside-with-edge-functions";
     case Slip::inside_one_edge_length:
       return "hint: your margin is multiplied by |b - a| for every edge: each edge function is "
              "compared with -margin times ITS edge's length, |b - a| for ab, |c - b| for bc, "
@@ -403,6 +425,8 @@ inline vec2 model_drop_axis(const vec3& p, int axis, Slip s) {
 inline real model_edge_function(const vec2& a, const vec2& b, const vec2& p, Slip s) {
   if (s == Slip::edge_x_from_b) return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - b.x);
   if (s == Slip::edge_y_from_b) return (b.x - a.x) * (p.y - b.y) - (b.y - a.y) * (p.x - a.x);
+  if (s == Slip::edge_plus) return (b.x - a.x) * (p.y - a.y) + (b.y - a.y) * (p.x - a.x);
+  if (s == Slip::edge_xy_swapped) return (b.x - a.x) * (p.x - a.x) - (b.y - a.y) * (p.y - a.y);
   return edge_function(a, b, p);
 }
 
@@ -416,12 +440,14 @@ inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const v
   const auto within = [&](const vec2& from, const vec2& to) {
     const real lhs = s == Slip::inside_always ? std::abs(edge_function(from, to, p))
                                               : orientation * model_edge_function(from, to, p, s);
-    const real rhs = s == Slip::inside_one_edge_length       ? -m * glm::length(b - a)
-                     : s == Slip::inside_margin_divided      ? -m / glm::length(to - from)
-                     : s == Slip::inside_margin_unscaled     ? -m
-                     : s == Slip::inside_margin_added        ? m * glm::length(to - from)
-                     : s == Slip::inside_margin_edge_squared ? -m * glm::dot(to - from, to - from)
-                                                             : -m * glm::length(to - from);
+    const real rhs = s == Slip::inside_one_edge_length         ? -m * glm::length(b - a)
+                     : s == Slip::inside_margin_divided        ? -m / glm::length(to - from)
+                     : s == Slip::inside_margin_length_of_to   ? -m * glm::length(to)
+                     : s == Slip::inside_margin_length_of_from ? -m * glm::length(from)
+                     : s == Slip::inside_margin_unscaled       ? -m
+                     : s == Slip::inside_margin_added          ? m * glm::length(to - from)
+                     : s == Slip::inside_margin_edge_squared   ? -m * glm::dot(to - from, to - from)
+                                                               : -m * glm::length(to - from);
     return s == Slip::inside_strict ? lhs > rhs : lhs >= rhs;
   };
   return (s == Slip::inside_skips_ab ||
