@@ -63,6 +63,10 @@ enum class Slip {
   enter_clipped_by_min,  // min(t_enter, interval.min)
   exit_clipped_by_max,   // max(t_exit, interval.max)
   empty_before_clip,     // t_enter <= t_exit tested before clipping, the clipped span returned
+  // t < 0 refused by the slab test itself, and the empty test before the slack
+  exit_behind_refused,   // || t_exit < 0: a box behind the origin missed whatever the interval
+  enter_behind_refused,  // || t_enter < 0: an origin inside the box (or a box behind) missed
+  empty_before_slack,    // t_enter <= t_exit tested before the ends are moved outward
 };
 
 // The models enlarge each end by 2 gamma(3) |t|, gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2)): the
@@ -111,6 +115,7 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
              : slip == Slip::exit_overwritten ? t_far
                                               : std::min(t_exit, t_far);
   }
+  if (slip == Slip::empty_before_slack && !(t_enter <= t_exit)) return std::nullopt;
   if (slip == Slip::scaled_enlargement) {
     t_enter *= 1 - k_model_slack;
     t_exit *= 1 + k_model_slack;
@@ -133,6 +138,8 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
                      : slip == Slip::empty_before_clip ? !(t_enter <= t_exit)
                                                        : !(span.t_enter <= span.t_exit);
   if (empty) return std::nullopt;
+  if (slip == Slip::exit_behind_refused && t_exit < 0) return std::nullopt;
+  if (slip == Slip::enter_behind_refused && t_enter < 0) return std::nullopt;
   return span;
 }
 
@@ -298,6 +305,21 @@ inline const std::vector<KnownMistake>& known_mistakes() {
        "unchecked: test the clipped ends, max(t_enter, interval.min) <= min(t_exit, "
        "interval.max); see " +
            k_sec_exercise},
+      {Slip::exit_behind_refused,
+       "hint: you miss a box behind the origin (t_exit < 0) even where the interval asks for "
+       "t <= 0, as a test t_exit < 0 in the slab test does: only the interval decides which t "
+       "count (Interval::in_front() starts at 0 itself); see " +
+           k_sec_exercise},
+      {Slip::enter_behind_refused,
+       "hint: you miss every span with t_enter < 0 (an origin inside the box, a box behind it), "
+       "as a test t_enter < 0 in the slab test does: only the interval decides which t count, "
+       "and t_enter = max(t_enter, interval.min) clips the rest; see " +
+           k_sec_exercise},
+      {Slip::empty_before_slack,
+       "hint: you test t_enter <= t_exit before moving the ends outward: a ray that grazes an "
+       "edge has ends that cross by a rounding error, and it is then missed. Move t_enter down "
+       "and t_exit up by 2 gamma(3) |t| first, then clip and compare; see " +
+           k_sec_fix},
       {Slip::no_enlargement,
        "hint: your answers are the naive slab test's: rounded t_enter and t_exit compared as "
        "they come miss a ray that grazes an edge; move t_enter down and t_exit up by 2 gamma(3) "

@@ -4,8 +4,10 @@
 // typical mistakes (box_models.h).
 #include "09_acceleration/box.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,8 @@ const std::vector<Case>& probes() {
       {{{-3.25, -0.5, -4.5}, {1, 0.5, 0.75}}, k_box},
       // A finite interval.max inside the span: clipping decides t_exit.
       {{{2, 3, 1}, {-0.45, -0.31, -0.72}}, k_box, Interval::closed(0, 4.5)},
+      // A box behind the origin, asked for with every t: a hit at t < 0.
+      {{{2, 3, 1}, {0.45, 0.31, 0.72}}, k_box, Interval::closed(-k_infinity, k_infinity)},
       // Along x only, through a box flat in x: the one slab gives t_enter == t_exit = 3.125.
       {{{-2, 1, -2}, {0.8, 0, 0}},
        {{0.5, 0.5, -3}, {0.5, 1.75, -1.5}},
@@ -102,6 +106,50 @@ void check(Failures& failures, const Case& c, const std::string& otherwise) {
 
 void expect_none(const Failures& failures) {
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
+}
+
+// How far your ends move outward, relative to |t|: the median over the ends the interval does
+// not clip of (naive end - your t_enter) / |naive end| (and your t_exit - naive end for the
+// exit), the naive end being the page's steps in double without the enlargement. A median, so
+// that the last-bit differences of another order of operations do not move it.
+std::optional<real> median_slack(const std::vector<Case>& cases) {
+  std::vector<real> shares;
+  for (const Case& c : cases) {
+    const std::optional<BoxSpan> got = intersect(c.ray, c.box, c.interval);
+    const std::optional<BoxSpan> naive = intersect_naive(c.ray, c.box, c.interval);
+    if (!got || !naive || !std::isfinite(got->t_enter) || !std::isfinite(got->t_exit)) continue;
+    if (naive->t_enter > c.interval.min && naive->t_enter != 0 && std::isfinite(naive->t_enter))
+      shares.push_back((naive->t_enter - got->t_enter) / std::abs(naive->t_enter));
+    if (naive->t_exit < c.interval.max && naive->t_exit != 0 && std::isfinite(naive->t_exit))
+      shares.push_back((got->t_exit - naive->t_exit) / std::abs(naive->t_exit));
+  }
+  if (shares.empty()) return std::nullopt;
+  std::nth_element(shares.begin(), shares.begin() + std::ptrdiff_t(shares.size() / 2),
+                   shares.end());
+  return shares[shares.size() / 2];
+}
+
+// A slack that moves the ends outward, but by less than the contract's 2 gamma(3) |t| (with
+// room for the median's rounding): named by its size. Empty for any other slack.
+constexpr real k_slack_below_share = 0.75;
+std::string small_slack_hint(const std::optional<real>& slack) {
+  if (!slack || !(*slack > 0) || !(*slack < k_slack_below_share * k_model_slack)) return "";
+  constexpr real u = k_epsilon / 2;  // the unit roundoff
+  const auto gamma_of = [](int n) { return n * u / (1 - n * u); };
+  // Within a sixth of a candidate: the candidates below are at least a third apart.
+  const auto about = [&](real x) { return std::abs(*slack - x) <= x / 6; };
+  const std::string which =
+      about(gamma_of(3)) ? ": gamma(3), the factor 2 of 2 gamma(3) left out"
+      : about(k_epsilon) ? ": one k_epsilon (or gamma(2)), the bound of two roundings, not of three"
+      : about(gamma_of(1)) ? ": gamma(1) = eps / 2, the bound of one rounding, not of three"
+                           : "";
+  return "hint: your ends move outward by about " + num(*slack) +
+         " |t| (the median over the "
+         "ends the interval does not clip)" +
+         which +
+         ". Each end is three roundings from its "
+         "exact value: move it by at least 2 gamma(3) |t| = " +
+         num(k_model_slack) + " |t|; see " + k_sec_fix;
 }
 
 }  // namespace
@@ -358,34 +406,33 @@ TEST_CASE(
     "[exercise][ch09]") {
   int naive_missed = 0, touching = 0;
   Failures failures("a ray that touches the box (by the double-double reference) is a hit");
-  const std::string why =
-      "hint: a ray that touches the box must be a hit; move each end outward by "
-      "a bound on its rounding error before comparing; see " +
-      k_sec_fix;
+  std::vector<Case> cases;
   std::uint64_t seed = 0x09a0;
   for (const real offset : {1.0, 1e4, 1e8, 1e12}) {
     const vec3 centre = offset * vec3(0.6, -0.48, 0.64);
     const Box box{centre - vec3(0.5, 0.35, 0.45), centre + vec3(0.5, 0.35, 0.45)};
-    for (const Ray& ray : rays_at_box_edges(box, {0, 0, 0}, 0.01, 3000, seed++)) {
-      const Case c{ray, box};
-      const bool touches = reference_box_span(ray, box, c.interval).has_value();
-      touching += touches;
-      naive_missed += touches && !intersect_naive(ray, box, c.interval);
-      check(failures, c, why);
-    }
+    for (const Ray& ray : rays_at_box_edges(box, {0, 0, 0}, 0.01, 3000, seed++))
+      cases.push_back({ray, box});
   }
   // The same rays turned around, the box behind their origins, asked for with t <= 0: the
   // enlargement must move negative ends outward too.
   for (const real offset : {1.0, 1e4, 1e8}) {
     const vec3 centre = offset * vec3(-0.36, 0.8, 0.48);
     const Box box{centre - vec3(0.3, 0.55, 0.4), centre + vec3(0.3, 0.55, 0.4)};
-    for (const Ray& aimed : rays_at_box_edges(box, {0, 0, 0}, 0.01, 3000, seed++)) {
-      const Case c{{aimed.origin, -aimed.direction}, box, Interval::closed(-k_infinity, 0)};
-      const bool touches = reference_box_span(c.ray, box, c.interval).has_value();
-      touching += touches;
-      naive_missed += touches && !intersect_naive(c.ray, box, c.interval);
-      check(failures, c, why);
-    }
+    for (const Ray& aimed : rays_at_box_edges(box, {0, 0, 0}, 0.01, 3000, seed++))
+      cases.push_back({{aimed.origin, -aimed.direction}, box, Interval::closed(-k_infinity, 0)});
+  }
+  const std::string small = small_slack_hint(median_slack(cases));
+  const std::string why = !small.empty() ? small
+                                         : "hint: a ray that touches the box must be a hit; move "
+                                           "each end outward by a bound on its rounding error "
+                                           "before comparing; see " +
+                                               k_sec_fix;
+  for (const Case& c : cases) {
+    const bool touches = reference_box_span(c.ray, c.box, c.interval).has_value();
+    touching += touches;
+    naive_missed += touches && !intersect_naive(c.ray, c.box, c.interval);
+    check(failures, c, why);
   }
   // The set is hard only if the naive slab test misses some of it.
   constexpr int k_naive_misses_at_least = 100;
@@ -430,4 +477,31 @@ TEST_CASE("the naive slab test misses grazing rays that touch the box", "[ch09]"
               !intersect_naive(ray, box, Interval::in_front());
   RT_EXPECT(missed > 0,
             [&] { return "the naive slab test missed none of 2000 grazing rays at 1e8"; });
+}
+
+// Last, so that it is the first failure only when every other test passes: a slack between
+// gamma(3) and 2 gamma(3) misses almost no ray, yet it is below the bound the contract asks.
+TEST_CASE("each end moves outward by 2 gamma(3) |t|, the bound on its three roundings",
+          "[exercise][ch09]") {
+  Random rng(0x09d2);
+  std::vector<Case> cases;
+  for (int i = 0; i < 4000; ++i) {
+    const real scale = std::pow(10.0, rng.uniform(-3, 8));
+    const vec3 centre = rng.in_cube(scale);
+    const vec3 half = vec3(rng.uniform(0, 1), rng.uniform(0, 1), rng.uniform(0, 1)) * scale;
+    cases.push_back({{rng.in_cube(3 * scale), rng.unit_vector()},
+                     {centre - half, centre + half},
+                     Interval::closed(-k_infinity, k_infinity)});
+  }
+  const std::optional<real> slack = median_slack(cases);
+  RT_EXPECT(!slack || !(*slack < k_slack_below_share * k_model_slack), [&] {
+    const std::string named = small_slack_hint(slack);
+    return "the median outward move of an end, over the hits of 4000 random rays and boxes, is " +
+           num(*slack) + " |t|; the contract asks at least 2 gamma(3) |t| = " + num(k_model_slack) +
+           " |t|\n" +
+           (named.empty() ? "hint: move t_enter down by 2 gamma(3) |t_enter| and t_exit up by 2 "
+                            "gamma(3) |t_exit|; see " +
+                                k_sec_fix
+                          : named);
+  });
 }

@@ -100,3 +100,33 @@ rt_mistake(CHAPTER 09 NAME parallel_without_continue FILE box.cpp
   REPLACE "if (o < lo || o > hi) return std::nullopt; continue;" "if (o < lo || o > hi) return std::nullopt;"
   TEST "direction components of +0 and -0: parallel to a slab, inside it or not"
   HINT "after the d_i == 0 test, continue")
+
+# --- issue 15: a mutation sweep's slips (t < 0 refused, the empty test before the slack, a slack
+# below 2 gamma(3)) ---
+rt_mistake(CHAPTER 09 NAME box_behind_refused FILE box.cpp
+  REPLACE "if (!(span.t_enter <= span.t_exit)) return std::nullopt;"
+          "if (!(span.t_enter <= span.t_exit) || t_exit < 0) return std::nullopt;"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "you miss a box behind the origin .t_exit < 0. even where the interval asks for t <= 0")
+rt_mistake(CHAPTER 09 NAME enter_below_zero_refused FILE box.cpp
+  REPLACE "if (!(span.t_enter <= span.t_exit)) return std::nullopt;"
+          "if (!(span.t_enter <= span.t_exit) || t_enter < 0) return std::nullopt;"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "you miss every span with t_enter < 0")
+rt_mistake(CHAPTER 09 NAME empty_tested_before_slack FILE box.cpp
+  REPLACE "t_enter -= k_slab_slack * std::abs(t_enter);"
+          "if (!(t_enter <= t_exit)) return std::nullopt; t_enter -= k_slab_slack * std::abs(t_enter);"
+  TEST "rays aimed at a box's edges are never missed when they touch it (the test is conservative)"
+  HINT "you test t_enter <= t_exit before moving the ends outward")
+rt_mistake(CHAPTER 09 NAME slack_gamma3 FILE box.cpp
+  REPLACE "constexpr real k_slab_slack = 2 * gamma(3);" "constexpr real k_slab_slack = gamma(3);"
+  TEST "each end moves outward by 2 gamma(3) |t|, the bound on its three roundings"
+  HINT "about 3.*e-16 .t. .the median.*gamma.3., the factor 2 of 2")
+rt_mistake(CHAPTER 09 NAME slack_one_epsilon FILE box.cpp
+  REPLACE "constexpr real k_slab_slack = 2 * gamma(3);" "constexpr real k_slab_slack = k_epsilon;"
+  TEST "rays aimed at a box's edges are never missed when they touch it (the test is conservative)"
+  HINT "one k_epsilon .or gamma.2.., the bound of two roundings")
+rt_mistake(CHAPTER 09 NAME slack_gamma1 FILE box.cpp
+  REPLACE "constexpr real k_slab_slack = 2 * gamma(3);" "constexpr real k_slab_slack = gamma(1);"
+  TEST "rays aimed at a box's edges are never missed when they touch it (the test is conservative)"
+  HINT "gamma.1. = eps / 2, the bound of one rounding")
