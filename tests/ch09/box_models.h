@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "09_acceleration/box.h"
@@ -67,6 +68,16 @@ enum class Slip {
   exit_behind_refused,   // || t_exit < 0: a box behind the origin missed whatever the interval
   enter_behind_refused,  // || t_enter < 0: an origin inside the box (or a box behind) missed
   empty_before_slack,    // t_enter <= t_exit tested before the ends are moved outward
+  // one term of a line: an axis, a face, a variable of the same type
+  parallel_lo_only,               // d == 0: only o < lo refused
+  parallel_hi_only,               // d == 0: only o > hi refused
+  two_axes,                       // the loop over x and y only
+  axes_from_one,                  // the loop over y and z only
+  near_is_far,                    // t_near from the far face: entries are exits
+  origin_other_axis,              // o of the next axis
+  lo_hi_read_swapped,             // lo_i = hi_i of the box and hi_i = lo_i: every box inverted
+  exit_starts_at_zero,            // t_exit = 0 at the start
+  enter_clipped_by_interval_max,  // max(t_enter, interval.max)
 };
 
 // The models enlarge each end by 2 gamma(3) |t|, gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2)): the
@@ -82,15 +93,22 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
        !is_finite(box.hi) || std::isnan(interval.min) || std::isnan(interval.max)))
     return std::nullopt;
   real t_enter = slip == Slip::enter_starts_at_zero ? 0 : -k_infinity, t_exit = k_infinity;
-  for (int axis = 0; axis < 3; ++axis) {
-    const real o = ray.origin[axis], d = ray.direction[axis];
-    const real lo = box.lo[axis], hi = slip == Slip::hi_is_lo ? box.lo[axis] : box.hi[axis];
+  if (slip == Slip::exit_starts_at_zero) t_exit = 0;
+  const int first_axis = slip == Slip::axes_from_one ? 1 : 0;
+  const int axes = slip == Slip::two_axes ? 2 : 3;
+  for (int axis = first_axis; axis < axes; ++axis) {
+    const real o = ray.origin[slip == Slip::origin_other_axis ? (axis + 1) % 3 : axis],
+               d = ray.direction[axis];
+    real lo = box.lo[axis], hi = slip == Slip::hi_is_lo ? box.lo[axis] : box.hi[axis];
+    if (slip == Slip::lo_hi_read_swapped) std::swap(lo, hi);
     if (!(lo <= hi) && slip != Slip::input_unchecked) return std::nullopt;
     if (slip == Slip::flat_box_refused && !(lo < hi)) return std::nullopt;
     if (d == 0 && slip != Slip::nan_propagates) {
       const bool outside = slip == Slip::face_plane_outside        ? (o <= lo || o >= hi)
                            : slip == Slip::parallel_never_outside  ? false
                            : slip == Slip::parallel_bounds_swapped ? (o < hi || o > lo)
+                           : slip == Slip::parallel_lo_only        ? o < lo
+                           : slip == Slip::parallel_hi_only        ? o > hi
                                                                    : (o < lo || o > hi);
       if (outside) return std::nullopt;
       if (slip != Slip::parallel_falls_through) continue;
@@ -98,7 +116,7 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
     const real inverse =
         slip == Slip::other_axis_inverse ? 1 / ray.direction[(axis + 1) % 3] : 1 / d;
     const bool forward = slip == Slip::no_swap || (slip == Slip::faces_swapped ? d < 0 : d > 0);
-    const real near_face = forward ? lo : hi;
+    const real near_face = slip == Slip::near_is_far ? (forward ? hi : lo) : forward ? lo : hi;
     const real far_face = slip == Slip::far_is_near ? near_face : forward ? hi : lo;
     const auto t_of = [&](real face) {
       return slip == Slip::divided_by_inverse ? (face - o) / inverse
@@ -130,7 +148,9 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
     if (slip != Slip::exit_not_enlarged) t_exit += k_model_slack * std::abs(t_exit);
   }
   const real enter = slip == Slip::enter_clipped_by_min ? std::min(t_enter, interval.min)
-                                                        : std::max(t_enter, interval.min);
+                     : slip == Slip::enter_clipped_by_interval_max
+                         ? std::max(t_enter, interval.max)
+                         : std::max(t_enter, interval.min);
   const real exit = slip == Slip::exit_clipped_by_max ? std::max(t_exit, interval.max)
                                                       : std::min(t_exit, interval.max);
   const BoxSpan span = slip == Slip::not_clipped ? BoxSpan{t_enter, t_exit} : BoxSpan{enter, exit};
@@ -261,8 +281,46 @@ inline const std::vector<KnownMistake>& known_mistakes() {
            k_sec_exercise},
       {Slip::parallel_never_outside,
        "hint: a ray parallel to a slab (d_i = 0) outside it (o_i < lo_i or o_i > hi_i) is a "
-       "miss, and you do not refuse it (the test needs || between the two, not &&); see " +
+       "miss, and you do not refuse it (the test needs || between the two, not &&, or there "
+       "is no test at all); see " +
            k_sec_zero},
+      {Slip::parallel_lo_only,
+       "hint: with d_i = 0 you refuse only o_i < lo_i: a ray parallel to the slab above it "
+       "(o_i > hi_i) is a miss too, outside is o_i < lo_i || o_i > hi_i; see " +
+           k_sec_zero},
+      {Slip::parallel_hi_only,
+       "hint: with d_i = 0 you refuse only o_i > hi_i: a ray parallel to the slab below it "
+       "(o_i < lo_i) is a miss too, outside is o_i < lo_i || o_i > hi_i; see " +
+           k_sec_zero},
+      {Slip::two_axes,
+       "hint: your answers are those of a slab test over x and y only (axis < 2): the box is "
+       "three slabs, loop over axis = 0, 1, 2; see " +
+           k_sec_slab},
+      {Slip::axes_from_one,
+       "hint: your answers are those of a slab test over y and z only (axis from 1): the box "
+       "is three slabs, loop over axis = 0, 1, 2; see " +
+           k_sec_slab},
+      {Slip::near_is_far,
+       "hint: your entries are exits: t_near is computed from the far face, the one t_far "
+       "uses. The ray enters slab i through lo_i for d_i > 0 and hi_i for d_i < 0, t_near = "
+       "((d_i > 0 ? lo_i : hi_i) - o_i) / d_i; see " +
+           k_sec_slab},
+      {Slip::origin_other_axis,
+       "hint: your t uses another axis's o: t on axis i is (b_i - o_i) * (1 / d_i), o, d and "
+       "the faces of the same axis; see " +
+           k_sec_slab},
+      {Slip::lo_hi_read_swapped,
+       "hint: you read lo_i from box.hi and hi_i from box.lo: every box is then inverted "
+       "(lo_i > hi_i) and refused; see " +
+           k_sec_slab},
+      {Slip::exit_starts_at_zero,
+       "hint: your t_exit starts at 0, so min(t_exit, t_far) is never above 0 and a box in "
+       "front is missed: start from t_enter = -inf, t_exit = +inf; see " +
+           k_sec_slab},
+      {Slip::enter_clipped_by_interval_max,
+       "hint: your t_enter is clipped with max(t_enter, interval.max): the span starts at "
+       "max(t_enter, interval.min), the interval's lower end; see " +
+           k_sec_exercise},
       {Slip::parallel_bounds_swapped,
        "hint: with d_i = 0 you refuse rays inside the slab: outside is o_i < lo_i || o_i > "
        "hi_i, lo and hi in their places; see " +

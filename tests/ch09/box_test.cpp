@@ -45,6 +45,15 @@ const std::vector<Case>& probes() {
       {{{-3.25, -0.5, -4.5}, {1, 0.5, 0.75}}, k_box},
       // A finite interval.max inside the span: clipping decides t_exit.
       {{{2, 3, 1}, {-0.45, -0.31, -0.72}}, k_box, Interval::closed(0, 4.5)},
+      // From inside the x and z slabs, leaving through y first: y's exit is the span's end,
+      // not the last axis's.
+      {{{-0.25, 0, -2.25}, {0.1, 1, 0.05}}, k_box},
+      // Parallel to the y slab, below it and above it: misses.
+      {{{0, 0, 1}, {0, 0, -1}}, k_box},
+      {{{0, 2, 1}, {0, 0, -1}}, k_box},
+      // An origin with equal coordinates, towards the box's centre: a hit that an o_i read from
+      // another axis gets right.
+      {{{-2, -2, -2}, {1.75, 3.125, -0.25}}, k_box},
       // A box behind the origin, asked for with every t: a hit at t < 0.
       {{{2, 3, 1}, {0.45, 0.31, 0.72}}, k_box, Interval::closed(-k_infinity, k_infinity)},
       // Along x only, through a box flat in x: the one slab gives t_enter == t_exit = 3.125.

@@ -130,3 +130,35 @@ rt_mistake(CHAPTER 09 NAME slack_gamma1 FILE box.cpp
   REPLACE "constexpr real k_slab_slack = 2 * gamma(3);" "constexpr real k_slab_slack = gamma(1);"
   TEST "rays aimed at a box's edges are never missed when they touch it (the test is conservative)"
   HINT "gamma.1. = eps / 2, the bound of one rounding")
+rt_mistake(CHAPTER 09 NAME parallel_below_only FILE box.cpp
+  REPLACE "if (o < lo || o > hi) return std::nullopt;" "if (o < lo) return std::nullopt;"
+  TEST "direction components of +0 and -0: parallel to a slab, inside it or not"
+  HINT "with d_i = 0 you refuse only o_i < lo_i")
+rt_mistake(CHAPTER 09 NAME two_axes_only FILE box.cpp
+  REPLACE "for (int axis = 0; axis < 3; ++axis)" "for (int axis = 0; axis < 2; ++axis)"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "a slab test over x and y only")
+rt_mistake(CHAPTER 09 NAME axes_from_one FILE box.cpp
+  REPLACE "for (int axis = 0; axis < 3; ++axis)" "for (int axis = 1; axis < 3; ++axis)"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "a slab test over y and z only")
+rt_mistake(CHAPTER 09 NAME near_face_is_far FILE box.cpp
+  REPLACE "const real t_near = ((d > 0 ? lo : hi) - o) * inverse;" "const real t_near = ((d < 0 ? lo : hi) - o) * inverse;"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your entries are exits: t_near is computed from the far face")
+rt_mistake(CHAPTER 09 NAME origin_of_next_axis FILE box.cpp
+  REPLACE "const real o = ray.origin[axis], d = ray.direction[axis];" "const real o = ray.origin[(axis + 1) % 3], d = ray.direction[axis];"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t uses another axis's o")
+rt_mistake(CHAPTER 09 NAME lo_hi_read_swapped FILE box.cpp
+  REPLACE "const real lo = box.lo[axis], hi = box.hi[axis];" "const real lo = box.hi[axis], hi = box.lo[axis];"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "you read lo_i from box.hi and hi_i from box.lo")
+rt_mistake(CHAPTER 09 NAME t_exit_starts_at_0 FILE box.cpp
+  REPLACE "real t_enter = -k_infinity, t_exit = k_infinity;" "real t_enter = -k_infinity, t_exit = 0;"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t_exit starts at 0")
+rt_mistake(CHAPTER 09 NAME enter_clipped_by_interval_max FILE box.cpp
+  REPLACE "std::max(t_enter, interval.min)" "std::max(t_enter, interval.max)"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t_enter is clipped with max.t_enter, interval.max.")
