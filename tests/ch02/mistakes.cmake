@@ -245,3 +245,31 @@ rt_mistake(CHAPTER 02 NAME t_finite_check_dropped FILE sphere.cpp
   REPLACE "if (!std::isfinite(hit.t) || !is_finite(hit.point)" "if (!is_finite(hit.point)"
   TEST "a hit farther than the largest double is a miss, and a short direction still hits"
   HINT "your t is infinite")
+
+# --- issue 15: a mutation sweep's slips (one term of a line: a sign, a variable of the same type) ---
+rt_mistake(CHAPTER 02 NAME c_plus_r_squared FILE sphere.cpp
+  REPLACE "real c = f_squared - r_squared;" "real c = f_squared + r_squared;"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your t is what c = f.f . r.2 gives, a sign")
+rt_mistake(CHAPTER 02 NAME f_plus_centre FILE sphere.cpp
+  REPLACE "Problem problem{ray.origin - sphere.centre, ray.direction, sphere.radius};"
+          "Problem problem{ray.origin + sphere.centre, ray.direction, sphere.radius};"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your answers are those of f = o . c")
+rt_mistake(CHAPTER 02 NAME b_from_f_f FILE sphere.cpp
+  REPLACE "const real b = glm::dot(f, d);" "const real b = glm::dot(f, f);"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your answers are those of b' = f.f")
+rt_mistake(CHAPTER 02 NAME a_from_f_d FILE sphere.cpp
+  REPLACE "const real a = glm::dot(d, d);\n  const real b = glm::dot(f, d);"
+          "const real a = glm::dot(f, d);\n  const real b = glm::dot(f, d);"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your answers are those of a = f.d")
+rt_mistake(CHAPTER 02 NAME l_times_a FILE sphere.cpp
+  REPLACE "const vec3 l = f - (b / a) * d;" "const vec3 l = f - (b * a) * d;"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your answer is what l = f - .f.d . d.d. d gives")
+rt_mistake(CHAPTER 02 NAME r_squared_is_r FILE sphere.cpp
+  REPLACE "const real r_squared = r * r;\n  // Most rays" "const real r_squared = r;\n  // Most rays"
+  TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
+  HINT "your answers are those of r.2 written r")

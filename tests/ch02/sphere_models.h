@@ -95,16 +95,24 @@ enum class Slip {
   far_c_sign,               // the other root as -c / q
   precedence_2a,            // (-b -+ sqrt(D)) / 2 * a: the / 2a written without brackets
   front_face_always_false,  // front_face = false for the near root too
+  // One term of a line slipped: a sign, a wrong variable of the same type.
+  c_plus_r_squared,  // c = f.f + r^2
+  f_plus_centre,     // f = o + c
+  b_from_f_f,        // b' = f.f
+  a_from_f_d,        // a = f.d
+  l_times_a,         // l = f - (f.d d.d) d: the ratio's / written *
+  r_squared_is_r,    // r^2 written r wherever it enters (the early out, the clear miss and c)
 };
 
 // The slips of steps only the stable form has (the clear-miss test, l, Press's q): in the
 // textbook basis their model would be the textbook formula itself.
 inline bool stable_only(Slip slip) {
-  return slip == Slip::clear_miss_r || slip == Slip::l_sign || slip == Slip::l_without_a ||
-         slip == Slip::roots_unsorted || slip == Slip::vieta_inverted ||
-         slip == Slip::clear_miss_tangent || slip == Slip::l_ratio_inverted ||
-         slip == Slip::l_squared_unsquared || slip == Slip::discriminant_square ||
-         slip == Slip::far_c_over_a || slip == Slip::far_c_sign;
+  return slip == Slip::clear_miss_r || slip == Slip::l_times_a || slip == Slip::l_sign ||
+         slip == Slip::l_without_a || slip == Slip::roots_unsorted ||
+         slip == Slip::vieta_inverted || slip == Slip::clear_miss_tangent ||
+         slip == Slip::l_ratio_inverted || slip == Slip::l_squared_unsquared ||
+         slip == Slip::discriminant_square || slip == Slip::far_c_over_a ||
+         slip == Slip::far_c_sign;
 }
 
 // Which fixes of the page the basis has: all of them (stable) or none (textbook), or all but
@@ -120,15 +128,21 @@ inline constexpr Basis k_textbook{false, false, false};
 inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& interval, Slip slip,
                        Basis basis) {
   vec3 d = slip == Slip::d_normalized ? glm::normalize(ray.direction) : ray.direction;
-  const vec3 f = slip == Slip::f_reversed ? sphere.centre - ray.origin : ray.origin - sphere.centre;
+  const vec3 f = slip == Slip::f_reversed      ? sphere.centre - ray.origin
+                 : slip == Slip::f_plus_centre ? ray.origin + sphere.centre
+                                               : ray.origin - sphere.centre;
   const real r = sphere.radius;
   if (!(r > 0) || !(glm::dot(d, d) > 0)) return std::nullopt;
-  const real a = slip == Slip::a_is_one ? 1 : glm::dot(d, d);
-  real b = glm::dot(f, d);  // the half-b form's b'
+  const real a = slip == Slip::a_is_one     ? 1
+                 : slip == Slip::a_from_f_d ? glm::dot(f, d)
+                                            : glm::dot(d, d);
+  real b = slip == Slip::b_from_f_f ? glm::dot(f, f) : glm::dot(f, d);  // the half-b form's b'
   if (slip == Slip::b_halved) b /= 2;
   if (slip == Slip::b_doubled) b *= 2;
   const real f_squared = glm::dot(f, f);
-  const bool outside = f_squared > (1 + k_model_outside_margin) * r * r;
+  // r^2 as the slip writes it (r for r_squared_is_r).
+  const real r2 = slip == Slip::r_squared_is_r ? r : r * r;
+  const bool outside = f_squared > (1 + k_model_outside_margin) * r2;
   // The page's early out (an origin outside moving away from the centre: both roots negative),
   // which the stable form has: a slip of c or q changes the answers only where it is not taken.
   const bool early_out_slip = slip == Slip::early_out_reversed || slip == Slip::early_out_inside ||
@@ -139,22 +153,26 @@ inline HitResult model(const Ray& ray, const Sphere& sphere, const Interval& int
     return std::nullopt;
   if (slip == Slip::early_out_inside && b > 0 && interval.min >= 0) return std::nullopt;
   if (slip == Slip::early_out_any_interval && b > 0 && outside) return std::nullopt;
-  real c = f_squared - (slip == Slip::c_r_not_squared ? r : r * r);
+  real c = f_squared - (slip == Slip::c_r_not_squared ? r : r2);
   if (slip == Slip::c_negated) c = -c;
+  if (slip == Slip::c_plus_r_squared) c = f_squared + r * r;
   if (basis.exact_c && !(std::abs(c) > f_squared / 16) && slip != Slip::f_reversed &&
-      slip != Slip::c_r_not_squared)
+      slip != Slip::c_r_not_squared && slip != Slip::r_squared_is_r &&
+      slip != Slip::f_plus_centre && slip != Slip::c_plus_r_squared)
     c = power_of_point(ray.origin, sphere.centre, r);
   real discriminant;
   if (basis.hearn_baker) {
-    const real projection =
-        slip == Slip::l_without_a ? b : (slip == Slip::l_ratio_inverted ? a / b : b / a);
+    const real projection = slip == Slip::l_without_a        ? b
+                            : slip == Slip::l_ratio_inverted ? a / b
+                            : slip == Slip::l_times_a        ? b * a
+                                                             : b / a;
     const vec3 l_vector = slip == Slip::l_sign ? f + projection * d : f - projection * d;
     const real l_squared =
         slip == Slip::l_squared_unsquared ? glm::length(l_vector) : glm::dot(l_vector, l_vector);
     const real l = std::sqrt(l_squared);
     if (slip == Slip::clear_miss_r && l * l > (1 + k_model_outside_margin) * r) return std::nullopt;
     if (slip == Slip::clear_miss_tangent && l_squared >= r * r) return std::nullopt;
-    if (slip != Slip::clear_miss_r && l_squared > (1 + k_model_outside_margin) * r * r)
+    if (slip != Slip::clear_miss_r && l_squared > (1 + k_model_outside_margin) * r2)
       return std::nullopt;
     discriminant = slip == Slip::discriminant_square ? (r - l) * (r - l) : (r - l) * (r + l);
     if (slip != Slip::discriminant_without_a) discriminant *= a;
@@ -429,6 +447,28 @@ inline const std::vector<Hinted>& regular_slips() {
        "docs/02_sphere.md#the-normal-and-front_face"},
       {Slip::c_r_not_squared,
        "hint: your t is what c = f.f - r gives (r not squared): c = f.f - r^2; see "
+       "docs/02_sphere.md#inserting-the-ray"},
+      {Slip::c_plus_r_squared,
+       "hint: your t is what c = f.f + r^2 gives, a sign: |f + t d|^2 = r^2 gives c = f.f - "
+       "r^2; see docs/02_sphere.md#inserting-the-ray"},
+      {Slip::f_plus_centre,
+       "hint: your answers are those of f = o + c: f is the vector from the centre to the "
+       "origin, f = o - c; see docs/02_sphere.md#inserting-the-ray"},
+      {Slip::b_from_f_f,
+       "hint: your answers are those of b' = f.f (the half-b form's b' = f.d, f with the "
+       "direction d): a t^2 + 2 b' t + c = 0 with a = d.d, b' = f.d, c = f.f - r^2; see "
+       "docs/02_sphere.md#inserting-the-ray"},
+      {Slip::a_from_f_d,
+       "hint: your answers are those of a = f.d (a = d.d, the direction with itself): a t^2 + "
+       "2 b' t + c = 0 with a = d.d, b' = f.d, c = f.f - r^2; see "
+       "docs/02_sphere.md#inserting-the-ray"},
+      {Slip::l_times_a,
+       "hint: your answer is what l = f - (f.d * d.d) d gives: the projection's ratio is "
+       "f.d / d.d, l = f - (b' / a) d; see "
+       "docs/02_sphere.md#a-a-small-sphere-far-away-the-discriminant-cancels"},
+      {Slip::r_squared_is_r,
+       "hint: your answers are those of r^2 written r (r * r left out) wherever it enters: the "
+       "early out f.f > r^2, the clear miss |l|^2 > r^2 and c = f.f - r^2; see "
        "docs/02_sphere.md#inserting-the-ray"},
   };
   return slips;
