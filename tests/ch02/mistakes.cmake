@@ -273,3 +273,11 @@ rt_mistake(CHAPTER 02 NAME r_squared_is_r FILE sphere.cpp
   REPLACE "const real r_squared = r * r;\n  // Most rays" "const real r_squared = r;\n  // Most rays"
   TEST "a ray aimed at the centre hits the near side at its distance minus the radius"
   HINT "your answers are those of r.2 written r")
+rt_mistake(CHAPTER 02 NAME radius_exponent_sign FILE sphere.cpp
+  REPLACE "std::ldexp(problem.r, -m), m, m - k};" "std::ldexp(problem.r, m), m, m - k};"
+  TEST "${ch02_range}"
+  HINT "your answer is what r' = r 2.\\+m gives")
+rt_mistake(CHAPTER 02 NAME direction_exponent_sign FILE sphere.cpp
+  REPLACE "scale_by_power_of_two(problem.d, -k)" "scale_by_power_of_two(problem.d, k)"
+  TEST "${ch02_range}"
+  HINT "your answer is what d' = d 2.\\+k gives")

@@ -934,6 +934,8 @@ enum class ScaleSlip {
   r_by_k,               // r' = r 2^-k, the direction's exponent
   d_by_m,               // d' = d 2^-m, the scene's exponent (t = t' 2^(m - k) kept)
   point_scaled_r,       // the point c + r' n with the scaled r'
+  r_exponent_sign,      // r' = r 2^+m: the radius scaled the other way from f
+  d_exponent_sign,      // d' = d 2^+k (t = t' 2^(m - k) kept)
 };
 
 inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interval& interval,
@@ -943,8 +945,12 @@ inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interv
   const int m = std::ilogb(std::max(largest_coordinate(f), sphere.radius));
   const int k = std::ilogb(largest_coordinate(ray.direction));
   const vec3 fs = scale_by_power_of_two(f, -m);
-  const vec3 d = scale_by_power_of_two(ray.direction, slip == ScaleSlip::d_by_m ? -m : -k);
-  const real r = std::ldexp(sphere.radius, slip == ScaleSlip::r_by_k ? -k : -m);
+  const vec3 d = scale_by_power_of_two(ray.direction, slip == ScaleSlip::d_by_m            ? -m
+                                                      : slip == ScaleSlip::d_exponent_sign ? k
+                                                                                           : -k);
+  const real r = std::ldexp(sphere.radius, slip == ScaleSlip::r_by_k            ? -k
+                                           : slip == ScaleSlip::r_exponent_sign ? m
+                                                                                : -m);
   const int t_exponent = slip == ScaleSlip::t_not_scaled_back     ? 0
                          : slip == ScaleSlip::t_exponent_reversed ? k - m
                                                                   : m - k;
@@ -997,6 +1003,13 @@ inline const char* scale_slip_hint(ScaleSlip slip) {
     case ScaleSlip::point_scaled_r:
       return "hint: your point is c + r' n with the scaled radius r' = r 2^-m: the point is in "
              "the world, c + r n (only t is scaled back; n is a unit vector at every scale)";
+    case ScaleSlip::r_exponent_sign:
+      return "hint: your answer is what r' = r 2^+m gives, the radius scaled with the opposite "
+             "exponent from f' = f 2^-m: f' and r' are one scene, scaled by the same 2^-m";
+    case ScaleSlip::d_exponent_sign:
+      return "hint: your answer is what d' = d 2^+k gives, the direction scaled with the wrong "
+             "sign of k (k = ilogb(largest |d_i|)): d' = d 2^-k comes out about 1 long, then "
+             "t = t' 2^(m - k)";
     case ScaleSlip::none:
       break;
   }
@@ -1010,7 +1023,9 @@ inline const std::vector<ScaleSlip>& scale_slips() {
                                              ScaleSlip::c_exponent_sign,
                                              ScaleSlip::r_by_k,
                                              ScaleSlip::d_by_m,
-                                             ScaleSlip::point_scaled_r};
+                                             ScaleSlip::point_scaled_r,
+                                             ScaleSlip::r_exponent_sign,
+                                             ScaleSlip::d_exponent_sign};
   return all;
 }
 
