@@ -221,3 +221,7 @@ rt_mistake(CHAPTER 04 NAME orientation_inverted FILE triangle_implicit.cpp
   REPLACE "const real orientation = area > 0 ? 1 : -1;" "const real orientation = area > 0 ? -1 : 1;"
   TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"
   HINT "your orientation has the opposite of the area's sign")
+rt_mistake(CHAPTER 04 NAME point_2d_not_scaled FILE triangle_implicit.cpp
+  REPLACE "p = scaled(p), a = scaled(a)" "a = scaled(a)"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size"
+  HINT "every one of p, a, b, c by the same 2.-e")

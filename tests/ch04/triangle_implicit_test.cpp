@@ -1579,8 +1579,9 @@ TEST_CASE(
                 ", outside double's range (2^-1074 to 2^1024) for tiny or huge triangles. "
                 "Scale the edges (and the 2D points and the margin) by 2^-e, 2^e the size of "
                 "the edges (std::ilogb, std::ldexp: exact)" +
-                (scene_only ? "; if you do, the exponent's sign: they must come out about 1 "
-                              "long, not 2^2e"
+                (scene_only ? "; if you do, the exponent's sign (they must come out about 1 "
+                              "long, not 2^2e), and every one of p, a, b, c by the same 2^-e (one "
+                              "left as it is lies 2^e off from the others)"
                             : "") +
                 "; see docs/04_triangle_implicit.md#the-whole-range-of-double";
           else if (m != 0 &&
