@@ -256,3 +256,11 @@ rt_mistake(CHAPTER 01 NAME direction_forward FILE rays.cpp
   REPLACE "return {camera.eye, glm::normalize(through)};" "return {camera.eye, camera.forward};"
   TEST "the top row looks up and the bottom row looks down"
   HINT "every ray of yours is forward, whatever the pixel")
+rt_mistake(CHAPTER 01 NAME fov_doubled FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(radians(spec.vertical_fov_degrees) * 2)"
+  TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
+  HINT "that is the tangent of 2 fov")
+rt_mistake(CHAPTER 01 NAME fov_quartered FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(radians(spec.vertical_fov_degrees) / 4)"
+  TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
+  HINT "that is the tangent of fov / 4")

@@ -1174,9 +1174,25 @@ std::string forward_shape(const CameraSpec& s, const CameraFrame& f) {
 // A wrong h as the tangent of some angle, against the half field of view.
 std::string h_shape(const CameraSpec& s, const CameraFrame& f) {
   if (!std::isfinite(f.half_height)) return "";
-  return "your h (" + num(f.half_height) + ") is tan(" + num(degrees(std::atan(f.half_height))) +
-         " degrees), where h = tan(fov / 2) is tan(" + num(s.vertical_fov_degrees / 2) +
-         " degrees) = " + num(std::tan(radians(s.vertical_fov_degrees) / 2));
+  // The angle as a simple multiple of fov (n or 1 / n of it, n up to 8), also 180 degrees on,
+  // where the tangent repeats: tan(2 fov) of 50 degrees is tan(100) = tan(-80).
+  const real angle = degrees(std::atan(f.half_height)), fov = s.vertical_fov_degrees;
+  std::string multiple;
+  for (const real turn : {0.0, 180.0, -180.0})
+    for (int n = 1; n <= 8 && multiple.empty(); ++n)
+      for (const real times : {real(n), 1 / real(n)}) {
+        const real at = angle + turn;
+        if (multiple.empty() && times != real(0.5) &&
+            std::abs(at - times * fov) <= k_model_tolerance * std::abs(at))
+          multiple =
+              "; that is the tangent of " +
+              (times >= 1 ? num(times) + " fov" : "fov / " + std::to_string(n)) +
+              (turn != 0 ? " (" + num(at) + " degrees, the tangent repeats every 180)" : "") +
+              ", where h takes half of fov";
+      }
+  return "your h (" + num(f.half_height) + ") is tan(" + num(angle) +
+         " degrees), where h = tan(fov / 2) is tan(" + num(fov / 2) +
+         " degrees) = " + num(std::tan(radians(fov) / 2)) + multiple;
 }
 
 // A wrong w against your own h: is the ratio w / h the aspect ratio width / height?
