@@ -78,6 +78,8 @@ enum class Slip {
   lo_hi_read_swapped,             // lo_i = hi_i of the box and hi_i = lo_i: every box inverted
   exit_starts_at_zero,            // t_exit = 0 at the start
   enter_clipped_by_interval_max,  // max(t_enter, interval.max)
+  enter_slack_inward,             // t_enter += slack |t_enter|, t_exit moved out rightly
+  exit_slack_inward,              // t_exit -= slack |t_exit|, t_enter moved out rightly
 };
 
 // The models enlarge each end by 2 gamma(3) |t|, gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2)): the
@@ -143,6 +145,9 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
   } else if (slip == Slip::slack_absolute) {
     t_enter -= k_model_slack;
     t_exit += k_model_slack;
+  } else if (slip == Slip::enter_slack_inward || slip == Slip::exit_slack_inward) {
+    t_enter += (slip == Slip::enter_slack_inward ? 1 : -1) * k_model_slack * std::abs(t_enter);
+    t_exit += (slip == Slip::exit_slack_inward ? -1 : 1) * k_model_slack * std::abs(t_exit);
   } else {
     if (slip != Slip::enter_not_enlarged) t_enter -= k_model_slack * std::abs(t_enter);
     if (slip != Slip::exit_not_enlarged) t_exit += k_model_slack * std::abs(t_exit);
@@ -317,6 +322,14 @@ inline const std::vector<KnownMistake>& known_mistakes() {
        "hint: your t_exit starts at 0, so min(t_exit, t_far) is never above 0 and a box in "
        "front is missed: start from t_enter = -inf, t_exit = +inf; see " +
            k_sec_slab},
+      {Slip::enter_slack_inward,
+       "hint: your t_enter moves inward, up by slack |t_enter| (t_enter += ...): the slack "
+       "moves each end outward, t_enter down (t_enter -= slack |t_enter|) and t_exit up; see " +
+           k_sec_fix},
+      {Slip::exit_slack_inward,
+       "hint: your t_exit moves inward, down by slack |t_exit| (t_exit -= ...): the slack "
+       "moves each end outward, t_exit up (t_exit += slack |t_exit|) and t_enter down; see " +
+           k_sec_fix},
       {Slip::enter_clipped_by_interval_max,
        "hint: your t_enter is clipped with max(t_enter, interval.max): the span starts at "
        "max(t_enter, interval.min), the interval's lower end; see " +

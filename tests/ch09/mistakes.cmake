@@ -162,3 +162,11 @@ rt_mistake(CHAPTER 09 NAME enter_clipped_by_interval_max FILE box.cpp
   REPLACE "std::max(t_enter, interval.min)" "std::max(t_enter, interval.max)"
   TEST "an oblique ray enters the box through one face and leaves through another"
   HINT "your t_enter is clipped with max.t_enter, interval.max.")
+rt_mistake(CHAPTER 09 NAME enter_slack_inward FILE box.cpp
+  REPLACE "t_enter -= k_slab_slack * std::abs(t_enter);" "t_enter += k_slab_slack * std::abs(t_enter);"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t_enter moves inward, up by slack .t_enter.")
+rt_mistake(CHAPTER 09 NAME exit_slack_inward FILE box.cpp
+  REPLACE "t_exit += k_slab_slack * std::abs(t_exit);" "t_exit -= k_slab_slack * std::abs(t_exit);"
+  TEST "an oblique ray enters the box through one face and leaves through another"
+  HINT "your t_exit moves inward, down by slack .t_exit.")
