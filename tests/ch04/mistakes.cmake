@@ -62,7 +62,7 @@ rt_mistake(CHAPTER 04 NAME no_margin FILE triangle_implicit.cpp
   HINT "k_seam_margin_ulps")
 rt_mistake(CHAPTER 04 NAME absolute_margin FILE triangle_implicit.cpp
   REPLACE "real margin =
-      k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);"
+      k_seam_margin_ulps * k_epsilon * magnitude * (1 + 1 / cosine);"
           "real margin = 1e-9;"
   TEST "tiny and huge triangles are hit where they should be, near the origin and far from it"
   HINT "your tolerance is absolute")
@@ -118,7 +118,7 @@ rt_mistake(CHAPTER 04 NAME cosine_signed FILE triangle_implicit.cpp
   TEST "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins outside misses, from both sides, at steep and grazing angles"
   HINT "your margin uses the signed cosine")
 rt_mistake(CHAPTER 04 NAME margin_float_epsilon FILE triangle_implicit.cpp
-  REPLACE "k_seam_margin_ulps * std::numeric_limits<real>::epsilon()" "k_seam_margin_ulps * std::numeric_limits<float>::epsilon()"
+  REPLACE "k_seam_margin_ulps * k_epsilon" "k_seam_margin_ulps * std::numeric_limits<float>::epsilon()"
   TEST "oblique rays just inside each edge and vertex hit, just outside they miss, both sides and windings"
   HINT "float's epsilon")
 rt_mistake(CHAPTER 04 NAME weights_area_reversed FILE triangle_implicit.cpp
@@ -135,8 +135,8 @@ rt_mistake(CHAPTER 04 NAME margin_cosine_unnormalized FILE triangle_implicit.cpp
   TEST "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins outside misses, from both sides, at steep and grazing angles"
   HINT "without dividing by [|]dir[|]")
 rt_mistake(CHAPTER 04 NAME margin_no_grazing_term FILE triangle_implicit.cpp
-  REPLACE "k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);"
-          "k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude;"
+  REPLACE "k_seam_margin_ulps * k_epsilon * magnitude * (1 + 1 / cosine);"
+          "k_seam_margin_ulps * k_epsilon * magnitude;"
   TEST "the seam margin is the contract's: a point 0.4 margins outside an edge hits, 3 margins outside misses, from both sides, at steep and grazing angles"
   HINT "leaves out the factor")
 rt_mistake(CHAPTER 04 NAME margin_added FILE triangle_implicit.cpp

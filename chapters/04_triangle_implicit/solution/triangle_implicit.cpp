@@ -106,8 +106,7 @@ HitResult intersect(const Ray& ray, const Triangle& triangle, const Interval& in
   const real magnitude = std::max({largest_coordinate(triangle.a), largest_coordinate(triangle.b),
                                    largest_coordinate(triangle.c)}) +
                          largest_coordinate(hit->point);
-  real margin =
-      k_seam_margin_ulps * std::numeric_limits<real>::epsilon() * magnitude * (1 + 1 / cosine);
+  real margin = k_seam_margin_ulps * k_epsilon * magnitude * (1 + 1 / cosine);
 
   // The edge functions are products of two coordinate differences, about |edge|^2: for a
   // triangle with edges of 1e-160 they underflow, and it looks degenerate. Scaling the 2D

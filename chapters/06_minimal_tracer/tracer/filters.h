@@ -5,7 +5,6 @@
 // The searches ask them unless told not to (tracer --no-filters), and the tests check that
 // the pictures are the same bit for bit either way.
 #include <cmath>
-#include <limits>
 
 #include "02_sphere/sphere.h"
 
@@ -16,7 +15,7 @@ namespace rt {
 // and f.f - r^2 round once more. c = f.f - r^2 is off by less than 4 epsilon (f.f + r^2), b =
 // f.d by less than 2 epsilon (|f.x d.x| + |f.y d.y| + |f.z d.z|), the discriminant b^2 - a c
 // by less than 9 epsilon (b^2 + a (f.f + r^2)); 16 epsilon bounds them all with room.
-inline constexpr real k_filter_guard = 16 * std::numeric_limits<real>::epsilon();
+inline constexpr real k_filter_guard = 16 * k_epsilon;
 
 // Below about 2^-1022 a rounding error is no longer relative (subnormal numbers): every error
 // bound gets this much more, far above the few subnormal roundings of these formulas (each at

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -48,7 +47,7 @@ constexpr Interval k_contest_hits{k_contest_tolerance, k_infinity, End::closed, 
 // The hit points of spheres, planes and triangles lie within a few ulps of those sizes (o + t d
 // rounds at |o| + |t d|, a sphere's point at |centre| + r): 64 ulps is a tenfold margin, and
 // far below anything a picture shows (at 1e9 from the origin it lifts a ray by 3e-5).
-constexpr real k_spawn_relative = 64 * std::numeric_limits<real>::epsilon();
+constexpr real k_spawn_relative = 64 * k_epsilon;
 
 // distance - radius, for a point outside a light, is rounded by a few ulps of distance: 16 of
 // them, and a point is certainly not on the light's surface (see first_in_front_of_light).
@@ -164,8 +163,7 @@ class Tracer {
     // minimal tracer does. "Clearly": beyond the hit interval's start and the rounding of
     // distance - radius (a few ulps of distance).
     const real t_light = (distance - shape.radius) / glm::length(ray.direction);
-    if (!(t_light >
-          hits_.min + k_outside_light_ulps * std::numeric_limits<real>::epsilon() * distance))
+    if (!(t_light > hits_.min + k_outside_light_ulps * k_epsilon * distance))
       return nearest_id(ray);
     const Interval before{hits_.min, t_light, hits_.min_end, End::open};
     const std::optional<std::size_t> blocker = search_.first_blocker(ray, before, light);
