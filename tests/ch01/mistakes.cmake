@@ -96,7 +96,7 @@ rt_mistake(CHAPTER 01 NAME direction_not_normalized FILE rays.cpp
   TEST "every primary ray starts at the eye and has a unit direction"
   HINT "normalize the direction")
 
-# --- issue 15: an independent audit's mistakes (/work/audit15) and more of the same kinds ---
+# --- Slips of notation: a sign, a factor, a term, a variable in the wrong place --------------
 rt_mistake(CHAPTER 01 NAME point_at_minus FILE rays.cpp
   REPLACE "return ray.origin + t * ray.direction;" "return ray.origin - t * ray.direction;"
   TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"
@@ -161,7 +161,7 @@ rt_mistake(CHAPTER 01 NAME forward_eye_forgotten FILE rays.cpp
   TEST "forward is the unit vector from the eye towards look_at"
   HINT "your forward is normalize.look_at., the eye left out")
 
-# --- issue 15: the second audit's mistakes (/work/audit2/mistakes.tsv) ---
+# --- Slips of order: operands exchanged, a step done twice or not at all -----------------------
 rt_mistake(CHAPTER 01 NAME o_and_d_swapped FILE rays.cpp
   REPLACE "return ray.origin + t * ray.direction;" "return ray.direction + t * ray.origin;"
   TEST "t counts whole directions from the origin: the direction is used as it is, not normalized"

@@ -98,7 +98,7 @@ rt_mistake(CHAPTER 02 NAME scaled_t_returned FILE sphere.cpp
   TEST "${ch02_range}"
   HINT "the scaled problem's t'")
 
-# --- Found by an audit of typical mistakes the list above did not have ---------------------------
+# --- The inside case, the front face, the roots' order ---------------------------------------
 rt_mistake(CHAPTER 02 NAME inside_front_face_true FILE sphere.cpp
   REPLACE "t_solved = t_far; entering = false;" "t_solved = t_far; entering = true;"
   TEST "a ray that starts inside the sphere hits the far side from within"
@@ -194,7 +194,7 @@ rt_mistake(CHAPTER 02 NAME near_root_tested_as_far FILE sphere.cpp
   TEST "a ray that starts inside the sphere hits the far side from within"
   HINT "lies outside the interval")
 
-# --- Found by the second audit: the roots' special cases, the point, the scaled c --------------
+# --- The roots' special cases, the point, the scaled c ----------------------------------------
 rt_mistake(CHAPTER 02 NAME q_sign_of_b_dropped FILE sphere.cpp
   REPLACE "const real q = -(b + std::copysign(std::sqrt(discriminant), b));"
           "const real q = -(b + std::sqrt(discriminant));"

@@ -85,7 +85,7 @@ rt_mistake(CHAPTER 03 NAME plane_through_distance_form FILE plane.cpp
           "return {normal, dot_accurate(normal, point) / glm::length(normal)};"
   TEST "a plane through a point contains that point and keeps its normal"
   HINT "your d is n.p / \\|n\\|")
-# The audit's mistakes (issue 15), not in the list before.
+# The scaled path and the interval: t tested before it is scaled back, and more of their kinds.
 rt_mistake(CHAPTER 03 NAME interval_on_scaled_t FILE plane.cpp
   REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;"
           "if (!interval.contains(t_solved) || !std::isfinite(t)) return std::nullopt;"
@@ -211,7 +211,7 @@ rt_mistake(CHAPTER 03 NAME plane_through_point_squared FILE plane.cpp
   REPLACE "return {normal, dot_accurate(normal, point)};" "return {normal, dot_accurate(point, point)};"
   TEST "a plane through a point contains that point and keeps its normal"
   HINT "your d is p.p, the point with itself")
-# The second audit's mistakes (issue 15), not in the list before.
+# Arguments in the wrong place, and slips of the plane's own terms.
 rt_mistake(CHAPTER 03 NAME plane_through_args_swapped FILE plane.cpp
   REPLACE "return {normal, dot_accurate(normal, point)};" "return {point, dot_accurate(normal, point)};"
   TEST "a plane through a point contains that point and keeps its normal"

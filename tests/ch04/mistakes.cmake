@@ -94,7 +94,7 @@ rt_mistake(CHAPTER 04 NAME no_scaling FILE triangle_implicit.cpp
           "if (!unscaled_product(dir_squared)) {" "if (false) {"
   TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size"
   HINT "what the page's method gives unscaled")
-# Found by an independent audit (issue 15), and more of the same kinds.
+# The plane's terms, the projection's and the edges': a variable or a sign slipped.
 rt_mistake(CHAPTER 04 NAME d_from_area_normal FILE triangle_implicit.cpp
   REPLACE "return {n, glm::dot(n, triangle.a)};" "return {n, glm::dot(area_normal, triangle.a)};"
   TEST "the supporting plane of a tilted triangle has the unit normal of its winding and d = n.a"
@@ -155,7 +155,7 @@ rt_mistake(CHAPTER 04 NAME margin_times_edge_squared FILE triangle_implicit.cpp
   REPLACE ">= -margin * glm::length(to - from);" ">= -margin * glm::dot(to - from, to - from);"
   TEST "the margin is a distance from each edge's line, whatever the edge's length"
   HINT "multiplied by [|]b - a[|]\\^2")
-# Found by the second audit (issue 15).
+# One term of a formula slipped: the edge function, the margin, the scaling.
 rt_mistake(CHAPTER 04 NAME edge_function_typo FILE triangle_implicit.cpp
   REPLACE "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);" "return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - b.x);"
   TEST "a 2D point inside a triangle is inside whichever its winding, and one outside is outside"

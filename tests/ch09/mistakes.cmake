@@ -61,7 +61,7 @@ rt_mistake(CHAPTER 09 NAME parallel_by_epsilon FILE box.cpp
   TEST "a tiny direction component (1e-200) is not parallel: the ray crosses the slab far out"
   HINT "a small d_i is an ordinary")
 
-# --- issue 15, the second audit's mistakes (/work/audit2), and more of their kinds -----------
+# --- The faces, the ends and the slack: a face exchanged, an end or a rounding bound slipped ---
 rt_mistake(CHAPTER 09 NAME near_far_faces_swapped FILE box.cpp
   REPLACE "const real t_near = ((d > 0 ? lo : hi) - o) * inverse;" "const real t_near = ((d < 0 ? lo : hi) - o) * inverse;"
           "const real t_far = ((d > 0 ? hi : lo) - o) * inverse;" "const real t_far = ((d < 0 ? hi : lo) - o) * inverse;"
