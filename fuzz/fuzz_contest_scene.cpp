@@ -18,13 +18,10 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using rt::fuzz::require;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  rt::ContestScene scene;
-  try {
-    scene = rt::parse_contest_scene(text, "fuzz.h");
-  } catch (const rt::invalid_input& e) {
-    rt::fuzz::require_one_line(e.what(), "fuzz.h");
-    return 0;
-  }
+  const std::optional<rt::ContestScene> parsed = rt::fuzz::parsed_or_refused(
+      "fuzz.h", [&] { return rt::parse_contest_scene(text, "fuzz.h"); });
+  if (!parsed) return 0;
+  const rt::ContestScene& scene = *parsed;
   require(scene.depth >= 0 && scene.depth <= rt::k_max_contest_depth, "DEPTH out of range");
   require(scene.size >= 1 && scene.size <= rt::k_max_square_side, "SIZE out of range");
   require(scene.aov > 0 && scene.aov < 180, "AOV out of range");

@@ -25,14 +25,12 @@ constexpr std::size_t k_fuzz_max_triangles = 5120;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using rt::fuzz::require;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  rt::Scene scene;
-  try {
-    scene =
-        rt::parse_json_scene(text, "fuzz.json", rt::more_primitive_kinds(), k_fuzz_max_triangles);
-  } catch (const rt::invalid_input& e) {
-    rt::fuzz::require_one_line(e.what(), "fuzz.json");
-    return 0;
-  }
+  const std::optional<rt::Scene> parsed = rt::fuzz::parsed_or_refused("fuzz.json", [&] {
+    return rt::parse_json_scene(text, "fuzz.json", rt::more_primitive_kinds(),
+                                k_fuzz_max_triangles);
+  });
+  if (!parsed) return 0;
+  const rt::Scene& scene = *parsed;
   try {
     rt::validate(scene.camera);
   } catch (const rt::invalid_input& e) {

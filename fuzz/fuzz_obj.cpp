@@ -20,13 +20,10 @@ constexpr std::size_t k_fuzz_max_triangles = 2000;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using rt::fuzz::require;
   const std::string text(reinterpret_cast<const char*>(data), size);
-  rt::ObjMesh obj;
-  try {
-    obj = rt::parse_obj(text, "fuzz.obj", k_fuzz_max_triangles);
-  } catch (const rt::invalid_input& e) {
-    rt::fuzz::require_one_line(e.what(), "fuzz.obj");
-    return 0;
-  }
+  const std::optional<rt::ObjMesh> parsed = rt::fuzz::parsed_or_refused(
+      "fuzz.obj", [&] { return rt::parse_obj(text, "fuzz.obj", k_fuzz_max_triangles); });
+  if (!parsed) return 0;
+  const rt::ObjMesh& obj = *parsed;
   require(!obj.triangles.empty() && obj.triangles.size() <= k_fuzz_max_triangles,
           "a mesh with no triangle or over the budget");
   require(obj.normals.empty() || obj.normals.size() == obj.triangles.size(),

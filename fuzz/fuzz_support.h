@@ -8,9 +8,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "06_minimal_tracer/tracer/tracer.h"
+#include "rt/error.h"
 
 namespace rt::fuzz {
 
@@ -31,6 +33,18 @@ inline void require_one_line(const std::string& message, const std::string& pref
           "error message of more than one line: " + message);
   require(message.rfind(prefix, 0) == 0,
           "error message does not start with '" + prefix + "': " + message);
+}
+
+// What `parse()` returns, or nothing where it refused the input the one way a parser may:
+// rt::invalid_input with one line that starts with `name` (any other exception gets out).
+template <class Parse>
+auto parsed_or_refused(const std::string& name, Parse parse) -> std::optional<decltype(parse())> {
+  try {
+    return parse();
+  } catch (const invalid_input& e) {
+    require_one_line(e.what(), name);
+    return std::nullopt;
+  }
 }
 
 // A scene the parser accepted must render: a few pixels, a shallow tree, on one thread, every
