@@ -196,3 +196,55 @@ rt_mistake(CHAPTER 05 NAME interval_max_ignored FILE triangle_barycentric.cpp
   REPLACE "if (!interval.contains(t) || !std::isfinite(t)) return std::nullopt;" "if (!(t >= interval.min) || !std::isfinite(t)) return std::nullopt;"
   TEST "the interval decides whether the hit counts"
   HINT "accepts t = 2 beyond interval.max")
+# The mutation sweep of issue 15 (round 4): the corners relative to the origin, and each
+# quantity and exponent of the scaled paths, named by what they do to t and the weights.
+rt_mistake(CHAPTER 05 NAME corners_not_from_origin FILE triangle_barycentric.cpp
+  REPLACE "const vec3 a = triangle.a - ray.origin, b = triangle.b - ray.origin, c = triangle.c - ray.origin;
+  return solve<Mode::fast>"
+          "const vec3 a = triangle.a, b = triangle.b, c = triangle.c;
+  return solve<Mode::fast>"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "comes out right when the ray and the triangle move together so that the ray starts at 0")
+rt_mistake(CHAPTER 05 NAME scaled_b_not_from_origin FILE triangle_barycentric.cpp
+  REPLACE "b = triangle.b - ray.origin, c = triangle.c - ray.origin;
+  const real edges"
+          "b = triangle.b, c = triangle.c - ray.origin;
+  const real edges"
+  TEST "a ray aimed exactly at a corner or at the middle of an edge hits, with that point's weights"
+  HINT "o is subtracted in some of them only")
+rt_mistake(CHAPTER 05 NAME corner_scaled_by_edge_exponent FILE triangle_barycentric.cpp
+  REPLACE "scale_by_power_of_two(c, -m), scaling);" "scale_by_power_of_two(c, -j), scaling);"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "your t is right: the w's are not all the unscaled ones times one power of two")
+rt_mistake(CHAPTER 05 NAME corner_scaled_by_direction_exponent FILE triangle_barycentric.cpp
+  REPLACE "scale_by_power_of_two(a, -m), scale_by_power_of_two(b, -m)," "scale_by_power_of_two(a, -k), scale_by_power_of_two(b, -m),"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "times the right one: the w's are not all the unscaled ones times one power of two")
+rt_mistake(CHAPTER 05 NAME direction_not_scaled FILE triangle_barycentric.cpp
+  REPLACE "interval, scale_by_power_of_two(d, -k)," "interval, d,"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "what a d left unscaled gives")
+rt_mistake(CHAPTER 05 NAME t_exponent_sum FILE triangle_barycentric.cpp
+  REPLACE "scale_by_power_of_two(triangle.c - triangle.a, -j), m - k};" "scale_by_power_of_two(triangle.c - triangle.a, -j), m + k};"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "what t' scaled back by 2\\^[(]m [+] k[)] gives")
+rt_mistake(CHAPTER 05 NAME weights_over_approach FILE triangle_barycentric.cpp
+  REPLACE "vec3(w_a, w_b, w_c) / determinant}" "vec3(w_a, w_b, w_c) / approach}"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "what you divide them by is scaled by another power of two")
+rt_mistake(CHAPTER 05 NAME t_over_determinant FILE triangle_barycentric.cpp
+  REPLACE "const real t_solved = dot_adaptive(n, a) / approach;" "const real t_solved = dot_adaptive(n, a) / determinant;"
+  TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size (Cramer)"
+  HINT "your t' mixes quantities scaled by different powers of two")
+rt_mistake(CHAPTER 05 NAME barycentric_exponent_sign FILE triangle_barycentric.cpp
+  REPLACE "return {scale_by_power_of_two(v, -e), e};" "return {scale_by_power_of_two(v, e), e};"
+  TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
+  HINT "your scaling itself is wrong: at 2\\^150")
+rt_mistake(CHAPTER 05 NAME barycentric_edge_unscaled FILE triangle_barycentric.cpp
+  REPLACE "scale_by_power_of_two(edge_c, -e));" "edge_c);"
+  TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
+  HINT "your scaling itself is wrong")
+rt_mistake(CHAPTER 05 NAME barycentric_scaled_cross_swapped FILE triangle_barycentric.cpp
+  REPLACE "glm::dot(n, glm::cross(x.v, y.v))" "glm::dot(n, glm::cross(y.v, x.v))"
+  TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
+  HINT "your scaling itself is wrong.*all the right ones negated")

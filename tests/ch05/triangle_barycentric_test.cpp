@@ -499,6 +499,39 @@ std::string missed_hits_hint(const std::vector<HitCase>& cases,
   return "";
 }
 
+// Moved with the ray so that its origin is 0, a problem keeps its hit (t, the normal, the
+// weights; the point moves with it): the w's and t depend only on A - o, B - o, C - o and d. A
+// code that is right there and wrong where the ray starts elsewhere uses a corner (or o) by
+// itself where its difference belongs. "" when the moved problems do not tell that.
+std::string translation_hint(const std::vector<HitCase>& cases,
+                             const std::vector<HitResult>& expected,
+                             const std::vector<HitResult>& got) {
+  int wrong = 0, right_when_moved = 0;
+  std::size_t shown = cases.size();
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    if (same_hit(got[i], expected[i], k_same_tolerance)) continue;
+    ++wrong;
+    const HitCase& c = cases[i];
+    const vec3 o = c.ray.origin;
+    if (!(glm::length(o) > 0)) return "";  // already at 0: moving says nothing
+    const Triangle moved{c.triangle.a - o, c.triangle.b - o, c.triangle.c - o};
+    const Ray at_zero{vec3(0), c.ray.direction};
+    const HitResult there = intersect(at_zero, moved, c.interval);
+    if (same_hit(there, model(at_zero, moved, c.interval, Slip::none), k_model_tolerance)) {
+      ++right_when_moved;
+      if (shown == cases.size()) shown = i;
+    }
+  }
+  if (wrong == 0 || right_when_moved != wrong) return "";
+  return "hint: each case you get wrong comes out right when the ray and the triangle move "
+         "together so that the ray starts at 0 (o = " +
+         str(cases[shown].ray.origin) +
+         " here): your w's or t use the corners A, B, C themselves where a = A - o, b = B - o, "
+         "c = C - o belong, or o is subtracted in some of them only; w_a = d.(b x c), w_b = "
+         "d.(c x a), w_c = d.(a x b) and t = n.(A - o) / n.d" +
+         k_expanded;
+}
+
 void expect_hits(const std::string& property, const std::vector<HitCase>& cases) {
   std::vector<HitResult> expected, got;
   for (const HitCase& c : cases) {
@@ -520,7 +553,9 @@ void expect_hits(const std::string& property, const std::vector<HitCase>& cases)
       break;
     }
   }
-  // Else, which hits are missed: those from one side only, or all of them.
+  // Else, whether the answers depend on where the ray starts; else which hits are missed:
+  // those from one side only, or all of them.
+  if (whole.empty()) whole = translation_hint(cases, expected, got);
   const std::string missed = whole.empty() ? missed_hits_hint(cases, expected, got) : "";
   test::Failures failures(property);
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -1062,6 +1097,20 @@ TEST_CASE(
       break;
     }
   }
+  // Else: right where the ray starts at 0, wrong elsewhere (a corner for its difference)?
+  if (!modelled) {
+    std::vector<HitCase> cases;
+    std::vector<HitResult> right;
+    for (const Ray& ray : rays) {
+      cases.push_back({"", ray, t, Interval::in_front()});
+      right.push_back(model(ray, t, Interval::in_front(), Slip::none));
+    }
+    const std::string moved = translation_hint(cases, right, got_all);
+    if (!moved.empty()) {
+      hint = moved;
+      modelled = true;
+    }
+  }
   // Else: do the misses come from one side only (a w of 0 counted with the wrong sign)?
   int front_missed = 0, back_missed = 0, front = 0, back = 0;
   for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -1501,7 +1550,77 @@ TEST_CASE(
           // Your own exponents are about the test's m and k (within a few): t' alone is
           // 2^(k - m) times t, and t' 2^(k - m) is 2^(2 (k - m)) times t.
           constexpr int k_exponent_slack = 8;
-          if (power != 0 && std::abs(power - 2 * (k - m)) <= k_exponent_slack)
+          const bool weights_wrong =
+              hit && unit.hit &&
+              !(glm::length(hit->barycentric - unit.weights) <= test::k_range_tolerance);
+          // What each slip of the scaling makes of t, as a power of two: the one within the
+          // slack of the power your t is off by, when only one is.
+          const struct {
+            int power;
+            const char* what;
+          } scale_slips[] = {
+              {k - m, "the scaled problem's t' gives, not scaled back: t = t' 2^(m - k)"},
+              {-k,
+               "a d left unscaled gives: t' = n'.a' / n'.d' with d' = d 2^-k, the k of "
+               "t = t' 2^(m - k)"},
+              {m,
+               "corners minus o left unscaled give: t' = n'.a' / n'.d' with a' = (A - o) "
+               "2^-m, the m of t = t' 2^(m - k)"},
+              {2 * k, "t' scaled back by 2^(m + k) gives: t = t' 2^(m - k)"},
+              {-2 * m, "t' scaled back by 2^(-m - k) gives: t = t' 2^(m - k)"},
+          };
+          std::string slip_named;
+          int near = 0;
+          for (const auto& slip : scale_slips)
+            if (power != 0 && std::abs(power - slip.power) <= k_exponent_slack &&
+                std::abs(power - 2 * (k - m)) > k_exponent_slack) {
+              ++near;
+              slip_named = slip.what;
+            }
+          // All three weights one power of two times the right ones: the w's are right
+          // relative to each other, their divisor is scaled differently.
+          int weights_power = 0;
+          if (weights_wrong) {
+            int largest = 0;
+            for (int i = 1; i < 3; ++i)
+              if (std::abs(unit.weights[i]) > std::abs(unit.weights[largest])) largest = i;
+            const real e = std::log2(hit->barycentric[largest] / unit.weights[largest]);
+            bool common = std::isfinite(e) &&
+                          std::abs(e - std::round(e)) <= test::k_range_tolerance &&
+                          std::abs(e) >= 1;
+            for (int i = 0; i < 3 && common; ++i)
+              common = test::relative_distance(hit->barycentric[i],
+                                               std::ldexp(unit.weights[i], int(std::round(e)))) <=
+                       test::k_range_tolerance;
+            if (common) weights_power = int(std::round(e));
+          }
+          if (weights_power != 0)
+            out += "hint: your weights are all 2^" + std::to_string(weights_power) +
+                   " times the right ones at this scale: w_a, w_b, w_c are right relative to each "
+                   "other, and what you divide them by is scaled by another power of two. Divide "
+                   "by their own sum D = w_a + w_b + w_c (scaled like them, by 2^-(k + 2m)), not "
+                   "by n'.d' (n' from edges scaled by 2^-j); see "
+                   "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else if (weights_wrong && (power != 0 || !same_as_model))
+            out +=
+                "hint: your weights are wrong at this scale" +
+                (power != 0
+                     ? ", and your t is 2^" + std::to_string(power) + " times the right one"
+                     : std::string(", your t ") +
+                           (test::relative_distance(hit->t, scaled.t) <= test::k_range_tolerance
+                                ? "is right"
+                                : "too is wrong")) +
+                ": the w's are not all the unscaled ones times one power of two. Scale A - o, "
+                "B - o and C - o by one 2^-m (from the largest of the three) and d by 2^-k: "
+                "every w is then w' 2^(k + 2m), w / D does not change, and "
+                "t = t' 2^(m - k); see docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else if (power != 0 && near == 1)
+            out += "hint: your t is 2^" + std::to_string(power) +
+                   " times the right one (the scene scaled by 2^" + std::to_string(m) +
+                   ", d by 2^" + std::to_string(k) + "), what " + slip_named +
+                   "; see "
+                   "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else if (power != 0 && std::abs(power - 2 * (k - m)) <= k_exponent_slack)
             out += "hint: your t is 2^" + std::to_string(power) +
                    " = 2^(2 (k - m)) times the "
                    "right one: the scaled problem's t' scaled back the wrong way, by 2^(k - m). "
@@ -1509,8 +1628,12 @@ TEST_CASE(
                    "see docs/05_triangle_barycentric.md#the-whole-range-of-double";
           else if (power != 0)
             out += "hint: your t is 2^" + std::to_string(power) +
-                   " times the right one: the scaled problem's t', not scaled back? "
-                   "With d' = d 2^-k and A - o, B - o, C - o scaled by 2^-m, t = t' 2^(m - k); see "
+                   " times the right one (the scene scaled by 2^" + std::to_string(m) +
+                   ", d by 2^" + std::to_string(k) +
+                   "): your t' mixes quantities scaled by different powers of two, or is "
+                   "scaled back by the wrong one. t' = n'.a' / n'.d' with the same n' (from the "
+                   "edges scaled by 2^-j) in both, a' = (A - o) 2^-m, d' = d 2^-k, and "
+                   "t = t' 2^(m - k); see "
                    "docs/05_triangle_barycentric.md#the-whole-range-of-double";
           else if (same_as_model)
             out +=
@@ -1523,11 +1646,35 @@ TEST_CASE(
                 "powers of two (std::ilogb, std::ldexp: exact, and the signs stay antisymmetric), "
                 "then "
                 "t = t' 2^(m - k); see docs/05_triangle_barycentric.md#the-whole-range-of-double";
-          else
-            out +=
-                "hint: at unit size this case passes; something in your computation depends on the "
-                "scale. See "
-                "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          else {
+            // At 2^+-150 (d at unit size) the page's formulas unscaled are still right (w about
+            // 2^+-300, n.(A - o) about 2^+-450) while a code that scales beyond 2^+-100 scales.
+            constexpr int k_moderate_exponent = 150;
+            std::string moderate;
+            for (const int e : {k_moderate_exponent, -k_moderate_exponent}) {
+              const test::ScaledTriangleCase there = test::scaled_case(unit, e, 0);
+              const HitResult at = intersect(there.ray, there.triangle, Interval::in_front());
+              if (!(test::range_badness(unit, there, at) <= test::k_range_tolerance) &&
+                  moderate.empty())
+                moderate =
+                    "hint: your scaling itself is wrong: with the scene at 2^" + std::to_string(e) +
+                    " and d at unit size the page's formulas unscaled are still right "
+                    "(w about 2^" +
+                    std::to_string(2 * e) + "), and yours give " +
+                    (at ? "t = " + num(at->t) + " (the right t is " + num(there.t) + "), weights " +
+                              str(at->barycentric) + " (right: " + str(unit.weights) + ")"
+                        : std::string("a miss")) +
+                    ". Scale d by 2^-k and A - o, B - o, C - o by one 2^-m (k, m = "
+                    "std::ilogb of their sizes: large vectors get smaller), the edges by "
+                    "2^-j for n, and t = t' 2^(m - k); see "
+                    "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+            }
+            out += !moderate.empty()
+                       ? moderate
+                       : "hint: at unit size this case passes; something in your computation "
+                         "depends on the scale. See "
+                         "docs/05_triangle_barycentric.md#the-whole-range-of-double";
+          }
           return out;
         });
       }
@@ -1597,6 +1744,32 @@ TEST_CASE(
                        "small n.n (an epsilon refuses small triangles); see "
                        "docs/05_triangle_barycentric.md#exercise-1-barycentric-"
                        "coordinates";
+                return out.str();
+              }
+              // At 2^+-150 the page's formulas unscaled are still right (n.n about 2^+-600 is
+              // a normal double) while a code that scales beyond 2^+-100 already scales: wrong
+              // weights there come from the scaling itself.
+              constexpr int k_moderate_exponent = 150;
+              for (const int e : {k_moderate_exponent, -k_moderate_exponent}) {
+                const Triangle moderate{scale_by_power_of_two(u.a, e),
+                                        scale_by_power_of_two(u.b, e),
+                                        scale_by_power_of_two(u.c, e)};
+                const auto there = barycentric(scale_by_power_of_two(point, e), moderate);
+                if (there && glm::length(*there - expected) <= test::k_range_tolerance) continue;
+                const std::string relation =
+                    there ? test::ch05::weights_relation(*there, expected, k_ex1_notation) : "";
+                out << "hint: your scaling itself is wrong: at 2^" << e
+                    << " the page's formulas unscaled still give the right weights (n.n is "
+                       "about 2^"
+                    << 4 * e << ", a normal double), yours are "
+                    << (there ? str(*there) : std::string("std::nullopt"))
+                    << (relation.empty()
+                            ? ""
+                            : " (" + relation.substr(6, relation.find(':', 6) - 6) + ")")
+                    << ". Scale each vector x by 2^-f with 2^f its size (f = std::ilogb of "
+                       "its largest |component|: a large x gets smaller), the edges by the same "
+                       "2^-e, and the weight back by 2^(f + g - 2e); see "
+                       "docs/05_triangle_barycentric.md#the-whole-range-of-double";
                 return out.str();
               }
               out << "hint: n.n is about |edge|^4 = 2^" << 4 * m
