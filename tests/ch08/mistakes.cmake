@@ -142,3 +142,23 @@ rt_mistake(CHAPTER 08 NAME step_before_adding FILE spawn.cpp
   REPLACE "V3<T> origin = p + offset;" "V3<T> origin = p;" "return origin;" "return origin + offset;"
   TEST "rounding cannot undo the offset: the origin moves at least one step"
   HINT "you stepped p, then added the offset")
+
+# --- issue 15, round 4: the audit's offset eps times too small (named "you stepped p" before a
+# probe with p_x = 0 told the two apart), and the sweep's wrong quantities and float step ----
+rt_mistake(CHAPTER 08 NAME reach_times_epsilon FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error) * std::numeric_limits<T>::epsilon();"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "your distance is dot\\(\\|n\\|, error\\) times epsilon")
+rt_mistake(CHAPTER 08 NAME reach_of_p FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), glm::abs(p));"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "your distance is dot\\(\\|n\\|, \\|p\\|\\)")
+rt_mistake(CHAPTER 08 NAME error_squared FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error * error);"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "each error_i squared")
+rt_mistake(CHAPTER 08 NAME step_up_in_float FILE spawn.cpp
+  REPLACE "origin[i] = std::nextafter(origin[i], std::numeric_limits<T>::infinity());"
+          "origin[i] = T(std::nextafter(float(origin[i]), std::numeric_limits<float>::infinity()));"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "is one float step from p_.* the step is taken in float")

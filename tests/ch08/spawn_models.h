@@ -38,18 +38,21 @@ enum class Slip {
   along_d,      // offset * d
   along_abs_n,  // offset * |n|
   // the distance
-  signed_dot,     // dot(n, error)
-  abs_of_dot,     // |dot(n, error)|
-  error_length,   // |error|
-  largest_error,  // max(error_i)
-  error_sum,      // error_x + error_y + error_z: |n| left out
-  reach_of_d,     // dot(|d|, error): d for n
-  half_reach,     // dot(|n|, error) / 2
-  n_squared,      // dot(n * n, error): n_i^2 for |n_i|
-  euclid_reach,   // |(|n_i| error_i)|: the length of the products, not their sum
-  times_p,        // dot(|n|, error) |p|: the error taken as relative
-  plus_epsilon,   // dot(|n|, error) + machine epsilon
-  double_reach,   // 2 dot(|n|, error)
+  signed_dot,           // dot(n, error)
+  abs_of_dot,           // |dot(n, error)|
+  error_length,         // |error|
+  largest_error,        // max(error_i)
+  error_sum,            // error_x + error_y + error_z: |n| left out
+  reach_of_d,           // dot(|d|, error): d for n
+  half_reach,           // dot(|n|, error) / 2
+  n_squared,            // dot(n * n, error): n_i^2 for |n_i|
+  euclid_reach,         // |(|n_i| error_i)|: the length of the products, not their sum
+  times_p,              // dot(|n|, error) |p|: the error taken as relative
+  plus_epsilon,         // dot(|n|, error) + machine epsilon
+  double_reach,         // 2 dot(|n|, error)
+  reach_times_epsilon,  // dot(|n|, error) epsilon: error taken as relative, or eps once too often
+  reach_of_p,           // dot(|n|, |p|): p where error belongs
+  error_squared,        // dot(|n|, error * error)
   distance_in_float,
   absolute_epsilon,  // a fixed 1e-4
   // the step
@@ -99,6 +102,12 @@ T model_distance(const SpawnCase<T>& s, Slip slip) {
       return reach + std::numeric_limits<T>::epsilon();
     case Slip::double_reach:
       return reach * T(2);
+    case Slip::reach_times_epsilon:
+      return reach * std::numeric_limits<T>::epsilon();
+    case Slip::reach_of_p:
+      return glm::dot(glm::abs(s.n), glm::abs(s.p));
+    case Slip::error_squared:
+      return glm::dot(glm::abs(s.n), s.error * s.error);
     case Slip::distance_in_float:
       return T(float(reach));
     case Slip::absolute_epsilon:
@@ -258,6 +267,20 @@ inline std::string hint_of(Slip slip) {
       return "hint: your distance is 2 dot(|n|, error), twice the box's reach: move "
              "dot(|n|, error) along n" +
              see;
+    case Slip::reach_times_epsilon:
+      return "hint: your distance is dot(|n|, error) times epsilon (machine epsilon, 2.2e-16 in "
+             "double), far below one step of p: error is already the absolute bound on each "
+             "coordinate's rounding, so move the whole dot(|n|, error) along n" +
+             see;
+    case Slip::reach_of_p:
+      return "hint: your distance is dot(|n|, |p|), the point's own reach along n: the box to "
+             "step past is that of the rounding error, dot(|n|, error)" +
+             see;
+    case Slip::error_squared:
+      return "hint: your distance is dot(|n|, error * error), each error_i squared: error is "
+             "already a length (the bound on |p_i - exact p_i|), the box reaches dot(|n|, error) "
+             "along n" +
+             see;
     case Slip::distance_in_float:
       return "hint: your distance is dot(|n|, error) rounded to float: compute it in T, the "
              "precision of p" +
@@ -339,6 +362,9 @@ inline const std::vector<Slip>& all_slips() {
                                           Slip::times_p,
                                           Slip::plus_epsilon,
                                           Slip::double_reach,
+                                          Slip::reach_times_epsilon,
+                                          Slip::reach_of_p,
+                                          Slip::error_squared,
                                           Slip::distance_in_float,
                                           Slip::absolute_epsilon,
                                           Slip::no_step,
@@ -401,6 +427,26 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
     step += double(std::nextafter(std::abs(s.p[i]), std::numeric_limits<T>::infinity()) -
                    std::abs(s.p[i]));
   const double room = k_room_steps * step;
+  const char* axis = "xyz";
+  {
+    const T dist = glm::dot(glm::abs(s.n), s.error);
+    const V3<T> base = s.p + (glm::dot(s.d, s.n) > T(0) ? dist : -dist) * s.n;
+    for (int i = 0; i < 3; ++i) {
+      // One step of a float from p_i + offset_i, where T is wider: the step taken in float.
+      if constexpr (sizeof(T) > sizeof(float)) {
+        const float f = float(base[i]);
+        const T inf = std::numeric_limits<T>::infinity();
+        for (const T towards : {inf, -inf})
+          if (got[i] != base[i] && got[i] == T(std::nextafter(f, float(towards))))
+            return "hint: your " + std::string(1, axis[i]) + " (" + text(got[i]) +
+                   ") is one float step from p_" + std::string(1, axis[i]) + " + offset_" +
+                   std::string(1, axis[i]) +
+                   ": the step is taken in float, some 1e-7 relative; step in T, "
+                   "std::nextafter(origin[i], +-std::numeric_limits<T>::infinity())" +
+                   see;
+      }
+    }
+  }
   if (reach > room) {
     const double across = glm::length(moved - along * n);
     if (across > room && across > k_across_share * std::abs(along))
@@ -422,7 +468,6 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
   const T dist = glm::dot(glm::abs(s.n), s.error);
   const V3<T> offset = (glm::dot(s.d, s.n) > T(0) ? dist : -dist) * s.n;
   const V3<T> base = s.p + offset;
-  const char* axis = "xyz";
   for (int i = 0; i < 3; ++i) {
     const int k = steps_from(base[i], got[i]);
     const int want = offset[i] > T(0) ? 1 : offset[i] < T(0) ? -1 : 0;
@@ -464,6 +509,12 @@ std::vector<SpawnCase<T>> probe_cases() {
       {p, e, n, glm::normalize(glm::dvec3(0.3, -0.2, -0.9))},
       {-p, e, -n, glm::normalize(glm::dvec3(0.2, -0.9, -0.4))},
       {p0, e0, n0, glm::dvec3(0.8, 0.3, 0.6)},
+      // p_x = 0 and an error far above p's steps: an origin that moved a step only (a distance
+      // times epsilon, say) is not p stepped there, and dot(|n|, error) epsilon is some steps.
+      {{0, 3e-3, -2e-3},
+       {4e-2, 3e-2, 5e-2},
+       glm::normalize(glm::dvec3(0.48, -0.6, 0.64)),
+       glm::dvec3(0.3, -0.5, 0.8)},
       {{1, -3, 0.5}, {half_step_of_1, 0, 0}, {1, 0, 0}, {0.6, 0.8, 0}}};
   std::vector<SpawnCase<T>> out;
   for (const SpawnCase<double>& c : cases)
