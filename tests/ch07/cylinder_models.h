@@ -554,6 +554,13 @@ inline const std::vector<Probe>& probes() {
       const vec3 o = open.cylinder.top - 1.6 * open.across + 0.9 * open.u;
       p.push_back({{o, 1.25 * (far_wall - o)}, open.cylinder, front});
     }
+    // Slanted in through the top cap and out through the base cap, never near the side: a cap
+    // test at the wrong point misses both, caps searched only when the side misses do not.
+    {
+      const vec3 on_top = c.top + 0.4 * c.radius * t.across;
+      const vec3 d = c.base - 0.4 * c.radius * t.across - on_top;
+      p.push_back({{on_top - 0.5 * d, d}, c, front});
+    }
     // Along the axis of the open tube: nothing.
     p.push_back({{open.cylinder.top + 0.3 * open.across + 0.5 * open.u, -0.8 * open.u},
                  open.cylinder,

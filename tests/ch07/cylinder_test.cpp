@@ -521,6 +521,67 @@ TEST_CASE(
   RT_EXPECT(normals.none(), [&] { return normals.report(); });
 }
 
+TEST_CASE("a thin cylinder seen from 1e8 away has its side points r from the axis",
+          "[exercise][ch07]") {
+  Random random(0x07b3);
+  // A right point base + r n + s u rounds to some eps (|base| + r + s), 1e-12 r here; o + t d
+  // rounds to the spacing of o's coordinates, 1.5e-8 at 1e8, some 1e-5 r.
+  constexpr real k_radial_tolerance = 1e-9;
+  constexpr real k_far = 1e8;
+  Failures hits("every ray from 1e8 away aimed at the side of a tube of r about 1e-3 hits it");
+  Failures points("a side point is r from the axis to 1e-9 r, seen from 1e8 away");
+  for (int i = 0; i < 300; ++i) {
+    const vec3 u = random.unit_vector(), base = random.in_cube(1);
+    const real r = 1e-3 * random.uniform(0.5, 2), height = random.uniform(0.5, 1.5);
+    const Cylinder c{base, base + height * u, r, true};
+    const Basis across = orthonormal_basis(u);
+    const real angle = random.uniform(0, 6.283185307179586);
+    const vec3 outward = std::cos(angle) * across.tangent + std::sin(angle) * across.bitangent;
+    const vec3 aim = base + random.uniform(0.2, 0.8) * height * u + 0.5 * r * outward;
+    // From outside on the aim's side, obliquely: the near wall, between the ends.
+    const vec3 from =
+        glm::normalize(outward + random.uniform(-0.3, 0.3) * u +
+                       random.uniform(-0.3, 0.3) * (-std::sin(angle) * across.tangent +
+                                                    std::cos(angle) * across.bitangent));
+    const Ray ray{aim + k_far * from, -random.uniform(0.5, 2) * from};
+    const HitResult h = intersect(ray, c, Interval::in_front());
+    hits.record(h.has_value(), 1, [&] {
+      return "  case " + std::to_string(i) + ": " + show(ray, c, Interval::in_front()) +
+             "\n  expected a hit on the side, got a miss\n" +
+             diagnose(ray, c, Interval::in_front(), h, expected_hit(ray, c, Interval::in_front()),
+                      Output::hit_or_miss,
+                      "hint: a ray aimed at a point of the side hits it; see " + k_page +
+                          "#the-side-is-chapter-02s-sphere-seen-along-the-axis");
+    });
+    if (!h) continue;
+    const vec3 from_base = h->point - base;
+    const real rho = glm::length(from_base - glm::dot(from_base, u) * u);
+    const real badness = std::abs(rho - r) / r;
+    points.record(badness <= k_radial_tolerance, std::isnan(badness) ? k_infinity : badness, [&] {
+      std::string out = "  case " + std::to_string(i) + ": " + show(ray, c, Interval::in_front()) +
+                        "\n  got " + show(h, Output::point) + "\n  its distance from the axis is " +
+                        num(rho / r) + " r, expected 1 r to " + num(k_radial_tolerance) + "\n";
+      const vec3 on_ray = ray.origin + h->t * ray.direction;
+      // Your point is o + t d when it is that to a few spacings of o's coordinates.
+      constexpr real k_spacings = 4;
+      const real spacing = k_spacings * k_eps * largest_coordinate(ray.origin);
+      if (largest_coordinate(h->point - on_ray) <= spacing)
+        return out + "hint: your side point is o + t d: right on paper, but from " + num(k_far) +
+               " away o + t d is rounded to the spacing of o's coordinates (about " +
+               num(k_eps * largest_coordinate(ray.origin)) + ", " +
+               num(k_eps * largest_coordinate(ray.origin) / r) +
+               " r here): put it at base + r n + s(t) u, r from the axis to the last bits; see " +
+               k_page + "#the-side-is-chapter-02s-sphere-seen-along-the-axis";
+      return out +
+             "hint: the side point is base + r n + s(t) u, with n the unit normal across "
+             "the axis and s(t) = f_along + t d_along; see " +
+             k_page + "#the-side-is-chapter-02s-sphere-seen-along-the-axis";
+    });
+  }
+  RT_EXPECT(hits.none(), [&] { return hits.report(); });
+  RT_EXPECT(points.none(), [&] { return points.report(); });
+}
+
 // --- The whole range of double ---------------------------------------------------------------
 // The contract allows any size and any direction length (cylinder.h): the same scenes as at
 // unit size, scaled by powers of two (exactly), must give the same answers scaled: t by
@@ -619,11 +680,49 @@ TEST_CASE(
     const bool same_as_model =
         model.has_value() == run.got.has_value() &&
         (!model || std::abs(model->t - run.got->t) <= k_unscaled_agreement * std::abs(run.got->t));
-    if (!same_as_model)
+    if (!same_as_model) {
+      // The same case at 2^200, 2^-200 and 2^-400 with d at unit size: there the page's
+      // cylinder unscaled is still right (r^2 at least 2^-800, a normal double; coordinates far
+      // below k_max_coordinate), while a code that scales beyond 2^120 (the side) or below
+      // 2^-120 (a cap's radius) already scales.
+      const Cylinder& c = run.shape;
+      const Cylinder unit{scale_by_power_of_two(c.base, -run.m),
+                          scale_by_power_of_two(c.top, -run.m), std::ldexp(c.radius, -run.m),
+                          c.capped};
+      const Ray unit_ray{scale_by_power_of_two(run.ray.origin, -run.m),
+                         scale_by_power_of_two(run.ray.direction, -run.k)};
+      const HitResult at_unit = intersect(unit_ray, unit, Interval::in_front());
+      constexpr int k_moderate_exponent = 200;
+      for (const int e : {k_moderate_exponent, -k_moderate_exponent, -2 * k_moderate_exponent}) {
+        const Cylinder there{scale_by_power_of_two(unit.base, e),
+                             scale_by_power_of_two(unit.top, e), std::ldexp(unit.radius, e),
+                             unit.capped};
+        const Ray ray{scale_by_power_of_two(unit_ray.origin, e), unit_ray.direction};
+        const HitResult got = intersect(ray, there, Interval::in_front());
+        const bool right = got.has_value() == at_unit.has_value() &&
+                           (!got || (std::abs(got->t - std::ldexp(at_unit->t, e)) <=
+                                         k_every_scale_t_tolerance * std::ldexp(at_unit->t, e) &&
+                                     glm::length(got->normal - at_unit->normal) <=
+                                         k_every_scale_normal_tolerance &&
+                                     got->front_face == at_unit->front_face));
+        if (right) continue;
+        return "hint: at 2^" + std::to_string(e) +
+               " (d at unit size) the page's cylinder unscaled is still right (r^2 about 2^" +
+               std::to_string(2 * e) + "), and yours gives " +
+               (got ? "t = " + num(got->t) : std::string("a miss")) +
+               " where the unit answer scaled is " +
+               (at_unit ? "t = " + num(std::ldexp(at_unit->t, e)) : std::string("a miss")) +
+               ": your scaling itself is wrong, or a length that does not scale. Scale f_across, "
+               "d_across and r by one 2^-m (m = std::ilogb of the largest: a large one gets "
+               "smaller), t as it is; a cap compares from_axis and r in units of 2^ilogb(r); each "
+               "allowance is eps times lengths (8 eps (|f_along| + |t d_along| + h)); see "
+               "docs/07_more_primitives.md#the-whole-range-of-double";
+      }
       return std::string(
           "hint: at unit size this case passes; something in your computation depends on the "
           "scale. See "
           "docs/07_more_primitives.md#the-whole-range-of-double");
+    }
     const real size =
         std::min(largest_coordinate(run.shape.top - run.shape.base), run.shape.radius);
     std::string why =

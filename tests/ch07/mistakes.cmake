@@ -165,3 +165,33 @@ rt_mistake(CHAPTER 07 NAME cap_test_f_not_projected FILE cylinder.cpp
   REPLACE "const vec3 from_axis = f_across + h->t * d_across;" "const vec3 from_axis = f + h->t * d_across;"
   TEST "a ray along the axis hits the cap, not the side"
   HINT "with f projected like d")
+# The mutation sweep of issue 15 (round 4): the side point far from the origin, each quantity
+# and exponent of the scaled paths, and the cap test at the wrong point.
+rt_mistake(CHAPTER 07 NAME side_point_on_the_ray FILE cylinder.cpp
+  REPLACE "const vec3 point = cylinder.base + r * normal + s * u;" "const vec3 point = ray.origin + h.t * ray.direction;"
+  TEST "a thin cylinder seen from 1e8 away has its side points r from the axis"
+  HINT "your side point is o [+] t d")
+rt_mistake(CHAPTER 07 NAME scaled_by_the_wrong_sign FILE cylinder.cpp
+  REPLACE ": Ray{scale_by_power_of_two(f_across, -m), scale_by_power_of_two(d_across, -m)};" ": Ray{scale_by_power_of_two(f_across, m), scale_by_power_of_two(d_across, m)};"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "your scaling itself is wrong")
+rt_mistake(CHAPTER 07 NAME scaled_radius_left_unscaled FILE cylinder.cpp
+  REPLACE "const Sphere circle{vec3(0), m == 0 ? r : std::ldexp(r, -m)};" "const Sphere circle{vec3(0), r};"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "your scaling itself is wrong")
+rt_mistake(CHAPTER 07 NAME scaled_d_across_left_unscaled FILE cylinder.cpp
+  REPLACE ": Ray{scale_by_power_of_two(f_across, -m), scale_by_power_of_two(d_across, -m)};" ": Ray{scale_by_power_of_two(f_across, -m), d_across};"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "your scaling itself is wrong")
+rt_mistake(CHAPTER 07 NAME cap_scaled_test_unscaled_distance FILE cylinder.cpp
+  REPLACE "if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);" "if (glm::dot(from_axis, from_axis) <= rs * rs + rim_slack) keep(*h);"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "your scaling itself is wrong")
+rt_mistake(CHAPTER 07 NAME axial_slack_without_t FILE cylinder.cpp
+  REPLACE "return k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(t * d_along) + height);" "return k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(d_along) + height);"
+  TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
+  HINT "or a length that does not scale")
+rt_mistake(CHAPTER 07 NAME cap_test_minus_t FILE cylinder.cpp
+  REPLACE "const vec3 from_axis = f_across + h->t * d_across;" "const vec3 from_axis = f_across - h->t * d_across;"
+  TEST "a capped cylinder entered through its cap is hit at the cap, not at the far wall behind it"
+  HINT "cap hits along the axis are right, slanted ones [(]d_across != 0[)] wrong")
