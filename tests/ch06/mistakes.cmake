@@ -136,3 +136,16 @@ rt_mistake(CHAPTER 06 NAME shadow_ray_starts_at_light FILE shading.cpp
   REPLACE "first_hit({point, glm::normalize(light_centre - point)})" "first_hit({light_centre, glm::normalize(light_centre - point)})"
   TEST "${ch06_shadow_ray}"
   HINT "your shadow ray starts at light_centre .its direction is right.")
+# The mutation sweep of issue 15 (round 4): slips that only the property checks caught.
+rt_mistake(CHAPTER 06 NAME refract_n_d_swapped FILE shading.cpp
+  REPLACE "return (eta * c - std::sqrt(cos_out_squared)) * n + eta * d;" "return (eta * c - std::sqrt(cos_out_squared)) * d + eta * n;"
+  TEST "refraction obeys Snell's law n1 sin(theta1) = n2 sin(theta2), with a unit t in the plane of d and n, through the surface"
+  HINT "d and n in each other's place")
+rt_mistake(CHAPTER 06 NAME refract_sin_squared_sign FILE shading.cpp
+  REPLACE "const real cos_out_squared = 1 - eta * eta * (1 - c * c);" "const real cos_out_squared = 1 - eta * eta * (1 + c * c);"
+  TEST "refraction obeys Snell's law n1 sin(theta1) = n2 sin(theta2), with a unit t in the plane of d and n, through the surface"
+  HINT "a sign in sin\\^2[(]theta1[)]")
+rt_mistake(CHAPTER 06 NAME shadow_ray_sum FILE shading.cpp
+  REPLACE "glm::normalize(light_centre - point)" "glm::normalize(light_centre + point)"
+  TEST "the shadow ray starts at the point and heads for the light's centre with a unit direction"
+  HINT "normalize[(]light_centre [+] point[)]")

@@ -50,6 +50,8 @@ enum class Slip {
   root_not_taken,        // (eta c - (1 - eta^2 (1 - c^2))) n: the sqrt left out
   eta_d_missing,         // ... n + d: the eta of eta d lost
   d_sign,                // ... n - eta d
+  n_d_swapped,           // (eta c - sqrt(...)) d + eta n: the two vectors in each other's place
+  sin_sign,              // 1 - eta^2 (1 + c^2) under the root: sin^2 = 1 + c^2, a sign
   // lit
   shadow_not_unit,       // {point, light_centre - point}
   shadow_reversed,       // {point, normalize(point - light_centre)}
@@ -61,6 +63,7 @@ enum class Slip {
   lit_not_light,         // hit && *hit != light
   lit_only_nothing,      // !hit
   shadow_at_light,       // {light_centre, normalize(light_centre - point)}
+  shadow_sum,            // {point, normalize(light_centre + point)}: + where - belongs
   // shade
   kl_missing,      // no kl S
   kl_untinted,     // kl instead of kl S
@@ -280,6 +283,20 @@ inline std::string hint_of(Slip s) {
       return "hint: your t is -eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n, a sign: t = eta d + "
              "(eta c - sqrt(1 - eta^2 (1 - c^2))) n; " +
              refraction;
+    case Slip::n_d_swapped:
+      return "hint: your t is (eta c - sqrt(1 - eta^2 (1 - c^2))) d + eta n, d and n in each "
+             "other's place: t = eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n, eta scales d (the "
+             "part along the surface), the bracket multiplies n; " +
+             refraction;
+    case Slip::sin_sign:
+      return "hint: your root is sqrt(1 - eta^2 (1 + c^2)), a sign in sin^2(theta1): sin^2 = 1 - "
+             "c^2, so cos(theta2) = sqrt(1 - eta^2 (1 - c^2)); with + you see total internal "
+             "reflection where there is none; " +
+             refraction;
+    case Slip::shadow_sum:
+      return "hint: your shadow ray heads along normalize(light_centre + point): the way from "
+             "the point to the light is the difference, normalize(light_centre - point); " +
+             shadow;
     case Slip::lit_not_light:
       return "hint: you count a hit of another object as lit and the light itself as a shadow "
              "(!= for ==): lit is true only when first_hit answers the index `light`; " +
@@ -369,6 +386,7 @@ inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta,
   if (s == Slip::root_eta_not_squared) k = 1 - eta * sin_in_squared;
   if (s == Slip::root_c_not_squared) k = 1 - eta * eta * (1 - c);
   if (s == Slip::root_plus) k = 1 + eta * eta * sin_in_squared;
+  if (s == Slip::sin_sign) k = 1 - eta * eta * (1 + c * c);
   if (s == Slip::root_of_sin_squared) k = eta * eta * sin_in_squared;
   if (s == Slip::tir_inverted) {
     if (k > 0) return std::nullopt;
@@ -386,25 +404,20 @@ inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta,
   if (s == Slip::root_not_taken) return (eta * c - k) * n + eta * d;
   if (s == Slip::eta_d_missing) return (eta * c - root) * n + d;
   if (s == Slip::d_sign) return (eta * c - root) * n - eta * d;
+  if (s == Slip::n_d_swapped) return (eta * c - root) * d + eta * n;
   return (eta * c - root) * n + eta * d;
 }
-inline const std::vector<Slip> k_refract_slips = {Slip::eta_inverted,
-                                                  Slip::cos_sign,
-                                                  Slip::root_sign,
-                                                  Slip::eta_c_missing,
-                                                  Slip::root_of_cos,
-                                                  Slip::root_eta_not_squared,
-                                                  Slip::tir_returns_d,
-                                                  Slip::tir_returns_mirror,
-                                                  Slip::tir_returns_zero,
-                                                  Slip::tir_returns_nan,
-                                                  Slip::tir_inverted,
-                                                  Slip::root_c_not_squared,
-                                                  Slip::root_plus,
-                                                  Slip::root_of_sin_squared,
-                                                  Slip::root_not_taken,
-                                                  Slip::eta_d_missing,
-                                                  Slip::d_sign};
+inline const std::vector<Slip> k_refract_slips = {
+    Slip::eta_inverted,     Slip::cos_sign,
+    Slip::root_sign,        Slip::eta_c_missing,
+    Slip::root_of_cos,      Slip::root_eta_not_squared,
+    Slip::tir_returns_d,    Slip::tir_returns_mirror,
+    Slip::tir_returns_zero, Slip::tir_returns_nan,
+    Slip::tir_inverted,     Slip::root_c_not_squared,
+    Slip::root_plus,        Slip::root_of_sin_squared,
+    Slip::root_not_taken,   Slip::eta_d_missing,
+    Slip::d_sign,           Slip::n_d_swapped,
+    Slip::sin_sign};
 
 // --- Exercise 3 ------------------------------------------------------------------------------
 inline bool model_lit(const vec3& point, const vec3& centre, std::size_t light,
@@ -415,6 +428,7 @@ inline bool model_lit(const vec3& point, const vec3& centre, std::size_t light,
   if (s == Slip::shadow_from_origin) ray.direction = glm::normalize(centre);
   if (s == Slip::shadow_from_light) ray = {centre, glm::normalize(point - centre)};
   if (s == Slip::shadow_at_light) ray.origin = centre;
+  if (s == Slip::shadow_sum) ray.direction = glm::normalize(centre + point);
   const std::optional<std::size_t> hit = first_hit(ray);
   if (s == Slip::lit_when_nothing_hit) return !hit || *hit == light;
   if (s == Slip::lit_when_any_hit) return hit.has_value();
@@ -429,7 +443,8 @@ inline const std::vector<Slip> k_lit_slips = {Slip::lit_inverted,      Slip::lit
                                               Slip::lit_when_any_hit,  Slip::lit_not_light,
                                               Slip::lit_only_nothing,  Slip::shadow_not_unit,
                                               Slip::shadow_reversed,   Slip::shadow_from_origin,
-                                              Slip::shadow_from_light, Slip::shadow_at_light};
+                                              Slip::shadow_from_light, Slip::shadow_at_light,
+                                              Slip::shadow_sum};
 
 // --- Exercise 4 ------------------------------------------------------------------------------
 inline radiance model_shade(const Surface& surface, const radiance& incoming,
