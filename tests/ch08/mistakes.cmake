@@ -162,3 +162,7 @@ rt_mistake(CHAPTER 08 NAME step_up_in_float FILE spawn.cpp
           "origin[i] = T(std::nextafter(float(origin[i]), std::numeric_limits<float>::infinity()));"
   TEST "a ray leaving the surface starts on its side, beyond the error box"
   HINT "is one float step from p_.* the step is taken in float")
+rt_mistake(CHAPTER 08 NAME distance_power_of_two_off FILE spawn.cpp
+  REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error) / T(1024);"
+  TEST "a ray leaving the surface starts on its side, beyond the error box"
+  HINT "your distance is 2\\^-10 times dot\\(\\|n\\|, error\\)")

@@ -404,6 +404,10 @@ int steps_from(T a, T b) {
   return 99;
 }
 
+// A log2 of the move over the reach within this of a whole number is a power of two: the step
+// past the rounding adds a few steps of p to the move, up to some 0.5% of a move just above the
+// room; another factor (3, 1.5, pi) is 0.4 or more from a whole log2.
+constexpr double k_whole_power = 1e-2;
 // The room for the last step and the rounding: 4 steps of p's coordinates, a few more than
 // the one or two a right origin takes.
 constexpr double k_room_steps = 4;
@@ -457,8 +461,14 @@ std::string shape_of(const SpawnCase<T>& s, const V3<T>& got) {
       return std::string("hint: your origin moved along ") + (along > 0 ? "+n" : "-n") +
              " for d . n = " + text(dn) + ": along n when d . n > 0, along -n otherwise" + see;
     if (std::abs(std::abs(along) - reach) > room) {
-      const std::string relation =
+      std::string relation =
           rt::test::looks_like(std::abs(along), reach, "distance", {{"|p|", glm::length(p)}});
+      // A power of two apart (to the rounding of p + offset): a factor 2^k on the distance.
+      const double power = std::log2(std::abs(along) / reach);
+      if (relation.empty() && std::isfinite(power) && std::abs(power) >= 2 &&
+          std::abs(power - std::round(power)) < k_whole_power)
+        relation = "your distance is 2^" + std::to_string(int(std::round(power))) +
+                   " times dot(|n|, error): a factor that does not belong in it";
       return "hint: your origin moved " + text(std::abs(along)) +
              " along n, the box's reach dot(|n|, error) = sum |n_i| error_i is " + text(reach) +
              (relation.empty() ? "" : ": " + relation) + see;
