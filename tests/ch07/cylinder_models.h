@@ -75,6 +75,7 @@ enum class Slip {
   height_unit,                  // the axial test s <= 1
   side_point_s_times_axis,      // p = base + r n + s (top - base)
   side_point_radius_forgotten,  // p = base + n + s u
+  side_point_minus_rn,          // p = base - r n + s u: the point on the other side of the axis
   side_point_from_top,          // p = top + r n + s u
   side_point_s_without_t,       // p = base + r n + f_along u
   side_front_face_reversed,     // front_face = !(d.n < 0) on the side
@@ -166,6 +167,7 @@ inline HitResult model(const Ray& ray, const Cylinder& c, const Interval& interv
         const vec3 point = slip == Slip::side_point_s_times_axis
                                ? c.base + r * n + along(t) * (c.top - c.base)
                            : slip == Slip::side_point_radius_forgotten ? c.base + n + along(t) * u
+                           : slip == Slip::side_point_minus_rn    ? c.base - r * n + along(t) * u
                            : slip == Slip::side_point_from_top    ? c.top + r * n + along(t) * u
                            : slip == Slip::side_point_s_without_t ? c.base + r * n + s0 * u
                                                                   : c.base + r * n + along(t) * u;
@@ -399,6 +401,10 @@ inline const std::vector<Hinted>& slips() {
        "hint: only your point is wrong, and it is what base + n + s(t) u gives: the unit n "
        "needs the radius, base + r n + s(t) u; see " RT_CH07_PAGE
        "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
+      {Slip::side_point_minus_rn,
+       "hint: only your point is wrong, and it is what base - r n + s(t) u gives: the point on "
+       "the other side of the axis; n points outward, towards the hit, so p = base + r n + s(t) "
+       "u; see " RT_CH07_PAGE "#the-side-is-chapter-02s-sphere-seen-along-the-axis"},
       {Slip::side_point_from_top,
        "hint: only your point is wrong, and it is what top + r n + s(t) u gives: s(t) is the "
        "height above base, so the point is base + r n + s(t) u; see " RT_CH07_PAGE

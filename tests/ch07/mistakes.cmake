@@ -195,3 +195,7 @@ rt_mistake(CHAPTER 07 NAME cap_test_minus_t FILE cylinder.cpp
   REPLACE "const vec3 from_axis = f_across + h->t * d_across;" "const vec3 from_axis = f_across - h->t * d_across;"
   TEST "a capped cylinder entered through its cap is hit at the cap, not at the far wall behind it"
   HINT "cap hits along the axis are right, slanted ones [(]d_across != 0[)] wrong")
+rt_mistake(CHAPTER 07 NAME side_point_minus_r_n FILE cylinder.cpp
+  REPLACE "const vec3 point = cylinder.base + r * normal + s * u;" "const vec3 point = cylinder.base - r * normal + s * u;"
+  TEST "a ray across a capped cylinder hits the side at the radius"
+  HINT "what base - r n [+] s[(]t[)] u gives")
