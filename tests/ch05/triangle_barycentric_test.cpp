@@ -1268,13 +1268,15 @@ TEST_CASE("Cramer's rule and the implicit method agree on many random rays", "[e
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
-  RT_EXPECT(hits > 2000, [&] {
-    return "only " + std::to_string(hits) +
-           " of the 20000 random rays hit (at least 2000 should)\n"
-           "hint: most of these rays are aimed near the centroid: all three w's have the sign of "
-           "their sum" +
-           k_ex2;
-  });
+  // The test's own check of its cases, once the answers agree: one message.
+  if (failures.none())
+    RT_EXPECT(hits > 2000, [&] {
+      return "only " + std::to_string(hits) +
+             " of the 20000 random rays hit (at least 2000 should)\n"
+             "hint: most of these rays are aimed near the centroid: all three w's have the sign of "
+             "their sum" +
+             k_ex2;
+    });
 }
 
 // --- Hard cases ------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 #include "06_minimal_tracer/minimal_tracer.h"
 #include "rt/error.h"
 #include "rt/file.h"
+#include "support/pictures.h"
 #include "support/rt_test.h"
 
 using namespace rt;
@@ -78,8 +79,12 @@ TEST_CASE("the minimal tracer draws test1 as the contest's reference pictures",
   CHECK(largest_difference(ours, reference_1987) <= 10);  // the contest's own rule
 #if RT_CH06_SOLVED
   // The reference solution does every operation in Heckbert's order: the same file, to the byte.
-  CHECK(to_ascii_picture(render_minimal(test1(), *std::make_unique<RayCounts>())) ==
-        read_file(k_scenes + "/contest/test1.double.ap"));
+  const std::string differ = test::text_difference(
+      to_ascii_picture(render_minimal(test1(), *std::make_unique<RayCounts>())),
+      read_file(k_scenes + "/contest/test1.double.ap"));
+  RT_EXPECT(differ.empty(), [&] {
+    return "the minimal tracer's picture against test1.double.ap, byte for byte: " + differ;
+  });
 #endif
 }
 
@@ -173,8 +178,14 @@ TEST_CASE("depth 0 is black, and depth 1 is what no reflection and no refraction
   ContestScene flat = parse_contest_scene(header(3, 16, 30, k_glass_and_light, 4), "flat");
   for (ContestSphere& s : flat.spheres) s.ks = s.kt = 0;
   RayCounts counts;
-  INFO("hint: at depth 1 the recursive colours CS and CT are black");
-  CHECK(minimal_picture(one, &counts).values == minimal_picture(flat).values);
+  const AsciiPicture at_one = minimal_picture(one, &counts), without = minimal_picture(flat);
+  const std::string differ =
+      test::values_difference(at_one.values, without.values, at_one.width, 3);
+  RT_EXPECT(differ.empty(), [&] {
+    return "depth 1 against depth 3 with ks = kt = 0: " + differ +
+           "\nhint: at depth 1 the recursive colours CS and CT are black";
+  });
+  INFO("hint: at depth 1 no reflected or refracted ray is traced");
   CHECK(counts.reflection == 0);
   CHECK(counts.refraction == 0);
 }
@@ -249,7 +260,12 @@ TEST_CASE("the specialised picture is bit for bit the picture with every effect 
                  all = course_render(scene, Effects::all());
     INFO(name << ": " << ray_statistics(automatic.counts) << " against "
               << ray_statistics(all.counts));
-    CHECK(automatic.pixels == all.pixels);
+    const std::string differ =
+        test::picture_difference(automatic.pixels, all.pixels, automatic.width);
+    RT_EXPECT(differ.empty(), [&] {
+      return std::string(name) +
+             ", the picture with effects_needed against Effects::all(): " + differ;
+    });
     CHECK(automatic.counts.total() <= all.counts.total());
   }
 }
@@ -260,7 +276,10 @@ TEST_CASE("the picture does not depend on the number of threads", "[exercise][ch
   const Render one = course_render(scene, effects_needed(scene), 1);
   for (int threads : {2, 3, 8}) {
     const Render many = course_render(scene, effects_needed(scene), threads);
-    CHECK(many.pixels == one.pixels);
+    const std::string differ = test::picture_difference(many.pixels, one.pixels, one.width);
+    RT_EXPECT(differ.empty(), [&] {
+      return "the picture on " + std::to_string(threads) + " threads against 1: " + differ;
+    });
     CHECK(many.counts.total() == one.counts.total());
   }
 }

@@ -228,12 +228,14 @@ TEST_CASE("the normal on the side is perpendicular to the axis", "[exercise][ch0
     failures.record(!f, f ? f->badness : 0, [&] { return f->message; });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
-  RT_EXPECT(hits > 50, [&] {
-    return "only " + std::to_string(hits) +
-           " of 200 rays aimed at the cylinder's middle hit it (more than 50 must)\nhint: a ray "
-           "aimed at the axis from outside meets the side or a cap; see " +
-           k_page + "#exercise-the-finite-cylinder";
-  });
+  // The test's own check of its cases, once the answers are right: one message.
+  if (failures.none())
+    RT_EXPECT(hits > 50, [&] {
+      return "only " + std::to_string(hits) +
+             " of 200 rays aimed at the cylinder's middle hit it (more than 50 must)\nhint: a ray "
+             "aimed at the axis from outside meets the side or a cap; see " +
+             k_page + "#exercise-the-finite-cylinder";
+    });
 }
 
 TEST_CASE("a ray that starts inside the cylinder hits the wall from within", "[exercise][ch07]") {
@@ -392,12 +394,14 @@ TEST_CASE("seeded: every hit lies on the cylinder within a bound that scales wit
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
-  RT_EXPECT(hits > 1000, [&] {
-    return "only " + std::to_string(hits) +
-           " of 3000 rays aimed near the middle of a cylinder hit it (more than 1000 must)\nhint: "
-           "see " +
-           k_page + "#exercise-the-finite-cylinder";
-  });
+  if (failures.none())
+    RT_EXPECT(hits > 1000, [&] {
+      return "only " + std::to_string(hits) +
+             " of 3000 rays aimed near the middle of a cylinder hit it (more than 1000 "
+             "must)\nhint: "
+             "see " +
+             k_page + "#exercise-the-finite-cylinder";
+    });
 }
 
 namespace {
@@ -468,9 +472,10 @@ TEST_CASE("a thin tube far from the origin: lines that pass inside it hit, lines
     });
   }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
-  RT_EXPECT(checked > 1500, [&] {
-    return "the test's own cases: only " + std::to_string(checked) + " of 2000 decidable";
-  });
+  if (failures.none())
+    RT_EXPECT(checked > 1500, [&] {
+      return "the test's own cases: only " + std::to_string(checked) + " of 2000 decidable";
+    });
 }
 
 TEST_CASE(
@@ -518,7 +523,8 @@ TEST_CASE(
     });
   }
   RT_EXPECT(hits.none(), [&] { return hits.report(); });
-  RT_EXPECT(normals.none(), [&] { return normals.report(); });
+  // The normals only once every ray hits: one message, the more basic one first.
+  if (hits.none()) RT_EXPECT(normals.none(), [&] { return normals.report(); });
 }
 
 TEST_CASE("a thin cylinder seen from 1e8 away has its side points r from the axis",
@@ -579,7 +585,8 @@ TEST_CASE("a thin cylinder seen from 1e8 away has its side points r from the axi
     });
   }
   RT_EXPECT(hits.none(), [&] { return hits.report(); });
-  RT_EXPECT(points.none(), [&] { return points.report(); });
+  // The points only once every ray hits: one message, the more basic one first.
+  if (hits.none()) RT_EXPECT(points.none(), [&] { return points.report(); });
 }
 
 // --- The whole range of double ---------------------------------------------------------------
@@ -742,5 +749,7 @@ TEST_CASE(
   };
   Failures failures("the same cylinder at another scale gives the same hit, scaled");
   check_every_scale(failures, unit, scenes, directions, intersect_cylinder, scale, describe, hint);
-  RT_EXPECT(failures.none(), [&] { return failures.report(); });
+  // Compared with your own unit-sized answers: only once those are plausible, one message.
+  if (hits > int(unit.size()) / 2 && hits < int(unit.size()))
+    RT_EXPECT(failures.none(), [&] { return failures.report(); });
 }

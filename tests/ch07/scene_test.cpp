@@ -5,6 +5,7 @@
 
 #include "06_minimal_tracer/tracer/tracer.h"
 #include "07_more_primitives/more_primitives.h"
+#include "support/pictures.h"
 #include "support/rt_test.h"
 
 using namespace rt;
@@ -32,7 +33,9 @@ TEST_CASE(
   all.effects = Effects::all();
   automatic.progress = all.progress = false;
   const Render a = render(scene, automatic), b = render(scene, all);
-  CHECK(a.pixels == b.pixels);
+  const std::string differ = test::picture_difference(a.pixels, b.pixels, a.width);
+  RT_EXPECT(differ.empty(),
+            [&] { return "the picture with effects_needed against Effects::all(): " + differ; });
   CHECK(a.counts.total() < b.counts.total());
   for (const radiance& p : a.pixels)
     REQUIRE((std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)));
@@ -50,12 +53,17 @@ TEST_CASE(
   const Render one = render(scene, options);
   options.threads = 3;
   const Render three = render(scene, options);
-  CHECK(one.pixels == three.pixels);
+  const std::string differ = test::picture_difference(three.pixels, one.pixels, one.width);
+  RT_EXPECT(differ.empty(), [&] { return "the picture on 3 threads against 1: " + differ; });
   // Without the torus, cone and cylinders the picture changes: they are really traced.
   Scene bare = scene;
   std::erase_if(bare.objects, [](const SceneObject& o) { return o.is<ShapeHandle>(); });
   const Render without = render(bare, options);
-  CHECK(without.pixels != one.pixels);
+  RT_EXPECT(!test::picture_difference(without.pixels, one.pixels, one.width).empty(), [] {
+    return std::string(
+        "the picture without the cylinders, cone, torus and quadrics is the same "
+        "as with them: they are not traced");
+  });
   CHECK(one.counts.shadow > 0);
   CHECK(one.counts.reflection > 0);
 }
