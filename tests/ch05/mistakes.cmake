@@ -248,3 +248,7 @@ rt_mistake(CHAPTER 05 NAME barycentric_scaled_cross_swapped FILE triangle_baryce
   REPLACE "glm::dot(n, glm::cross(x.v, y.v))" "glm::dot(n, glm::cross(y.v, x.v))"
   TEST "barycentric coordinates in a triangle 1e144 large or 1e-271 small are those at unit size"
   HINT "your scaling itself is wrong.*all the right ones negated")
+rt_mistake(CHAPTER 05 NAME w_c_with_the_wrong_corner FILE triangle_barycentric.cpp
+  REPLACE "const real w_c = triple_product_adaptive(d, a, b);" "const real w_c = triple_product_adaptive(d, a, c);"
+  TEST "Cramer's rule finds t, the point, the normal and the weights of a hit"
+  HINT "you miss every hit but a ray exactly through corner A, where two w's are 0: w_b = d.[(]c x a[)] and w_c")

@@ -489,13 +489,35 @@ std::string missed_hits_hint(const std::vector<HitCase>& cases,
            "their sum D are all positive); every hit from the front (all negative) is right: "
            "your test refuses positive w's, or a positive D? " +
            share;
-  if (front_missed == front && back_missed == back)
+  if (front_missed == front && back_missed == back) {
+    // Two w's that are each other's negatives share a sign only where both are 0: at the corner
+    // between their edges. A ray exactly through that corner (exact here: few bits) hits.
+    const Triangle exact{{0.25, -0.5, 1.125}, {2.125, 0.375, 0.25}, {0.875, 1.75, -0.375}};
+    const vec3 o(1.5, 2.25, 3.5);
+    const vec3 corners[3] = {exact.a, exact.b, exact.c};
+    const char* tied[3] = {"w_b = d.(c x a) and w_c = d.(a x b)",
+                           "w_c = d.(a x b) and w_a = d.(b x c)",
+                           "w_a = d.(b x c) and w_b = d.(c x a)"};
+    int hit_corner = -1, corner_hits = 0;
+    for (int i = 0; i < 3; ++i)
+      if (intersect({o, corners[i] - o}, exact, Interval::in_front())) {
+        ++corner_hits;
+        hit_corner = i;
+      }
+    if (corner_hits == 1)
+      return std::string("hint: you miss every hit but a ray exactly through corner ") +
+             "ABC"[hit_corner] + ", where two w's are 0: " + tied[hit_corner] +
+             " share a sign nowhere else, so one of them is the other's negative (its corners in "
+             "the wrong order, or the wrong corner): w_a = d.(b x c), w_b = d.(c x a), w_c = "
+             "d.(a x b)" +
+             k_ex2;
     return "hint: you miss every hit, from the front and from the back, also through the "
            "middle of the triangle: either your inside test refuses w's that share a sign (|| "
            "where && belongs: miss when some w < 0 AND some w > 0), or one w has the wrong "
            "formula (two w's that are negatives of each other never share a sign): w_a = "
            "d.(b x c), w_b = d.(c x a), w_c = d.(a x b)" +
            k_ex2;
+  }
   return "";
 }
 
