@@ -92,7 +92,7 @@ rt_mistake(CHAPTER 05 NAME barycentric_order_swapped FILE triangle_barycentric.c
   REPLACE "return vec3(alpha, beta, gamma);" "return vec3(beta, alpha, gamma);"
   TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
   HINT "your alpha and beta are swapped")
-# Found by an independent audit (issue 15), and more of the same kinds.
+# The areas and the weights' own terms: a length for a squared length, a corner for another.
 rt_mistake(CHAPTER 05 NAME area_is_length FILE triangle_barycentric.cpp
   REPLACE "const real area = glm::dot(n, n);  // n . n = |n|^2" "const real area = glm::length(n);  // n . n = |n|^2"
   TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
@@ -151,8 +151,8 @@ rt_mistake(CHAPTER 05 NAME barycentric_normal_reversed FILE triangle_barycentric
   REPLACE "const vec3 n = glm::cross(edge_b, edge_c);" "const vec3 n = glm::cross(edge_c, edge_b);"
   TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"
   HINT "your weights are all negated")
-# The second audit's mistakes (issue 15), named by localising hints: which weight or which
-# hits are wrong, and how.
+# A corner or the point in the wrong place of a signed area, named by localising hints: which
+# weight or which hits are wrong, and how.
 rt_mistake(CHAPTER 05 NAME alpha_uses_corner_a FILE triangle_barycentric.cpp
   REPLACE "signed_area(point, triangle.b, triangle.c)" "signed_area(triangle.a, triangle.b, triangle.c)"
   TEST "the corners have weights (1,0,0), (0,1,0), (0,0,1) and the centroid a third each"

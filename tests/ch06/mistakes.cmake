@@ -92,7 +92,7 @@ rt_mistake(CHAPTER 06 NAME reflected_transmitted_swapped FILE shading.cpp
   TEST "${ch06_shade}"
   HINT "reflected and transmitted swapped")
 
-# --- issue 15: the second audit's mistakes (/work/audit2/mistakes.tsv) ---------------------------
+# --- Signs and terms of the reflection, the refraction and the lights ------------------------------
 rt_mistake(CHAPTER 06 NAME reflect_negated FILE shading.cpp
   REPLACE "${ch06_reflect_line}" "return (2 * glm::dot(d, n)) * n - d;"
   TEST "${ch06_reflect}"

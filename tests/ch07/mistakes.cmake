@@ -120,7 +120,7 @@ rt_mistake(CHAPTER 07 NAME top_cap_normal_down FILE cylinder.cpp
   REPLACE "std::pair{cylinder.top, u}}" "std::pair{cylinder.top, -u}}"
   TEST "a ray along the axis hits the cap, not the side"
   HINT "your top cap's normal is")
-# Audit 2's mistakes (issue 15), named by the models of cylinder_models.h.
+# One quantity for another in the side's projection, named by the models of cylinder_models.h.
 rt_mistake(CHAPTER 07 NAME d_across_uses_f_along FILE cylinder.cpp
   REPLACE "d_across = ray.direction - d_along * u;" "d_across = ray.direction - f_along * u;"
   TEST "a ray across a capped cylinder hits the side at the radius"
@@ -184,11 +184,11 @@ rt_mistake(CHAPTER 07 NAME scaled_d_across_left_unscaled FILE cylinder.cpp
   TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
   HINT "your scaling itself is wrong")
 rt_mistake(CHAPTER 07 NAME cap_scaled_test_unscaled_distance FILE cylinder.cpp
-  REPLACE "if (glm::dot(from, from) <= rs * rs + rim_slack) keep(*h);" "if (glm::dot(from_axis, from_axis) <= rs * rs + rim_slack) keep(*h);"
+  REPLACE "if (within_disc(from, rs * rs, rs, reach)) keep(*h);" "if (within_disc(from_axis, rs * rs, rs, reach)) keep(*h);"
   TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
   HINT "your scaling itself is wrong")
 rt_mistake(CHAPTER 07 NAME axial_slack_without_t FILE cylinder.cpp
-  REPLACE "return k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(t * d_along) + height);" "return k_rim_ulps * k_eps * (std::abs(f_along) + std::abs(d_along) + height);"
+  REPLACE "return std::abs(f_along) + std::abs(t * d_along) + height;" "return std::abs(f_along) + std::abs(d_along) + height;"
   TEST "a cylinder 1e144 large or 1e-271 small, along a direction up to 1e149 long or 1e-301 short, is hit as at unit size"
   HINT "or a length that does not scale")
 rt_mistake(CHAPTER 07 NAME cap_test_minus_t FILE cylinder.cpp

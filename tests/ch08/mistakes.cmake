@@ -33,7 +33,7 @@ rt_mistake(CHAPTER 08 NAME side_reversed FILE spawn.cpp
   TEST "a ray leaving the surface starts on its side, beyond the error box"
   HINT "the side d points away from")
 
-# --- issue 15: an independent audit's mistakes (/work/audit15) and more of the same kinds ---
+# --- The offset's size: the error box's reach halved, doubled or taken the wrong way ---------
 rt_mistake(CHAPTER 08 NAME half_the_box FILE spawn.cpp
   REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error) / T(2);"
   TEST "a ray leaving the surface starts on its side, beyond the error box"
@@ -95,7 +95,7 @@ rt_mistake(CHAPTER 08 NAME step_from_p FILE spawn.cpp
   TEST "a ray leaving the surface starts on its side, beyond the error box"
   HINT "you stepped p_i, not p_i \\+ offset_i")
 
-# --- issue 15, the second audit's mistakes (/work/audit2), and more of their kinds -----------
+# --- The step past the surface: by epsilon, by an ulp the wrong way, on the wrong components ---
 rt_mistake(CHAPTER 08 NAME step_by_epsilon FILE spawn.cpp
   REPLACE "origin[i] = std::nextafter(origin[i], std::numeric_limits<T>::infinity());"
           "origin[i] += std::numeric_limits<T>::epsilon();"
@@ -143,8 +143,8 @@ rt_mistake(CHAPTER 08 NAME step_before_adding FILE spawn.cpp
   TEST "rounding cannot undo the offset: the origin moves at least one step"
   HINT "you stepped p, then added the offset")
 
-# --- issue 15, round 4: the audit's offset eps times too small (named "you stepped p" before a
-# probe with p_x = 0 told the two apart), and the sweep's wrong quantities and float step ----
+# --- An offset eps times too small (told from a stepped p by a probe with p_x = 0), wrong
+# quantities in the reach, and a step in float ----------------------------------------------
 rt_mistake(CHAPTER 08 NAME reach_times_epsilon FILE spawn.cpp
   REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error) * std::numeric_limits<T>::epsilon();"
   TEST "a ray leaving the surface starts on its side, beyond the error box"
