@@ -1,5 +1,7 @@
 #include "08_accuracy_vs_time/study.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -404,27 +406,46 @@ Timing measure_time(const Variant& v, const std::vector<SphereCase>& s,
 
 namespace {
 
-// ns per operation: 12 independent chains of `op`, so that throughput, not latency, counts.
-// The empty asm statement makes each chain's value opaque: the compiler cannot vectorize the
-// chains (that would measure SIMD, not the scalar code the variants run), and it adds no
-// instruction.
+// Seconds for k_steps steps of 12 independent chains of `op`, so that throughput, not
+// latency, counts. The chains are 12 named locals, not an array: GCC keeps an array that the
+// loop walks in memory, and the store-to-load round trip of each step would be timed instead
+// of `op`. The empty asm statement makes each chain's value opaque: the compiler cannot
+// vectorize the chains (that would measure SIMD, not the scalar code the variants run), and it
+// adds no instruction. Not inlined, so that no caller's values compete for the 16 registers.
+constexpr int k_chains = 12, k_steps = 1 << 18;
+template <class T, class Op>
+[[gnu::noinline]] double chain_seconds(Op op) {
+  const auto start = [](int k) { return T(1) + T(k) / T(64); };
+  const auto step = [op](T& v) {
+    v = op(v);
+    asm volatile("" : "+x"(v));
+  };
+  T x0 = start(0), x1 = start(1), x2 = start(2), x3 = start(3), x4 = start(4), x5 = start(5);
+  T x6 = start(6), x7 = start(7), x8 = start(8), x9 = start(9), x10 = start(10), x11 = start(11);
+  CpuTimer timer;
+  for (int i = 0; i < k_steps; ++i) {
+    step(x0);
+    step(x1);
+    step(x2);
+    step(x3);
+    step(x4);
+    step(x5);
+    step(x6);
+    step(x7);
+    step(x8);
+    step(x9);
+    step(x10);
+    step(x11);
+  }
+  return timer.seconds();
+}
+
+// ns per operation, the median of `runs` runs of chain_seconds.
 template <class T, class Op>
 double rate(int runs, int operations_per_step, Op op) {
-  constexpr int k_chains = 12, k_steps = 1 << 18;
   std::vector<double> ns;
-  volatile T sink = 0;
-  for (int run = 0; run < runs; ++run) {
-    T x[k_chains];
-    for (int k = 0; k < k_chains; ++k) x[k] = T(1) + T(k) / T(64);
-    CpuTimer timer;
-    for (int i = 0; i < k_steps; ++i)
-      for (T& v : x) {
-        v = op(v);
-        asm volatile("" : "+x"(v));
-      }
-    ns.push_back(timer.seconds() * 1e9 / (double(k_chains) * k_steps * operations_per_step));
-    sink = sink + x[0] + x[k_chains - 1];
-  }
+  for (int run = 0; run < runs; ++run)
+    ns.push_back(chain_seconds<T>(op) * 1e9 / (double(k_chains) * k_steps * operations_per_step));
   std::sort(ns.begin(), ns.end());
   return ns[ns.size() / 2];
 }
@@ -434,13 +455,18 @@ double rate(int runs, int operations_per_step, Op op) {
 MachineRates measure_machine(int runs) {
   MachineRates m;
   // Each chain stays bounded: a multiply-add that maps [1, 2) into itself (two operations,
-  // as the variants mix them), a division and a square root that do the same.
+  // as the variants mix them), a division and a square root that do the same. The square root
+  // is the SSE instruction itself: std::sqrt keeps errno, and clang spills every chain around
+  // the branch to its error call; the bound counts the instruction, not the check.
   m.flop_ns = rate<double>(runs, 2, [](double x) { return x * 0.75 + 0.5; });
   m.div_ns = rate<double>(runs, 1, [](double x) { return 2.9 / x; });
-  m.sqrt_ns = rate<double>(runs, 1, [](double x) { return std::sqrt(x + 1.0); });
+  m.sqrt_ns = rate<double>(runs, 1, [](double x) {
+    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(x + 1.0)));
+  });
   m.fflop_ns = rate<float>(runs, 2, [](float x) { return x * 0.75f + 0.5f; });
   m.fdiv_ns = rate<float>(runs, 1, [](float x) { return 2.9f / x; });
-  m.fsqrt_ns = rate<float>(runs, 1, [](float x) { return std::sqrt(x + 1.0f); });
+  m.fsqrt_ns = rate<float>(
+      runs, 1, [](float x) { return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x + 1.0f))); });
   return m;
 }
 
