@@ -174,11 +174,11 @@ void report_table(Report& report, const std::vector<Row>& rows) {
   report(
       "\nTimes are per test, in the thread's CPU time (time spent waiting for a core left out), "
       "over 2048 rays that hit (the whole hit path, which the FLOPs count), cache-resident, "
-      "sorted by direction (coherent) and shuffled. A measured / bound below 1 means the compiler "
-      "packed vector "
-      "arithmetic into SIMD instructions (SLP): faster than the scalar bound. The chapters' "
-      "solutions build a "
-      "whole rt::Hit (point, normal), the study's templates only t.\n");
+      "sorted by direction (coherent) and shuffled. A measured / bound below 1 means the test did "
+      "less than its count on most hits (the textbook formula divides for its far root only when "
+      "the near one is behind t_min), or the compiler packed vector arithmetic into SIMD "
+      "instructions (SLP). The chapters' solutions build a whole rt::Hit (point, normal), the "
+      "study's templates only t.\n");
   report(
       "\nHard sets: spheres of radius 1 at distance 1e3 and 1e7 with rays within 2%% of the "
       "silhouette; "
