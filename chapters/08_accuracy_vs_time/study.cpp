@@ -1,6 +1,6 @@
-#include "08_accuracy_vs_time/study.h"
-
+#if defined(__SSE2__)
 #include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include "05_triangle_barycentric/moller_trumbore.h"
 #include "05_triangle_barycentric/triangle_barycentric.h"
 #include "08_accuracy_vs_time/spawn.h"
+#include "08_accuracy_vs_time/study.h"
 #include "rt/basis.h"
 #include "rt/mesh.h"
 #include "rt/random.h"
@@ -440,6 +441,23 @@ template <class T, class Op>
   return timer.seconds();
 }
 
+// The square root as the machine's instruction (x86-64: sqrtsd, sqrtss), without std::sqrt's
+// errno check; elsewhere std::sqrt.
+inline double sqrt_instruction(double x) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(x)));
+#else
+  return std::sqrt(x);
+#endif
+}
+inline float sqrt_instruction(float x) {
+#if defined(__SSE2__)
+  return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x)));
+#else
+  return std::sqrt(x);
+#endif
+}
+
 // ns per operation, the median of `runs` runs of chain_seconds.
 template <class T, class Op>
 double rate(int runs, int operations_per_step, Op op) {
@@ -456,17 +474,14 @@ MachineRates measure_machine(int runs) {
   MachineRates m;
   // Each chain stays bounded: a multiply-add that maps [1, 2) into itself (two operations,
   // as the variants mix them), a division and a square root that do the same. The square root
-  // is the SSE instruction itself: std::sqrt keeps errno, and clang spills every chain around
-  // the branch to its error call; the bound counts the instruction, not the check.
+  // is the instruction itself (sqrt_instruction): std::sqrt keeps errno, and clang spills every
+  // chain around the branch to its error call; the bound counts the instruction, not the check.
   m.flop_ns = rate<double>(runs, 2, [](double x) { return x * 0.75 + 0.5; });
   m.div_ns = rate<double>(runs, 1, [](double x) { return 2.9 / x; });
-  m.sqrt_ns = rate<double>(runs, 1, [](double x) {
-    return _mm_cvtsd_f64(_mm_sqrt_sd(_mm_setzero_pd(), _mm_set_sd(x + 1.0)));
-  });
+  m.sqrt_ns = rate<double>(runs, 1, [](double x) { return sqrt_instruction(x + 1.0); });
   m.fflop_ns = rate<float>(runs, 2, [](float x) { return x * 0.75f + 0.5f; });
   m.fdiv_ns = rate<float>(runs, 1, [](float x) { return 2.9f / x; });
-  m.fsqrt_ns = rate<float>(
-      runs, 1, [](float x) { return _mm_cvtss_f32(_mm_sqrt_ss(_mm_set_ss(x + 1.0f))); });
+  m.fsqrt_ns = rate<float>(runs, 1, [](float x) { return sqrt_instruction(x + 1.0f); });
   return m;
 }
 
