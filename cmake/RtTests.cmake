@@ -10,7 +10,19 @@ set(RT_WAITING_FOR_EXERCISE "\\[rt-progress\\] NOT IMPLEMENTED")
 
 add_library(rt_test_support STATIC "${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp")
 target_include_directories(rt_test_support PUBLIC "${PROJECT_SOURCE_DIR}/tests")  # "support/rt_test.h", "ch02/..."
-target_link_libraries(rt_test_support PUBLIC rt_common Catch2::Catch2WithMain)
+# Catch2 breaks a message's lines at its console width, also after '.', '-' and '/': at the
+# default 80 it cut the numbers a student should paste back and the links to the pages. The
+# width is part of Catch2's own compiled code: with Catch2 2 (one header) the tests compile
+# Catch2's main themselves (test_support.cpp) with this width in every file; Catch2 3 was
+# given it when it was built (tools/catch2_3_glm_1.sh builds it so), or keeps its own.
+set(RT_CATCH2_CONSOLE_WIDTH 120)
+if(RT_CATCH2_MAJOR LESS 3)
+  target_link_libraries(rt_test_support PUBLIC rt_common Catch2::Catch2)
+  target_compile_definitions(rt_test_support PUBLIC CATCH_CONFIG_CONSOLE_WIDTH=${RT_CATCH2_CONSOLE_WIDTH}
+                                             PRIVATE RT_CATCH2_MAIN_HERE=1)
+else()
+  target_link_libraries(rt_test_support PUBLIC rt_common Catch2::Catch2WithMain)
+endif()
 target_compile_definitions(rt_test_support PUBLIC RT_CATCH2_MAJOR=${RT_CATCH2_MAJOR})
 
 function(rt_test_executable name)

@@ -57,7 +57,8 @@ if [ ! -f "$stamp" ]; then
 
   echo "catch2_3_glm_1: building Catch2 $catch2_version and GLM $glm_version into $prefix"
   cmake -S "$up/src/catch2" -B "$up/build/catch2" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF \
-        -DCATCH_INSTALL_DOCS=OFF -DCATCH_INSTALL_EXTRAS=ON -DCMAKE_INSTALL_PREFIX="$prefix" >/dev/null
+        -DCATCH_INSTALL_DOCS=OFF -DCATCH_INSTALL_EXTRAS=ON -DCMAKE_INSTALL_PREFIX="$prefix" \
+        -DCATCH_CONFIG_CONSOLE_WIDTH=120 >/dev/null  # as cmake/RtTests.cmake: messages unbroken
   cmake --build "$up/build/catch2" -j 2 >/dev/null
   cmake --install "$up/build/catch2" >/dev/null
   cmake -S "$up/src/glm" -B "$up/build/glm" -DGLM_BUILD_TESTS=OFF -DGLM_BUILD_LIBRARY=OFF \

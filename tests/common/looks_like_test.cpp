@@ -58,3 +58,26 @@ TEST_CASE("which_wrong says which outputs of a hit are wrong and which are right
         "your point and front_face are wrong (t and normal are right)");
   CHECK(test::which_wrong(right, right, 1e-12).empty());
 }
+
+TEST_CASE("a failing check's long line is broken at spaces, never inside a number or a link",
+          "[common]") {
+  const std::string number = "-1.2345678901234567e-300";
+  const std::string link = "docs/05_triangle_barycentric.md#exercise-1-barycentric-coordinates";
+  std::string line = "hint:";
+  while (line.size() < 3 * test::k_message_width) line += " " + number + " " + link;
+  const std::string message = "first line\n" + line;
+  const std::string out = test::unbroken_lines(message);
+  std::size_t start = 0, pieces = 0;
+  std::string joined;
+  while (start < out.size()) {
+    std::size_t end = out.find('\n', start);
+    if (end == std::string::npos) end = out.size();
+    const std::string piece = out.substr(start, end - start);
+    CHECK(piece.size() <= test::k_message_width);
+    joined += (pieces++ ? " " : "") + piece;
+    start = end + 1;
+  }
+  CHECK(pieces >= 4);                               // the first line and the long one in three
+  CHECK(joined == "first line " + line);            // only spaces became line breaks
+  CHECK(test::unbroken_lines("short") == "short");  // short lines as they were
+}

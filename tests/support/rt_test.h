@@ -115,19 +115,24 @@ std::string looks_like(const vec3& got, const vec3& expected, const std::string&
 // One check, one message: fails the test case (and goes on) with `message()` when !ok. The
 // message is built only for a failing check. RT_EXPECT(ok, [&] { return ...; }) reports the
 // test's own line; rt::test::expect the same from a function of the tests' own.
+// The message's lines are broken at spaces to k_message_width (unbroken_lines), so that
+// Catch2, which breaks longer lines also after '.', '-', ':' and '/', never cuts a number to
+// paste back or a link to a page.
+inline constexpr std::size_t k_message_width = 110;  // within Catch2's console width, 120
+std::string unbroken_lines(const std::string& message);
 template <class Message>
 void expect(bool ok, Message&& message) {
   if (!ok)
-    FAIL_CHECK(message());
+    FAIL_CHECK(unbroken_lines(message()));
   else
     SUCCEED("");
 }
-#define RT_EXPECT(ok, ...)         \
-  do {                             \
-    if (!(ok))                     \
-      FAIL_CHECK((__VA_ARGS__)()); \
-    else                           \
-      SUCCEED("");                 \
+#define RT_EXPECT(ok, ...)                                   \
+  do {                                                       \
+    if (!(ok))                                               \
+      FAIL_CHECK(rt::test::unbroken_lines((__VA_ARGS__)())); \
+    else                                                     \
+      SUCCEED("");                                           \
   } while (false)
 
 // --- Many cases, one message ------------------------------------------------------------

@@ -4,8 +4,12 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <string_view>
 #include <utility>
 
+#if RT_CATCH2_MAIN_HERE
+#define CATCH_CONFIG_MAIN  // Catch2 2's main and reporters, at the tests' console width
+#endif
 #include "rt/cli.h"
 #include "rt/todo.h"
 #include "support/rt_test.h"
@@ -40,6 +44,27 @@ std::string str(const vec3& v) {
   char buffer[128];
   std::snprintf(buffer, sizeof buffer, "(%.17g, %.17g, %.17g)", v.x, v.y, v.z);
   return buffer;
+}
+
+std::string unbroken_lines(const std::string& message) {
+  std::string out;
+  std::size_t start = 0;
+  while (start <= message.size()) {
+    std::size_t end = message.find('\n', start);
+    if (end == std::string::npos) end = message.size();
+    std::string_view line(message.data() + start, end - start);
+    while (line.size() > k_message_width) {
+      const std::size_t cut = line.rfind(' ', k_message_width);
+      if (cut == std::string_view::npos || cut == 0) break;  // one long word: left whole
+      out.append(line.substr(0, cut)).push_back('\n');
+      line.remove_prefix(cut + 1);
+    }
+    out.append(line);
+    if (end == message.size()) break;
+    out.push_back('\n');
+    start = end + 1;
+  }
+  return out;
 }
 
 std::string num(real x) {
