@@ -15,6 +15,7 @@
 #include "08_accuracy_vs_time/study.h"
 #include "08_accuracy_vs_time/whole_render.h"
 #include "ch08/spawn_models.h"
+#include "rt/basis.h"
 #include "rt/random.h"
 #include "support/rt_test.h"
 
@@ -233,18 +234,63 @@ TEST_CASE("rounding cannot undo the offset: the origin moves at least one step",
                       {{pf, ef, nf, nf}, {pf, ef, nf, -nf}}, step_badness<float>, step_says<float>);
 }
 
+namespace {
+
+// One spawn of the kind measure_self_intersection makes, at a fixed point: the sphere of radius
+// `scale` at scale (1, 2, -3), the point where n = (0.48, 0.6, 0.64) (exactly unit) meets it,
+// put back on the surface's error box, and d outward (grazing: 5e-3 rad above the tangent
+// plane, else 0.7 rad). Its inputs, printed in full, can be pasted back.
+template <class T>
+SpawnCase<T> sphere_spawn(double scale, bool grazing) {
+  const V3<T> centre(scale * glm::dvec3(1, 2, -3));
+  const T radius = T(scale);
+  const glm::dvec3 n(0.48, 0.6, 0.64);
+  const V3<T> p = centre + radius * V3<T>(n);
+  const Basis b = orthonormal_basis(n);
+  const double angle = grazing ? 5e-3 : 0.7;
+  const glm::dvec3 d = std::cos(angle) * b.tangent + std::sin(angle) * n;
+  return {p, reprojected_point_error(centre, radius), V3<T>(n), V3<T>(d)};
+}
+
+// That spawn with your origin, and the hint of the mistake it shows.
+template <class T>
+std::string sphere_spawn_says(double scale, bool grazing, const std::string& property) {
+  const SpawnCase<T> s = sphere_spawn<T>(scale, grazing);
+  const V3<T> got = offset_ray_origin(s.p, s.error, s.n, s.d);
+  return "  one spawn from that sphere, in full:\n" + rt::ch08_test::describe(s, got) +
+         rt::ch08_test::diagnosis<T>({s}, {got}, property);
+}
+
+}  // namespace
+
 TEST_CASE("spawned rays never hit the sphere they leave, at any scale, in float and double",
           "[exercise][ch08]") {
+  // One property over 16 sets of 400 rays (4 scales, hemisphere or grazing, float or double):
+  // one message, the set with the most self-hits, and one of its spawns diagnosed.
+  const std::string property =
+      "a ray leaving a sphere outward, from offset_ray_origin, never hits that sphere again";
+  rt::test::Failures failures(property + " (sets of 400 rays)");
+  double worst_scale = 1;
+  bool worst_grazing = false, worst_in_float = false;
   for (double scale : {1.0, 1e2, 1e4, 1e5})
-    for (bool grazing : {false, true}) {
-      const SelfIntersection f =
-          measure_self_intersection<float>(scale, Spawn::error_bound, grazing, 400, 0x08a1);
-      const SelfIntersection d =
-          measure_self_intersection<double>(scale, Spawn::error_bound, grazing, 400, 0x08a1);
-      INFO("scale " << scale << (grazing ? ", grazing" : ", hemisphere"));
-      CHECK(f.self_hits == 0);
-      CHECK(d.self_hits == 0);
-    }
+    for (bool grazing : {false, true})
+      for (bool in_float : {true, false}) {
+        const SelfIntersection r = in_float ? measure_self_intersection<float>(
+                                                  scale, Spawn::error_bound, grazing, 400, 0x08a1)
+                                            : measure_self_intersection<double>(
+                                                  scale, Spawn::error_bound, grazing, 400, 0x08a1);
+        failures.record(r.self_hits == 0, r.self_hits, [&] {
+          worst_scale = scale, worst_grazing = grazing, worst_in_float = in_float;
+          return "  scale " + rt::test::num(scale) + (grazing ? ", grazing" : ", hemisphere") +
+                 (in_float ? ", float: " : ", double: ") + std::to_string(r.self_hits) + " of " +
+                 std::to_string(r.rays) + " rays hit the sphere they leave\n";
+        });
+      }
+  RT_EXPECT(failures.none(), [&] {
+    return failures.report() +
+           (worst_in_float ? sphere_spawn_says<float>(worst_scale, worst_grazing, property)
+                           : sphere_spawn_says<double>(worst_scale, worst_grazing, property));
+  });
 }
 
 TEST_CASE("with the error-bound offset the float picture at scale 1e4 is the long double one",
@@ -256,7 +302,15 @@ TEST_CASE("with the error-bound offset the float picture at scale 1e4 is the lon
   const RenderScore fixed = score_render(render_scene<float>(setup), reference, 0);
   INFO("error bound: " << bound.visibly_different
                        << " pixels differ; fixed t_min: " << fixed.visibly_different);
-  CHECK(bound.visibly_different == 0);
+  // The picture follows from your offset_ray_origin: one of its spawns at this scale, diagnosed.
+  RT_EXPECT(bound.visibly_different == 0, [&] {
+    return "the float picture with your offset_ray_origin differs from the long double one in " +
+           std::to_string(bound.visibly_different) +
+           " pixels: it comes from the exercise, offset_ray_origin (its own tests above say "
+           "more)\n" +
+           sphere_spawn_says<float>(
+               1e4, true, "the origin lies beyond the error box, on the side d points to");
+  });
   CHECK(fixed.visibly_different > 100);  // the acne: the case is really hard
 }
 

@@ -166,3 +166,13 @@ rt_mistake(CHAPTER 08 NAME distance_power_of_two_off FILE spawn.cpp
   REPLACE "const T distance = glm::dot(glm::abs(n), error);" "const T distance = glm::dot(glm::abs(n), error) / T(1024);"
   TEST "a ray leaving the surface starts on its side, beyond the error box"
   HINT "your distance is 2\\^-10 times dot\\(\\|n\\|, error\\)")
+
+# --- From the blind audit of chapters 05-08 (issue 15): the tests of whole renders ------------
+rt_mistake(CHAPTER 08 NAME side_inverted FILE spawn.cpp
+  REPLACE "glm::dot(d, n) > T(0) ? distance : -distance" "glm::dot(d, n) > T(0) ? -distance : distance"
+  TEST "spawned rays never hit the sphere they leave, at any scale, in float and double"
+  HINT "your origin moved along -n for d . n = 0.6")
+rt_mistake(CHAPTER 08 NAME offset_along_d_in_pictures FILE spawn.cpp
+  REPLACE "(glm::dot(d, n) > T(0) ? distance : -distance) * n;" "(glm::dot(d, n) > T(0) ? distance : -distance) * d;"
+  TEST "with the error-bound offset the float picture at scale 1e4 is the long double one"
+  HINT "your origin moved along d, the ray's direction")
