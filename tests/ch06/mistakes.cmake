@@ -149,3 +149,30 @@ rt_mistake(CHAPTER 06 NAME shadow_ray_sum FILE shading.cpp
   REPLACE "glm::normalize(light_centre - point)" "glm::normalize(light_centre + point)"
   TEST "the shadow ray starts at the point and heads for the light's centre with a unit direction"
   HINT "normalize[(]light_centre [+] point[)]")
+
+# --- From the blind audit of chapters 05-08 (issue 15): abs in the reflection, and the tests of
+# whole pictures, each of which names the exercise the picture follows from ---------------------
+rt_mistake(CHAPTER 06 NAME reflect_abs FILE shading.cpp
+  REPLACE "${ch06_reflect_line}" "return d - (2 * std::abs(glm::dot(d, n))) * n;"
+  TEST "${ch06_reflect}"
+  HINT "your r is d - 2 \\|d.n\\| n")
+rt_mistake(CHAPTER 06 NAME shade_ks_kt_swapped FILE shading.cpp
+  REPLACE "surface.ks * reflected + surface.kt * transmitted" "surface.ks * transmitted + surface.kt * reflected"
+  TEST "the specialised picture is bit for bit the picture with every effect on"
+  HINT "this picture follows from your shade\\(\\) \\(exercise 4\\)")
+rt_mistake(CHAPTER 06 NAME lit_from_light FILE shading.cpp
+  REPLACE "first_hit({point, glm::normalize(light_centre - point)})" "first_hit({light_centre, glm::normalize(point - light_centre)})"
+  TEST "a shadow ray is blocked by any kind of object between the point and the light"
+  HINT "this picture follows from your lit\\(\\) \\(exercise 3\\)")
+rt_mistake(CHAPTER 06 NAME refract_eta_not_on_d FILE shading.cpp
+  REPLACE "* n + eta * d" "* n + d"
+  TEST "the course tracer draws the contest's scenes as the minimal tracer does"
+  HINT "this picture follows from your refract\\(\\) \\(exercise 2\\)")
+rt_mistake(CHAPTER 06 NAME reflect_no_factor2 FILE shading.cpp
+  REPLACE "${ch06_reflect_line}" "return d - glm::dot(d, n) * n;"
+  TEST "the two tracers agree where spheres overlap, touch, nest, and hold the eye"
+  HINT "this picture follows from your reflect\\(\\) \\(exercise 1\\)")
+rt_mistake(CHAPTER 06 NAME refract_c_sign FILE shading.cpp
+  REPLACE "const real c = -glm::dot(d, n)" "const real c = glm::dot(d, n)"
+  TEST "rays that start inside glass, and deep ray trees, stay finite and non-negative"
+  HINT "this picture follows from your refract\\(\\) \\(exercise 2\\)")

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "06_minimal_tracer/tracer/tracer.h"
+#include "ch06/shading_models.h"
 #include "support/rt_test.h"
 
 using namespace rt;
@@ -120,8 +121,14 @@ TEST_CASE("a shadow ray is blocked by any kind of object between the point and t
       {"a mesh",
        R"({ "mesh": { "box": { "min": [-5, 5, -5], "max": [5, 6, 5] } }, "material": "matte" })"},
       {"a sphere", R"({ "sphere": { "centre": [0, 6, 0], "radius": 2 }, "material": "matte" })"}};
+  std::string unshadowed;  // the blockers that did not shadow the floor
   for (const auto& blocker : blockers)
-    RT_EXPECT(!lit(blocker.second), [&] {
-      return blocker.first + " between the floor and the lamp did not shadow the floor";
-    });
+    if (lit(blocker.second)) unshadowed += (unshadowed.empty() ? "" : ", ") + blocker.first;
+  RT_EXPECT(unshadowed.empty(), [&] {
+    return unshadowed + " between the floor and the lamp did not shadow the floor\n" +
+           ch06_test::which_exercise(
+               "hint: your lit() answers as the page says here, so the scene's first_hit misses "
+               "the blocker (tracer/scene_search.cpp); see "
+               "docs/06_minimal_tracer.md#exercise-3-the-shadow-test");
+  });
 }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "06_minimal_tracer/shading.h"
@@ -28,6 +29,7 @@ enum class Slip {
   reflect_n_forgotten,  // d - 2 (d.n): glm subtracts the scalar from every component
   reflect_normalized,   // normalize(d - 2 (d.n) n)
   reflect_abs,          // d + 2 |d.n| n: n assumed to face against d
+  reflect_minus_abs,    // d - 2 |d.n| n: the abs taken, the sign of the formula kept
   reflect_dot_dd,       // d - 2 (d.d) n: the wrong vector in the dot product
   reflect_d_n_swapped,  // n - 2 (d.n) d
   reflect_along_d,      // d - 2 (d.n) d: the normal part taken along d
@@ -113,6 +115,11 @@ inline std::string hint_of(Slip s) {
     case Slip::reflect_normalized:
       return "hint: your r has unit length where d does not: reflection keeps the length, "
              "|r| = |d|; do not normalize r = d - 2 (d.n) n; " +
+             reflection;
+    case Slip::reflect_minus_abs:
+      return "hint: your r is d - 2 |d.n| n: right only when n faces along d (d.n > 0), the "
+             "normal part's sign wrong when d arrives against n. r = d - 2 (d.n) n as it stands "
+             "works whichever way n faces; no abs and no flip; " +
              reflection;
     case Slip::reflect_abs:
       return "hint: your r is d + 2 |d.n| n: right only when n faces against d. "
@@ -358,6 +365,8 @@ inline vec3 model_reflect(const vec3& d, const vec3& n, Slip s) {
       return glm::normalize(d - (2 * dn) * n);
     case Slip::reflect_abs:
       return d + (2 * std::abs(dn)) * n;
+    case Slip::reflect_minus_abs:
+      return d - (2 * std::abs(dn)) * n;
     case Slip::reflect_dot_dd:
       return d - (2 * glm::dot(d, d)) * n;
     case Slip::reflect_d_n_swapped:
@@ -371,10 +380,10 @@ inline vec3 model_reflect(const vec3& d, const vec3& n, Slip s) {
   }
 }
 inline const std::vector<Slip> k_reflect_slips = {
-    Slip::reflect_sign,        Slip::reflect_half,        Slip::reflect_reversed,
-    Slip::reflect_n_forgotten, Slip::reflect_normalized,  Slip::reflect_abs,
-    Slip::reflect_dot_dd,      Slip::reflect_d_n_swapped, Slip::reflect_along_d,
-    Slip::reflect_unit_d_dot};
+    Slip::reflect_sign,        Slip::reflect_half,       Slip::reflect_reversed,
+    Slip::reflect_n_forgotten, Slip::reflect_normalized, Slip::reflect_abs,
+    Slip::reflect_minus_abs,   Slip::reflect_dot_dd,     Slip::reflect_d_n_swapped,
+    Slip::reflect_along_d,     Slip::reflect_unit_d_dot};
 
 // --- Exercise 2 ------------------------------------------------------------------------------
 inline std::optional<vec3> model_refract(const vec3& d, const vec3& n, real eta, Slip s) {
@@ -712,6 +721,102 @@ inline std::string show(const std::optional<std::size_t>& hit) {
 inline std::string show(const Surface& s) {
   return "S = " + str(s.colour) + ", kd = " + num(s.kd) + ", ks = " + num(s.ks) +
          ", kt = " + num(s.kt) + ", kl = " + num(s.kl);
+}
+
+// --- Which exercise a picture comes from -----------------------------------------------------
+// The tracers' pictures follow from the four exercises. A test of whole pictures that fails
+// asks each exercise's function, on a few general cases, for what the page's formula gives
+// (the models above without a slip), and names the first that answers otherwise, with the
+// hint its cases show; when all four agree, `otherwise` (the property the tracer fails).
+inline std::string which_exercise(const std::string& otherwise) {
+  const auto from = [](const std::string& function, const std::string& hint) {
+    const std::string tag = "hint: ";
+    return tag + "this picture follows from your " + function +
+           ", which answers otherwise than the page's formula (its own tests say more):\n  " +
+           (hint.rfind(tag, 0) == 0 ? hint.substr(tag.size()) : hint);
+  };
+  // Exercise 1: d against n and along it.
+  const vec3 n = glm::normalize(vec3(0.36, -0.48, 0.8));
+  const vec3 d = glm::normalize(vec3(0.3, 0.5, -0.9));  // d.n < 0
+  const std::vector<std::pair<vec3, vec3>> reflections = {{d, n}, {-d, n}, {1.7 * d, -n}};
+  const auto reflect_is = [&](Slip s) {
+    for (const auto& [dd, nn] : reflections)
+      if (!same(reflect(dd, nn), model_reflect(dd, nn, s))) return false;
+    return true;
+  };
+  if (!reflect_is(Slip::none))
+    return from("reflect() (exercise 1)",
+                explain(k_reflect_slips, reflect_is,
+                        "hint: r = d - 2 (d.n) n; see "
+                        "docs/06_minimal_tracer.md#exercise-1-reflection"));
+  // Exercise 2: into glass, out of it, and beyond the critical angle.
+  const vec3 grazing = glm::normalize(glm::normalize(glm::cross(n, d)) - 0.2 * n);
+  const std::vector<std::pair<vec3, real>> refractions = {
+      {d, 1 / 1.37}, {d, 1.37}, {grazing, 1.37}};
+  const auto refract_is = [&](Slip s) {
+    for (const auto& [dd, eta] : refractions)
+      if (!same(refract(dd, n, eta), model_refract(dd, n, eta, s))) return false;
+    return true;
+  };
+  if (!refract_is(Slip::none))
+    return from("refract() (exercise 2)",
+                explain(k_refract_slips, refract_is,
+                        "hint: t = eta d + (eta c - sqrt(1 - eta^2 (1 - c^2))) n, c = -d.n; see "
+                        "docs/06_minimal_tracer.md#exercise-2-refraction"));
+  // Exercise 3: the ray lit() asks first_hit for, and its answer for each thing hit first.
+  const vec3 point(0.25, -1.5, 2), centre(3, 4.5, -1);
+  const std::size_t light = 2;
+  for (const std::optional<std::size_t>& first :
+       {std::optional<std::size_t>(light), std::optional<std::size_t>(0),
+        std::optional<std::size_t>()}) {
+    std::optional<Ray> asked;
+    const FirstHit first_hit = [&](const Ray& ray) {
+      asked = ray;
+      return first;
+    };
+    const bool got = lit(point, centre, light, first_hit);
+    const bool right_ray = asked && same(asked->origin, point) &&
+                           same(asked->direction, glm::normalize(centre - point));
+    if (got != (first == light) || !right_ray) {
+      const auto lit_is = [&](Slip s) {
+        std::optional<Ray> model_asked;
+        const FirstHit model_hit = [&](const Ray& ray) {
+          model_asked = ray;
+          return first;
+        };
+        const bool model = model_lit(point, centre, light, model_hit, s);
+        return model == got && model_asked.has_value() == asked.has_value() &&
+               (!asked || (same(model_asked->origin, asked->origin) &&
+                           same(model_asked->direction, asked->direction)));
+      };
+      return from("lit() (exercise 3)",
+                  explain(k_lit_slips, lit_is,
+                          "hint: lit asks first_hit for {point, normalize(light_centre - "
+                          "point)} and is true when it answers `light`; see "
+                          "docs/06_minimal_tracer.md#exercise-3-the-shadow-test"));
+    }
+  }
+  // Exercise 4: a general surface, and surfaces with one coefficient 0, whose term the
+  // specialised tracer leaves out (it traces no ray for it and passes black).
+  const radiance incoming(0.7, 0.45, 0.3), reflected(0.2, 0.55, 0.35), transmitted(0.6, 0.1, 0.4);
+  const radiance colour(0.9, 0.6, 0.25);
+  const std::vector<Surface> surfaces = {{colour, 0.5, 0.3, 0.15, 0.05},
+                                         {colour, 0.6, 0.3, 0, 0},
+                                         {colour, 0.7, 0, 0.2, 0},
+                                         {colour, 0, 0.4, 0.5, 0.1}};
+  const auto shade_is = [&](Slip s) {
+    for (const Surface& surface : surfaces)
+      if (!same(shade(surface, incoming, reflected, transmitted),
+                model_shade(surface, incoming, reflected, transmitted, s)))
+        return false;
+    return true;
+  };
+  if (!shade_is(Slip::none))
+    return from("shade() (exercise 4)",
+                explain(k_shade_slips, shade_is,
+                        "hint: C = kd S incoming + ks CS + kt CT + kl S; see "
+                        "docs/06_minimal_tracer.md#exercise-4-the-shading-formula"));
+  return otherwise;
 }
 
 }  // namespace rt::ch06_test

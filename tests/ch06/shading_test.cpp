@@ -130,10 +130,15 @@ TEST_CASE(
   for (int i = 0; i < 400; ++i) {
     const vec3 n = rng.unit_vector();
     const vec3 d = incident(n, along_surface(n, rng), rng.uniform(0, 1.55));
-    cases.push_back({d, n, reflect(d, n)});
+    // One case in eight with n along d (d.n > 0): a sign slip and an abs taken of d.n agree
+    // where d.n < 0, and differ there.
+    const vec3 facing = i % 8 == 7 ? -n : n;
+    cases.push_back({d, facing, reflect(d, facing)});
   }
   check_reflections(
-      cases, "r = d - 2 (d.n) n for a unit d arriving against the unit normal n (d.n < 0)",
+      cases,
+      "r = d - 2 (d.n) n for a unit d and a unit normal n, d arriving against n (d.n < 0) or, "
+      "one case in eight, along it",
       "hint: a mirror keeps d's part along the surface, d - (d.n) n, and turns its part along n "
       "round: r = d - 2 (d.n) n, so that r.n = -d.n; see "
       "docs/06_minimal_tracer.md#exercise-1-reflection");

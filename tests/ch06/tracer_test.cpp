@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "06_minimal_tracer/minimal_tracer.h"
+#include "ch06/shading_models.h"
 #include "rt/error.h"
 #include "rt/file.h"
 #include "support/pictures.h"
@@ -40,6 +41,11 @@ AsciiPicture course_picture(const ContestScene& contest) {
 double largest_difference(const AsciiPicture& a, const AsciiPicture& b) {
   return difference(a, b).largest;
 }
+
+// When the exercises agree with the page's formulas, a difference between the tracers is theirs.
+const std::string k_tracer_pointer =
+    "hint: your four exercises answer as the page's formulas do here, so the difference is in the "
+    "tracers themselves; see docs/06_minimal_tracer.md#comparing-the-two-tracers";
 
 ContestScene test1() { return read_contest_scene(k_scenes + "/contest/test1.h"); }
 
@@ -90,9 +96,11 @@ TEST_CASE("the minimal tracer draws test1 as the contest's reference pictures",
 
 TEST_CASE("the course tracer draws the contest's scenes as the minimal tracer does",
           "[exercise][ch06]") {
-  CHECK(largest_difference(course_picture(test1()), minimal_picture(test1())) <= 1);
+  const double on_test1 = largest_difference(course_picture(test1()), minimal_picture(test1()));
 #if RT_CH06_SOLVED
-  CHECK(largest_difference(course_picture(test1()), minimal_picture(test1())) == 0);
+  const double allowed_on_test1 = 0;
+#else
+  const double allowed_on_test1 = 1;
 #endif
   // Random contest scenes, seeded: glass, mirrors, lights, spheres inside spheres' reach.
   Random rng(0x06ac);
@@ -113,8 +121,12 @@ TEST_CASE("the course tracer draws the contest's scenes as the minimal tracer do
         parse_contest_scene(header(1 + k % 5, 24 + k, 20 + 4 * k, spheres.str(), count), "random");
     largest = std::max(largest, largest_difference(course_picture(scene), minimal_picture(scene)));
   }
-  INFO("largest difference over 12 random scenes: " << largest);
-  CHECK(largest <= 1);
+  RT_EXPECT(on_test1 <= allowed_on_test1 && largest <= 1, [&] {
+    return "the course tracer's picture against the minimal tracer's: largest difference " +
+           test::num(on_test1) + " on test1 (at most " + test::num(allowed_on_test1) + "), " +
+           test::num(largest) + " over 12 random scenes (at most 1)\n" +
+           ch06_test::which_exercise(k_tracer_pointer);
+  });
 }
 
 TEST_CASE("the two tracers agree where spheres overlap, touch, nest, and hold the eye",
@@ -160,12 +172,16 @@ TEST_CASE("the two tracers agree where spheres overlap, touch, nest, and hold th
         header(k % 7, 12, rng.uniform(20, 150), spheres.str(), count), "hard.h");
     largest = std::max(largest, largest_difference(course_picture(scene), minimal_picture(scene)));
   }
-  INFO("largest difference over the lamp holding the eye and 40 hard scenes: " << largest);
 #if RT_CH06_SOLVED
-  CHECK(largest == 0);
+  const double allowed = 0;
 #else
-  CHECK(largest <= 1);
+  const double allowed = 1;
 #endif
+  RT_EXPECT(largest <= allowed, [&] {
+    return "largest difference over the lamp holding the eye and 40 hard scenes: " +
+           test::num(largest) + " (at most " + test::num(allowed) + ")\n" +
+           ch06_test::which_exercise(k_tracer_pointer);
+  });
 }
 
 // --- Properties of pictures of scenes the test writes ---------------------------------------
@@ -217,13 +233,24 @@ TEST_CASE("rays that start inside glass, and deep ray trees, stay finite and non
     RayCounts counts;
     const ContestScene scene = parse_contest_scene(header(depth, 12, 120, inside, 3), "inside");
     const ContestPicture p = render_minimal(scene, counts);
-    for (const vec3& v : p.values) CHECK((is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0));
-    CHECK(counts.refraction > 0);
-    CHECK(counts.refraction < counts.reflection);  // total internal reflection happens in there
+    std::size_t bad = 0;  // values NaN, infinite or negative
+    for (const vec3& v : p.values) bad += !(is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0);
     const Scene course = from_contest(scene);
     const Render r = course_render(course, Effects::all());
-    CHECK(r.counts.total() ==
-          counts.total());  // every effect on: the same rays as the minimal tracer
+    // Total internal reflection happens in there: fewer refracted rays than reflected ones; with
+    // every effect on the course tracer traces the same rays as the minimal tracer.
+    const bool ok = bad == 0 && counts.refraction > 0 && counts.refraction < counts.reflection &&
+                    r.counts.total() == counts.total();
+    RT_EXPECT(ok, [&] {
+      return "the eye inside glass, depth " + std::to_string(depth) + ": " + std::to_string(bad) +
+             " of " + std::to_string(p.values.size()) +
+             " values NaN, infinite or negative (none expected); the minimal "
+             "tracer's " +
+             ray_statistics(counts) + " (refraction > 0 and < reflection expected)" +
+             ", the course tracer's total " + std::to_string(r.counts.total()) +
+             " (the same expected)\n" + ch06_test::which_exercise(k_tracer_pointer);
+    });
+    if (!ok) break;  // one message: the deeper tree would say the same again
   }
 }
 
@@ -251,6 +278,10 @@ TEST_CASE(
 
 TEST_CASE("the specialised picture is bit for bit the picture with every effect on",
           "[exercise][ch06]") {
+  // One property over five scenes: one message, the scene with the largest share of pixels
+  // differing, and which exercise the difference comes from.
+  test::Failures failures(
+      "effects_needed's picture is bit for bit Effects::all()'s, with no more rays");
   for (const char* name : {"contest/test1.h", "showcase.json", "matte.json",
                            "mirrors_no_lights.json", "preview.json"}) {
     Scene scene = read_scene(k_scenes + "/" + name);
@@ -258,16 +289,28 @@ TEST_CASE("the specialised picture is bit for bit the picture with every effect 
       scene.camera.width /= 4, scene.camera.height /= 4;  // a quarter is enough here
     const Render automatic = course_render(scene, effects_needed(scene)),
                  all = course_render(scene, Effects::all());
-    INFO(name << ": " << ray_statistics(automatic.counts) << " against "
-              << ray_statistics(all.counts));
     const std::string differ =
         test::picture_difference(automatic.pixels, all.pixels, automatic.width);
-    RT_EXPECT(differ.empty(), [&] {
-      return std::string(name) +
-             ", the picture with effects_needed against Effects::all(): " + differ;
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < automatic.pixels.size() && i < all.pixels.size(); ++i)
+      differing += automatic.pixels[i] != all.pixels[i];
+    const bool ok = differ.empty() && automatic.counts.total() <= all.counts.total();
+    failures.record(ok, real(differing + 1) / real(all.pixels.size() + 1), [&] {
+      return "  " + std::string(name) + ": " + (differ.empty() ? "the same picture" : differ) +
+             "\n  rays with effects_needed: " + ray_statistics(automatic.counts) +
+             "\n  with Effects::all():      " + ray_statistics(all.counts) + "\n";
     });
-    CHECK(automatic.counts.total() <= all.counts.total());
   }
+  RT_EXPECT(failures.none(), [&] {
+    // The specialised tracer traces no ray for a term whose coefficient is 0 and passes black
+    // for it: the same picture only if shade() gives that term its own coefficient.
+    return failures.report() +
+           ch06_test::which_exercise(
+               "hint: your four exercises answer as the page's formulas do here, so the "
+               "difference is in the course tracer (tracer/tracer.cpp): a ray left out where its "
+               "coefficient is 0 must change nothing; see "
+               "docs/06_minimal_tracer.md#effects-only-where-the-scene-calls-for-them");
+  });
 }
 
 TEST_CASE("the picture does not depend on the number of threads", "[exercise][ch06]") {
