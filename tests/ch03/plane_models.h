@@ -994,8 +994,11 @@ inline std::string property_hint(const Scene& s, const HitResult& expected, cons
   // "only your point is wrong (t, normal and front_face are right)", or the kind of case: one
   // that holds only some of the wrong cases only where nothing better is known.
   const bool use_kind = !kind.text.empty() && (kind.exact || relation.empty());
-  const std::string which =
-      use_kind ? kind.text + "; " : rt::test::which_wrong(*got, *expected, tolerance) + "; ";
+  // which_wrong is empty when every output is within the tolerance but the check is tighter:
+  // then the hint starts with the relation, never with an empty clause.
+  const std::string wrong =
+      use_kind ? kind.text : rt::test::which_wrong(*got, *expected, tolerance);
+  const std::string which = wrong.empty() ? "" : wrong + "; ";
   const std::string section = use_kind ? kind.section : "";
   if (o == Output::t) {
     if (relation.empty())
