@@ -281,3 +281,9 @@ rt_mistake(CHAPTER 02 NAME direction_exponent_sign FILE sphere.cpp
   REPLACE "scale_by_power_of_two(problem.d, -k)" "scale_by_power_of_two(problem.d, k)"
   TEST "${ch02_range}"
   HINT "your answer is what d' = d 2.\\+k gives")
+
+# --- The scale's exponent: from |f| alone, an origin at (or near) the centre breaks it ---------
+rt_mistake(CHAPTER 02 NAME scale_m_from_f_only FILE sphere.cpp
+  REPLACE "std::ilogb(std::max(largest_coordinate(problem.f), problem.r))" "std::ilogb(largest_coordinate(problem.f))"
+  TEST "an eye at the centre of a huge sky sphere or of a tiny one hits it at the radius"
+  HINT "a scale 2.m from .f. alone gives")

@@ -936,13 +936,21 @@ enum class ScaleSlip {
   point_scaled_r,       // the point c + r' n with the scaled r'
   r_exponent_sign,      // r' = r 2^+m: the radius scaled the other way from f
   d_exponent_sign,      // d' = d 2^+k (t = t' 2^(m - k) kept)
+  m_from_f_only,        // 2^m the size of |f| alone, not of max(|f|, r)
 };
+
+// ilogb(0) is FP_ILOGB0, which cannot be negated safely; any m below this floor already makes
+// r' = r 2^-m overflow for every radius (r >= 2^-1074), as the code's FP_ILOGB0 would.
+inline constexpr int k_model_m_floor = -2200;
 
 inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interval& interval,
                               ScaleSlip slip) {
   const vec3 f = ray.origin - sphere.centre;
   if (!(largest_coordinate(ray.direction) > 0) || !(sphere.radius > 0)) return std::nullopt;
-  const int m = std::ilogb(std::max(largest_coordinate(f), sphere.radius));
+  const int m =
+      slip == ScaleSlip::m_from_f_only
+          ? (largest_coordinate(f) > 0 ? std::ilogb(largest_coordinate(f)) : k_model_m_floor)
+          : std::ilogb(std::max(largest_coordinate(f), sphere.radius));
   const int k = std::ilogb(largest_coordinate(ray.direction));
   const vec3 fs = scale_by_power_of_two(f, -m);
   const vec3 d = scale_by_power_of_two(ray.direction, slip == ScaleSlip::d_by_m            ? -m
@@ -1010,6 +1018,11 @@ inline const char* scale_slip_hint(ScaleSlip slip) {
       return "hint: your answer is what d' = d 2^+k gives, the direction scaled with the wrong "
              "sign of k (k = ilogb(largest |d_i|)): d' = d 2^-k comes out about 1 long, then "
              "t = t' 2^(m - k)";
+    case ScaleSlip::m_from_f_only:
+      return "hint: your answer is what a scale 2^m from |f| alone gives: 2^m is the size of the "
+             "LARGER of |f| and r, m = ilogb(max(largest |f_i|, r)); from near the centre of a "
+             "huge or tiny sphere f is 0 (ilogb(0) is FP_ILOGB0) or far smaller than r, and "
+             "r' = r 2^-m overflows or underflows";
     case ScaleSlip::none:
       break;
   }
@@ -1025,7 +1038,8 @@ inline const std::vector<ScaleSlip>& scale_slips() {
                                              ScaleSlip::d_by_m,
                                              ScaleSlip::point_scaled_r,
                                              ScaleSlip::r_exponent_sign,
-                                             ScaleSlip::d_exponent_sign};
+                                             ScaleSlip::d_exponent_sign,
+                                             ScaleSlip::m_from_f_only};
   return all;
 }
 

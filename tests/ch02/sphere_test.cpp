@@ -419,6 +419,46 @@ TEST_CASE("a huge sphere as the ground, seen from close by, is hit at the right 
   expect_properties({&ground});
 }
 
+TEST_CASE("an eye at the centre of a huge sky sphere or of a tiny one hits it at the radius",
+          "[exercise][ch02]") {
+  // f = o - c is 0 or tiny here while r is 1e140 or 1e-140: only a scale taken from the larger
+  // of |f| and r keeps r' about 1.
+  const std::string see = "; see docs/02_sphere.md#d-the-whole-range-of-double";
+  const std::string otherwise =
+      "hint: from (near) the centre of a sphere of radius 1e140 or 1e-140 the ray hits it at "
+      "t = r / |d|: scale the scene by 2^-m with 2^m the size of the larger of |f| and r" +
+      see;
+  struct Sky {
+    Ray ray;
+    Sphere sphere;
+  };
+  const std::vector<Sky> skies = {
+      {{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, 1e140}},
+      {{{1e-30, 0, 0}, {0.6, 0, -0.8}}, {{0, 0, 0}, 1e140}},
+      {{{2, -3, 5}, {-0.3, 0.4, 1.2}}, {{2, -3, 5}, 1e140}},
+      {{{0, 0, 0}, {1e-140, 0, 0}}, {{0, 0, 0}, 1e-140}},
+      {{{1e-150, 0, 0}, {0, 2e-140, 0}}, {{0, 0, 0}, 1e-140}},
+  };
+  for (const Sky& s : skies) {
+    const Interval in_front = Interval::in_front();
+    const HitResult got = intersect(s.ray, s.sphere, in_front);
+    const std::optional<Failure> failure =
+        examine(s.ray, s.sphere, in_front, got, expected_hit(s.ray, s.sphere, in_front), otherwise);
+    if (!failure) continue;
+    // The scale's own slip first: the regular models know nothing of m.
+    const std::string& message = failure->message;
+    const std::size_t hint_at = message.find("\nhint: ");
+    const bool from_f =
+        agrees(scaled_model(s.ray, s.sphere, in_front, ScaleSlip::m_from_f_only), got);
+    RT_EXPECT(false, [&] {
+      return from_f && hint_at != std::string::npos
+                 ? message.substr(0, hint_at + 1) + scale_slip_hint(ScaleSlip::m_from_f_only) + see
+                 : message;
+    });
+    break;
+  }
+}
+
 TEST_CASE("grazing rays from far away: hit or miss is decided right a hair inside and outside",
           "[exercise][ch02]") {
   const auto cases = grazing_cases(4000, 0x026a2);
