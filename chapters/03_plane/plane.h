@@ -38,7 +38,8 @@ Plane plane_through(const vec3& point, const vec3& normal);
 //  - The whole range of double: the normal and the direction may have any length (1e-300
 //    and 1e300 alike; scale them by powers of two, docs/03_plane.md "Tiny and huge normals
 //    and directions"), coordinates up to 1e150 as everywhere in the course. A t beyond the
-//    largest double is a miss.
+//    largest double is a miss, and so is a finite t whose point o + t dir is not finite (a
+//    grazing ray with a long direction): every output of a hit is finite.
 //  - Degenerate input is a miss, never a NaN: a zero or non-finite normal, a non-finite
 //    distance, NaN or infinite ray components, a zero direction. A distance of 0 is not
 //    degenerate: n . x = 0 is a plane through the origin, hit like any other.

@@ -280,3 +280,13 @@ rt_mistake(CHAPTER 03 NAME front_refused_as_parallel FILE plane.cpp
   REPLACE "if (approach == 0) return std::nullopt;" "if (approach <= 0) return std::nullopt;"
   TEST "a ray straight down hits the floor below its origin"
   HINT "you miss exactly the hits from the front .n.dir < 0.*only n.dir == 0 is one")
+
+# --- d outside the compensated sum; a hit whose point is not finite ----------------------------
+rt_mistake(CHAPTER 03 NAME d_outside_compensated FILE plane.cpp
+  REPLACE "-dot_minus_adaptive(n, ray.origin, d)" "-(dot_adaptive(n, ray.origin) - d)"
+  TEST "a ray starting a hair off a far plane hits it at the right tiny distance"
+  HINT "your t is what dot_adaptive.n, o. - d gives: d is subtracted after the dot product")
+rt_mistake(CHAPTER 03 NAME no_point_check FILE plane.cpp
+  REPLACE "if (!is_finite(hit.point) || !is_finite(hit.normal)) return std::nullopt;" ";"
+  TEST "NaN, infinity and degenerate planes give a miss, never a NaN hit"
+  HINT "is finite, but your point o . t dir = .* is not")

@@ -63,6 +63,7 @@ enum class Slip {
   plain_denominator,              // n.dir as glm::dot
   plain_numerator,                // d - glm::dot(n, o)
   rounded_numerator,              // dot_accurate(n, o) - d: n.o rounded before d is subtracted
+  adaptive_numerator,             // dot_adaptive(n, o) - d: d outside the compensated sum
   t_in_float,                     // t rounded to float
   epsilon_parallel,               // |n.dir| below some epsilon taken for parallel
   epsilon_parallel_unit,          // the same with n.dir / (|n| |dir|)
@@ -147,6 +148,10 @@ constexpr real k_not_unit_length = 1e-12;
 constexpr real k_along_tolerance = 1e-12;
 // Origins up to this size are regular: o.o (up to 3e300) still stays below the largest double.
 constexpr real k_max_regular_origin = 1e150;
+// The share of a failing set that must lie outside a kind, all right, before a hint says the
+// wrong cases are "one of that kind": below it the right cases are too few to tell the kind
+// from the set itself.
+constexpr real k_kind_contrast = 0.1;
 
 // The answer of the contract: t from the double-double reference (plane_variants.h), so it is
 // right to the last bit for the tests' scenes.
@@ -222,6 +227,7 @@ inline HitResult model(Slip slip, const Scene& s, const Fitted& fitted = {}) {
   real offset = dot_minus_adaptive(n, ray.origin, d);  // n.o - d
   if (slip == Slip::plain_numerator) offset = glm::dot(n, ray.origin) - d;
   if (slip == Slip::rounded_numerator) offset = dot_accurate(n, ray.origin) - d;
+  if (slip == Slip::adaptive_numerator) offset = dot_adaptive(n, ray.origin) - d;
   if (slip == Slip::sign) offset = -offset;
   if (slip == Slip::plus_d_convention) offset = dot_minus_adaptive(n, ray.origin, -d);
   if (slip == Slip::distance_forgotten) offset = dot_adaptive(n, ray.origin);
@@ -307,6 +313,12 @@ inline const std::vector<Slipped>& intersect_mistakes() {
        "hint: your t is what dot_accurate(n, o) - d gives: n.o is rounded to a double before d "
        "is subtracted, and that rounding is as large as what is left; put d inside the sum: "
        "rt::dot_minus_adaptive(n, o, d); see " +
+           k_sec_near},
+      {Slip::adaptive_numerator,
+       "hint: your t is what dot_adaptive(n, o) - d gives: d is subtracted after the dot "
+       "product, outside the compensated sum, so n.o - d cancels when the origin is near the "
+       "plane (n.o itself does not cancel, and dot_adaptive rounds it plainly); put d inside "
+       "the sum: rt::dot_minus_adaptive(n, o, d); see " +
            k_sec_near},
       {Slip::glm_normalize,
        "hint: your normal is what glm::normalize(n) gives: it squares the components, 1e-170 "
@@ -887,8 +899,12 @@ inline Characterised characterise(const std::vector<SeenCase>& all, Output o, bo
     }
     if (holds && size < smallest_size) smallest = &kind, smallest_size = size;
   }
-  // Most of that kind must be wrong: a few wrong cases are in many kinds by chance.
+  // Most of that kind must be wrong: a few wrong cases are in many kinds by chance. And enough
+  // cases must lie outside it, all right, to show that the kind matters: in a set that is
+  // nearly all of one kind (all from the front, say) "every other is right" says nothing.
   if (!smallest || 2 * failing < smallest_size) return {};
+  if (real(int(population.size()) - smallest_size) < k_kind_contrast * real(population.size()))
+    return {};
   const std::string of =
       " (" + std::to_string(failing) + " of the " + std::to_string(smallest_size) + " such fail";
   std::string text;

@@ -411,6 +411,9 @@ TEST_CASE("NaN, infinity and degenerate planes give a miss, never a NaN hit", "[
       // t = 2^30 / 2^-1000 = 2^1030, beyond the largest double: a miss.
       {{{0, 0, 0}, {0, 0x1p-1000, 0}}, Plane{{0, 1, 0}, 0x1p30}},
       {{{1, 2, 3}, vec3(-0.3, -0.8, -0.2) * 0x1p-1040}, Plane{{0.4, 1.2, -0.3}, -0.7}},
+      // A grazing ray with a long direction: t = 1e300 is finite, the point o + t dir
+      // (1e310 along x) is not: a miss.
+      {{{0, 0, 1}, {1e10, 0, -1e-300}}, Plane{{0, 0, 1}, 0}},
   };
   Failures failures(
       "degenerate input, or a t beyond the largest double, is a miss, never a non-finite hit");
@@ -437,11 +440,17 @@ TEST_CASE("NaN, infinity and degenerate planes give a miss, never a NaN hit", "[
                  "double, which the contract makes a miss; test std::isfinite(t) after t = t' "
                  "2^-k; see " +
                  k_page + "d-tiny-and-huge-normals-and-directions-normalize-under--and-overflows";
+        else if (!is_finite(hit->point))
+          hint = "hint: your t = " + num(hit->t) +
+                 " is finite, but your point o + t dir = " + str(hit->point) +
+                 " is not (t times a long direction overflows): a hit whose point lies beyond "
+                 "the largest double is a miss by the contract; test is_finite(point) (and the "
+                 "normal) before returning a hit; see " +
+                 k_page + "exercise-2-the-hit";
         else
           hint =
-              "hint: a finite t with a non-finite point or normal: test that the hit's point and "
-              "normal are "
-              "finite; see " +
+              "hint: a finite t and point with a non-finite normal: test that the hit's normal "
+              "is finite before returning it; see " +
               k_page + "exercise-2-the-hit";
         return scene_text(Scene{ray, plane, interval}) +
                "\n  expected a miss, or a finite hit\n  got      " + answer_text(hit) + "\n" + hint;
