@@ -225,3 +225,9 @@ rt_mistake(CHAPTER 04 NAME point_2d_not_scaled FILE triangle_implicit.cpp
   REPLACE "p = scaled(p), a = scaled(a)" "a = scaled(a)"
   TEST "a triangle 1e144 large or 1e-271 small, along a direction up to 1e141 long or 1e-301 short, is hit as at unit size"
   HINT "every one of p, a, b, c by the same 2.-e")
+
+# --- The margin scaled by the point's distance from the corner, not by the edge's length -------
+rt_mistake(CHAPTER 04 NAME margin_times_p_distance FILE triangle_implicit.cpp
+  REPLACE "-margin * glm::length(to - from)" "-margin * glm::length(p - from)"
+  TEST "the margin is a distance from each edge's line, whatever the edge's length"
+  HINT "your margin is multiplied by .p - a. for the edge ab")

@@ -540,7 +540,8 @@ const std::vector<Slip> k_inside_slips = {Slip::inside_ccw_only,
                                           Slip::inside_orientation_inverted,
                                           Slip::inside_margin_divided,
                                           Slip::inside_margin_length_of_to,
-                                          Slip::inside_margin_length_of_from};
+                                          Slip::inside_margin_length_of_from,
+                                          Slip::inside_margin_length_of_point};
 
 vec2 at(const vec3& w) { return w.x * k_a + w.y * k_b + w.z * k_c; }
 
@@ -581,7 +582,8 @@ TEST_CASE("the margin is a distance from each edge's line, whatever the edge's l
           "[exercise][ch04]") {
   // The triangle at its size (edges 3.4 to 4.1 long) and at 1/8 of it (edges 0.42 to 0.51):
   // points off the middle of each edge by 0.6 and 1.4 times the margin along the outward normal,
-  // and 0.6 times the margin inwards.
+  // and 0.6 times the margin inwards; and 0.6 times outward at 0.9 of the edge's length from its
+  // first corner.
   // And a thin triangle whose edges are 4.4, 0.97 and 3.9 long: a margin scaled by one edge's
   // length for all three is wrong on it by a factor 4.5.
   std::vector<InsideCase> cases;
@@ -602,6 +604,9 @@ TEST_CASE("the margin is a distance from each edge's line, whatever the edge's l
           {middle + 1.4 * margin * outward, a, b, c, margin, false, "1.4 margins outside an edge"});
       cases.push_back(
           {middle - 0.6 * margin * outward, a, b, c, margin, true, "0.6 margins inside an edge"});
+      // Near the edge's end, where |p - from| is about the edge's length (unlike the middle).
+      cases.push_back({from + 0.9 * edge + 0.6 * margin * outward, a, b, c, margin, true,
+                       "0.6 margins outside an edge, near its end"});
     }
   }
   check_inside_cases("a point at most `margin` (a distance) outside the edges' lines is inside",

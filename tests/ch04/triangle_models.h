@@ -56,10 +56,11 @@ enum class Slip {
   edge_y_from_b,
   inside_orientation_inverted,
   inside_margin_divided,
-  inside_margin_length_of_to,    // margin * |to|, the corner's distance from the origin
-  inside_margin_length_of_from,  // margin * |from|
-  edge_plus,                     // (b.x - a.x)(p.y - a.y) + (b.y - a.y)(p.x - a.x)
-  edge_xy_swapped,               // (b.x - a.x)(p.x - a.x) - (b.y - a.y)(p.y - a.y)
+  inside_margin_length_of_to,     // margin * |to|, the corner's distance from the origin
+  inside_margin_length_of_from,   // margin * |from|
+  inside_margin_length_of_point,  // margin * |p - from|, the point's distance from the corner
+  edge_plus,                      // (b.x - a.x)(p.y - a.y) + (b.y - a.y)(p.x - a.x)
+  edge_xy_swapped,                // (b.x - a.x)(p.x - a.x) - (b.y - a.y)(p.y - a.y)
   // implicit::intersect
   wrong_axis_dropped,
   margin_absolute,
@@ -161,6 +162,12 @@ inline std::string hint_of(Slip s) {
              "| for the edge ab (the length of a corner, its distance from the origin), not by "
              "the edge's length |b - a|: compare orientation * E_ab(p) >= -margin * |b - a|, a "
              "difference of corners, so that moving the triangle changes nothing; see " +
+             page + "#the-seam-margin";
+    case Slip::inside_margin_length_of_point:
+      return "hint: your margin is multiplied by |p - a| for the edge ab (the point's distance "
+             "from the edge's first corner), not by the edge's length |b - a|: a point 0.6 "
+             "margins outside the middle of an edge is outside for you, one as far out near the "
+             "edge's end inside; compare orientation * E_ab(p) >= -margin * |b - a|; see " +
              page + "#the-seam-margin";
     case Slip::edge_plus:
       return "hint: your edge function is (b.x - a.x)(p.y - a.y) + (b.y - a.y)(p.x - a.x), a + "
@@ -440,14 +447,15 @@ inline bool model_inside_2d(const vec2& p, const vec2& a, const vec2& b, const v
   const auto within = [&](const vec2& from, const vec2& to) {
     const real lhs = s == Slip::inside_always ? std::abs(edge_function(from, to, p))
                                               : orientation * model_edge_function(from, to, p, s);
-    const real rhs = s == Slip::inside_one_edge_length         ? -m * glm::length(b - a)
-                     : s == Slip::inside_margin_divided        ? -m / glm::length(to - from)
-                     : s == Slip::inside_margin_length_of_to   ? -m * glm::length(to)
-                     : s == Slip::inside_margin_length_of_from ? -m * glm::length(from)
-                     : s == Slip::inside_margin_unscaled       ? -m
-                     : s == Slip::inside_margin_added          ? m * glm::length(to - from)
-                     : s == Slip::inside_margin_edge_squared   ? -m * glm::dot(to - from, to - from)
-                                                               : -m * glm::length(to - from);
+    const real rhs = s == Slip::inside_one_edge_length          ? -m * glm::length(b - a)
+                     : s == Slip::inside_margin_divided         ? -m / glm::length(to - from)
+                     : s == Slip::inside_margin_length_of_to    ? -m * glm::length(to)
+                     : s == Slip::inside_margin_length_of_from  ? -m * glm::length(from)
+                     : s == Slip::inside_margin_length_of_point ? -m * glm::length(p - from)
+                     : s == Slip::inside_margin_unscaled        ? -m
+                     : s == Slip::inside_margin_added           ? m * glm::length(to - from)
+                     : s == Slip::inside_margin_edge_squared ? -m * glm::dot(to - from, to - from)
+                                                             : -m * glm::length(to - from);
     return s == Slip::inside_strict ? lhs > rhs : lhs >= rhs;
   };
   return (s == Slip::inside_skips_ab ||
