@@ -80,6 +80,8 @@ enum class Slip {
   enter_clipped_by_interval_max,  // max(t_enter, interval.max)
   enter_slack_inward,             // t_enter += slack |t_enter|, t_exit moved out rightly
   exit_slack_inward,              // t_exit -= slack |t_exit|, t_enter moved out rightly
+  enter_not_clipped,              // t_exit = min(t_exit, interval.max), t_enter left as it is
+  exit_not_clipped,               // t_enter = max(t_enter, interval.min), t_exit left as it is
 };
 
 // The models enlarge each end by 2 gamma(3) |t|, gamma(3) = 3 (eps / 2) / (1 - 3 (eps / 2)): the
@@ -152,11 +154,12 @@ inline std::optional<BoxSpan> model(Slip slip, const Ray& ray, const Box& box,
     if (slip != Slip::enter_not_enlarged) t_enter -= k_model_slack * std::abs(t_enter);
     if (slip != Slip::exit_not_enlarged) t_exit += k_model_slack * std::abs(t_exit);
   }
-  const real enter = slip == Slip::enter_clipped_by_min ? std::min(t_enter, interval.min)
-                     : slip == Slip::enter_clipped_by_interval_max
-                         ? std::max(t_enter, interval.max)
-                         : std::max(t_enter, interval.min);
+  const real enter = slip == Slip::enter_clipped_by_min            ? std::min(t_enter, interval.min)
+                     : slip == Slip::enter_clipped_by_interval_max ? std::max(t_enter, interval.max)
+                     : slip == Slip::enter_not_clipped             ? t_enter
+                                                       : std::max(t_enter, interval.min);
   const real exit = slip == Slip::exit_clipped_by_max ? std::max(t_exit, interval.max)
+                    : slip == Slip::exit_not_clipped  ? t_exit
                                                       : std::min(t_exit, interval.max);
   const BoxSpan span = slip == Slip::not_clipped ? BoxSpan{t_enter, t_exit} : BoxSpan{enter, exit};
   const bool empty = slip == Slip::strict_empty        ? !(span.t_enter < span.t_exit)
@@ -370,6 +373,16 @@ inline const std::vector<KnownMistake>& known_mistakes() {
       {Slip::exit_clipped_by_max,
        "hint: your t_exit is clipped with max(t_exit, interval.max): the span ends at "
        "min(t_exit, interval.max), the earlier of the two; see " +
+           k_sec_exercise},
+      {Slip::enter_not_clipped,
+       "hint: your t_enter is not clipped to interval.min (t_exit is clipped to interval.max): "
+       "the span is [max(t_enter, interval.min), min(t_exit, interval.max)], so a box wholly "
+       "before interval.min is a miss; see " +
+           k_sec_exercise},
+      {Slip::exit_not_clipped,
+       "hint: your t_exit is not clipped to interval.max (t_enter is clipped to interval.min): "
+       "the span is [max(t_enter, interval.min), min(t_exit, interval.max)], so a box wholly "
+       "beyond interval.max is a miss; see " +
            k_sec_exercise},
       {Slip::empty_before_clip,
        "hint: you test t_enter <= t_exit before clipping and return the clipped span "

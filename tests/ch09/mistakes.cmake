@@ -170,3 +170,13 @@ rt_mistake(CHAPTER 09 NAME exit_slack_inward FILE box.cpp
   REPLACE "t_exit += k_slab_slack * std::abs(t_exit);" "t_exit -= k_slab_slack * std::abs(t_exit);"
   TEST "an oblique ray enters the box through one face and leaves through another"
   HINT "your t_exit moves inward, down by slack .t_exit.")
+
+# --- One end of the span left unclipped --------------------------------------------------------
+rt_mistake(CHAPTER 09 NAME enter_not_clipped FILE box.cpp
+  REPLACE "std::max(t_enter, interval.min)" "t_enter"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "your t_enter is not clipped to interval.min")
+rt_mistake(CHAPTER 09 NAME exit_not_clipped FILE box.cpp
+  REPLACE "std::min(t_exit, interval.max)" "t_exit"
+  TEST "a box behind the ray is missed, and a span is clipped to the interval"
+  HINT "your t_exit is not clipped to interval.max")
