@@ -264,3 +264,9 @@ rt_mistake(CHAPTER 01 NAME fov_quartered FILE rays.cpp
   REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "std::tan(radians(spec.vertical_fov_degrees) / 4)"
   TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
   HINT "that is the tangent of fov / 4")
+
+# --- The tan left out: h is the half angle itself -----------------------------------------------
+rt_mistake(CHAPTER 01 NAME h_no_tan FILE rays.cpp
+  REPLACE "std::tan(radians(spec.vertical_fov_degrees) / 2)" "radians(spec.vertical_fov_degrees) / 2"
+  TEST "the image plane is 2 h high: h = tan(fov / 2), the fov in degrees and the full angle"
+  HINT "your h is fov / 2 in radians, the half angle itself, without the tan")

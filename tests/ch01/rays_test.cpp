@@ -103,6 +103,7 @@ enum class Slip {
   h_atan,
   h_sine,
   h_cotangent,
+  h_no_tan,  // h = radians(fov) / 2, the half angle itself
   aspect_ignored,
   aspect_inverted,
   aspect_integer_division,
@@ -169,6 +170,7 @@ const std::initializer_list<Slip> k_frame_slips = {Slip::forward_not_normalized,
                                                    Slip::h_atan,
                                                    Slip::h_sine,
                                                    Slip::h_cotangent,
+                                                   Slip::h_no_tan,
                                                    Slip::aspect_ignored,
                                                    Slip::aspect_inverted,
                                                    Slip::aspect_integer_division,
@@ -246,6 +248,8 @@ const char* name_of(Slip s) {
       return "h = sin(fov / 2)";
     case Slip::h_cotangent:
       return "h = 1 / tan(fov / 2)";
+    case Slip::h_no_tan:
+      return "h = radians(fov) / 2";
     case Slip::w_tan_of_scaled_angle:
       return "w = tan(fov / 2 * width / height)";
     case Slip::size_swapped:
@@ -405,6 +409,10 @@ std::string hint_of(Slip s) {
     case Slip::h_cotangent:
       return "hint: your h is 1 / tan(fov / 2) (the focal length for a height of 2): at "
              "distance 1 the image plane reaches h = half_height = tan(radians(fov) / 2)" +
+             frame;
+    case Slip::h_no_tan:
+      return "hint: your h is fov / 2 in radians, the half angle itself, without the tan: the "
+             "image plane at distance 1 reaches h = half_height = tan(radians(fov) / 2)" +
              frame;
     case Slip::w_tan_of_scaled_angle:
       return "hint: your w is tan(fov / 2 * width / height), the angle scaled: scale the "
@@ -674,6 +682,7 @@ CameraFrame model_frame(const CameraSpec& spec, Slip s) {
                   : s == Slip::h_atan           ? std::atan(fov / 2)
                   : s == Slip::h_sine           ? std::sin(fov / 2)
                   : s == Slip::h_cotangent      ? 1 / std::tan(fov / 2)
+                  : s == Slip::h_no_tan         ? fov / 2
                                                 : std::tan(fov / 2);
   f.half_width =
       s == Slip::aspect_ignored            ? f.half_height
