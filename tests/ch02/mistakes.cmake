@@ -287,3 +287,11 @@ rt_mistake(CHAPTER 02 NAME scale_m_from_f_only FILE sphere.cpp
   REPLACE "std::ilogb(std::max(largest_coordinate(problem.f), problem.r))" "std::ilogb(largest_coordinate(problem.f))"
   TEST "an eye at the centre of a huge sky sphere or of a tiny one hits it at the radius"
   HINT "a scale 2.m from .f. alone gives")
+rt_mistake(CHAPTER 02 NAME t_scaled_back_by_m FILE sphere.cpp
+  REPLACE "std::ldexp(t_solved, p.t_exponent)" "std::ldexp(t_solved, p.size_exponent)"
+  TEST "an eye at the centre of a huge sky sphere or of a tiny one hits it at the radius"
+  HINT "your t is t' 2.m, 2.k times the right one")
+rt_mistake(CHAPTER 02 NAME radius_zero_only_refused FILE sphere.cpp
+  REPLACE "if (!(sphere.radius > 0) ||" "if (sphere.radius == 0 ||"
+  TEST "NaN, infinity and degenerate spheres give a miss, never a NaN hit"
+  HINT "you return a hit for a negative radius; the check that refuses it")

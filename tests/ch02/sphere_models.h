@@ -937,6 +937,7 @@ enum class ScaleSlip {
   r_exponent_sign,      // r' = r 2^+m: the radius scaled the other way from f
   d_exponent_sign,      // d' = d 2^+k (t = t' 2^(m - k) kept)
   m_from_f_only,        // 2^m the size of |f| alone, not of max(|f|, r)
+  t_by_m,               // t = t' 2^m, the scene's exponent alone (k left out)
 };
 
 // ilogb(0) is FP_ILOGB0, which cannot be negated safely; any m below this floor already makes
@@ -961,6 +962,7 @@ inline HitResult scaled_model(const Ray& ray, const Sphere& sphere, const Interv
                                                                                 : -m);
   const int t_exponent = slip == ScaleSlip::t_not_scaled_back     ? 0
                          : slip == ScaleSlip::t_exponent_reversed ? k - m
+                         : slip == ScaleSlip::t_by_m              ? m
                                                                   : m - k;
   const real a = glm::dot(d, d), b = glm::dot(fs, d), f_squared = glm::dot(fs, fs);
   const vec3 l = fs - (b / a) * d;
@@ -1023,6 +1025,10 @@ inline const char* scale_slip_hint(ScaleSlip slip) {
              "LARGER of |f| and r, m = ilogb(max(largest |f_i|, r)); from near the centre of a "
              "huge or tiny sphere f is 0 (ilogb(0) is FP_ILOGB0) or far smaller than r, and "
              "r' = r 2^-m overflows or underflows";
+    case ScaleSlip::t_by_m:
+      return "hint: your t is t' 2^m, 2^k times the right one: the scaled problem's t' is "
+             "scaled back by the scene's exponent alone; the direction was scaled too (d' = d "
+             "2^-k), so t = t' 2^(m - k)";
     case ScaleSlip::none:
       break;
   }
@@ -1039,7 +1045,8 @@ inline const std::vector<ScaleSlip>& scale_slips() {
                                              ScaleSlip::point_scaled_r,
                                              ScaleSlip::r_exponent_sign,
                                              ScaleSlip::d_exponent_sign,
-                                             ScaleSlip::m_from_f_only};
+                                             ScaleSlip::m_from_f_only,
+                                             ScaleSlip::t_by_m};
   return all;
 }
 

@@ -439,20 +439,31 @@ TEST_CASE("an eye at the centre of a huge sky sphere or of a tiny one hits it at
       {{{0, 0, 0}, {1e-140, 0, 0}}, {{0, 0, 0}, 1e-140}},
       {{{1e-150, 0, 0}, {0, 2e-140, 0}}, {{0, 0, 0}, 1e-140}},
   };
-  for (const Sky& s : skies) {
-    const Interval in_front = Interval::in_front();
-    const HitResult got = intersect(s.ray, s.sphere, in_front);
-    const std::optional<Failure> failure =
-        examine(s.ray, s.sphere, in_front, got, expected_hit(s.ray, s.sphere, in_front), otherwise);
+  const Interval in_front = Interval::in_front();
+  // The scale's own slips first (the regular models know nothing of m): one whose model gives
+  // the code's answers on every sky here, hits and misses alike.
+  std::vector<HitResult> yours;
+  for (const Sky& s : skies) yours.push_back(intersect(s.ray, s.sphere, in_front));
+  const auto named_slip = [&]() -> std::optional<ScaleSlip> {
+    for (const ScaleSlip slip : scale_slips()) {
+      bool all = true;
+      for (std::size_t i = 0; i < skies.size() && all; ++i)
+        all = agrees(scaled_model(skies[i].ray, skies[i].sphere, in_front, slip), yours[i]);
+      if (all) return slip;
+    }
+    return std::nullopt;
+  };
+  for (std::size_t i = 0; i < skies.size(); ++i) {
+    const Sky& s = skies[i];
+    const std::optional<Failure> failure = examine(
+        s.ray, s.sphere, in_front, yours[i], expected_hit(s.ray, s.sphere, in_front), otherwise);
     if (!failure) continue;
-    // The scale's own slip first: the regular models know nothing of m.
     const std::string& message = failure->message;
     const std::size_t hint_at = message.find("\nhint: ");
-    const bool from_f =
-        agrees(scaled_model(s.ray, s.sphere, in_front, ScaleSlip::m_from_f_only), got);
+    const std::optional<ScaleSlip> slip = named_slip();
     RT_EXPECT(false, [&] {
-      return from_f && hint_at != std::string::npos
-                 ? message.substr(0, hint_at + 1) + scale_slip_hint(ScaleSlip::m_from_f_only) + see
+      return slip && hint_at != std::string::npos
+                 ? message.substr(0, hint_at + 1) + scale_slip_hint(*slip) + see
                  : message;
     });
     break;
@@ -477,26 +488,34 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
   const real nan = std::nan(""), inf = k_infinity;
   const Sphere sphere{{0.5, -0.25, 0.75}, 1.5};
   const Ray good{{1, 0.5, 5}, {-0.1, -0.15, -1}};
+  // Each case with the check that refuses it, so that the hint names the one left out.
+  const char* const finite = "every coordinate finite (is_finite: NaN fails every comparison)";
+  const char* const radius =
+      "!(radius > 0), which refuses 0, a negative radius and NaN alike (radius == 0 or radius < 0 "
+      "alone lets the others through)";
+  const char* const range =
+      "the absolute coordinates of o, c, d and r adding up to less than k_max_coordinate";
   struct Bad {
     const char* what;
     Ray ray;
     Sphere sphere;
+    const char* check;
   };
   const std::vector<Bad> bad = {
-      {"a NaN in the origin", {{nan, 0.5, 5}, good.direction}, sphere},
-      {"a NaN in the direction", {good.origin, {-0.1, nan, -1}}, sphere},
-      {"an infinite origin", {{1, 0.5, inf}, good.direction}, sphere},
-      {"an infinite direction", {good.origin, {-0.1, -0.15, -inf}}, sphere},
-      {"a zero direction", {good.origin, {0, 0, 0}}, sphere},
-      {"a radius of 0", good, {sphere.centre, 0}},
-      {"a negative radius", good, {sphere.centre, -1.5}},
-      {"a NaN radius", good, {sphere.centre, nan}},
-      {"an infinite radius", good, {sphere.centre, inf}},
-      {"a NaN in the centre", good, {{nan, -0.25, 0.75}, 1.5}},
-      {"an infinite centre", good, {{0.5, -0.25, -inf}, 1.5}},
-      {"a direction beyond k_max_coordinate", {good.origin, {-0.1, -0.15, -1e200}}, sphere},
-      {"an origin beyond k_max_coordinate", {{1, 0.5, 1e300}, {-0.1, -0.15, -1}}, sphere},
-      {"a radius beyond k_max_coordinate", good, {sphere.centre, 1e151}},
+      {"a NaN in the origin", {{nan, 0.5, 5}, good.direction}, sphere, finite},
+      {"a NaN in the direction", {good.origin, {-0.1, nan, -1}}, sphere, finite},
+      {"an infinite origin", {{1, 0.5, inf}, good.direction}, sphere, finite},
+      {"an infinite direction", {good.origin, {-0.1, -0.15, -inf}}, sphere, finite},
+      {"a zero direction", {good.origin, {0, 0, 0}}, sphere, "d.d > 0"},
+      {"a radius of 0", good, {sphere.centre, 0}, radius},
+      {"a negative radius", good, {sphere.centre, -1.5}, radius},
+      {"a NaN radius", good, {sphere.centre, nan}, radius},
+      {"an infinite radius", good, {sphere.centre, inf}, "a finite radius (std::isfinite)"},
+      {"a NaN in the centre", good, {{nan, -0.25, 0.75}, 1.5}, finite},
+      {"an infinite centre", good, {{0.5, -0.25, -inf}, 1.5}, finite},
+      {"a direction beyond k_max_coordinate", {good.origin, {-0.1, -0.15, -1e200}}, sphere, range},
+      {"an origin beyond k_max_coordinate", {{1, 0.5, 1e300}, {-0.1, -0.15, -1}}, sphere, range},
+      {"a radius beyond k_max_coordinate", good, {sphere.centre, 1e151}, range},
   };
   Failures failures("degenerate input is a miss");
   for (const Bad& b : bad)
@@ -505,11 +524,11 @@ TEST_CASE("NaN, infinity and degenerate spheres give a miss, never a NaN hit", "
       const HitResult hit = intersect(b.ray, b.sphere, interval);
       failures.record(!hit, 1, [&] {
         return std::string("  ") + b.what + ": " + show(b.ray, b.sphere, interval) +
-               "\n  expected a miss\n  got      " + show(hit) +
-               "\nhint: check the input first (radius > 0 and finite, finite coordinates whose "
-               "absolute values add up to "
-               "less than k_max_coordinate, d.d > 0), and that t is finite; see "
-               "docs/02_sphere.md#the-exercise";
+               "\n  expected a miss\n  got      " + show(hit) + "\nhint: you return a hit for " +
+               b.what + "; the check that refuses it: " + b.check +
+               "; check the input first (radius > 0 and finite, finite coordinates whose "
+               "absolute values add up to less than k_max_coordinate, d.d > 0), and that t is "
+               "finite; see docs/02_sphere.md#the-exercise";
       });
     }
   RT_EXPECT(failures.none(), [&] { return failures.report(); });
