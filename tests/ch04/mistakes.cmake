@@ -231,3 +231,7 @@ rt_mistake(CHAPTER 04 NAME margin_times_p_distance FILE triangle_implicit.cpp
   REPLACE "-margin * glm::length(to - from)" "-margin * glm::length(p - from)"
   TEST "the margin is a distance from each edge's line, whatever the edge's length"
   HINT "your margin is multiplied by .p - a. for the edge ab")
+rt_mistake(CHAPTER 04 NAME edge_scale_sign FILE triangle_implicit.cpp
+  REPLACE "const int exponent = -std::ilogb(edges);" "const int exponent = std::ilogb(edges);"
+  TEST "a tiny or huge triangle is not degenerate: its supporting plane has the unit normal of the same triangle at unit size"
+  HINT "what edges scaled by 2.\\+e give")

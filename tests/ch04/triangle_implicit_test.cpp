@@ -209,15 +209,26 @@ TEST_CASE(
             " is not zero: a tiny triangle is not a degenerate one. Refuse only the exact "
             "(0, 0, 0), with no absolute epsilon on |(b - a) x (c - a)|; see "
             "docs/04_triangle_implicit.md#exercise-1-the-supporting-plane";
-      else if (wrong_at(-432) && !wrong_at(-40) && !wrong_at(100))
+      else if (wrong_at(-432) && !wrong_at(-40) && !wrong_at(100)) {
+        // The exponent's sign turned: 2^+e makes tiny edges tinier, and their cross product 0.
+        const Triangle& tiny = results[2].t;
+        const int e = std::ilogb(
+            std::max(largest_coordinate(tiny.b - tiny.a), largest_coordinate(tiny.c - tiny.a)));
+        const bool sign_turned = results[2].plane.normal == vec3(0) &&
+                                 glm::cross(std::ldexp(1.0, e) * (tiny.b - tiny.a),
+                                            std::ldexp(1.0, e) * (tiny.c - tiny.a)) == vec3(0);
         hint =
             "hint: for edges of 2^-432 (1e-130) the plain cross product, 1e-260, is an "
             "ordinary double, yet your n is " +
             str(results[2].plane.normal) +
+            (sign_turned ? ", what edges scaled by 2^+e give (e = " + std::to_string(e) +
+                               ": the exponent's sign turned makes them tinier still, and "
+                               "their cross product 0)"
+                         : std::string()) +
             "; at 2^-40 it is right: where you scale, the edges must come out about 1 "
             "long, scaled by 2^-e with 2^e their size (std::ilogb, std::ldexp); see "
             "docs/04_triangle_implicit.md#the-whole-range-of-double";
-      else if (!wrong_at(-432) && !wrong_at(100) && !wrong_at(-40))
+      } else if (!wrong_at(-432) && !wrong_at(100) && !wrong_at(-40))
         hint = "hint: your n is right for edges of 2^-432 to 2^100 but not for " + edges +
                ": (b - a) x (c - a), about |edge|^2, is then below the normal doubles (0 for "
                "1e-301) or beyond the largest (edges of 1e147). That is what the page's method "
