@@ -12,6 +12,22 @@
 
 namespace rt::test {
 
+// How many elements of two equally long lists differ, and the index of the first (a.size()
+// when none does).
+struct Differences {
+  std::size_t count = 0, first = 0;
+};
+template <class T>
+Differences differences(const std::vector<T>& a, const std::vector<T>& b) {
+  Differences d{0, a.size()};
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i]) {
+      ++d.count;
+      d.first = std::min(d.first, i);
+    }
+  return d;
+}
+
 // "" when a and b are equal; else how many of their pixels differ and the first one, with its
 // (x, y) in a picture `width` wide (row-major, y down), or that the sizes differ.
 inline std::string picture_difference(const std::vector<vec3>& a, const std::vector<vec3>& b,
@@ -19,12 +35,7 @@ inline std::string picture_difference(const std::vector<vec3>& a, const std::vec
   if (a.size() != b.size())
     return "the pictures have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
            " pixels";
-  std::size_t differ = 0, first = a.size();
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i]) {
-      ++differ;
-      first = std::min(first, i);
-    }
+  const auto [differ, first] = differences(a, b);
   if (differ == 0) return "";
   const std::size_t w = width > 0 ? std::size_t(width) : a.size();
   return std::to_string(differ) + " of " + std::to_string(a.size()) +
@@ -39,12 +50,7 @@ inline std::string values_difference(const std::vector<double>& a, const std::ve
   if (a.size() != b.size())
     return "the pictures have " + std::to_string(a.size()) + " and " + std::to_string(b.size()) +
            " values";
-  std::size_t differ = 0, first = a.size();
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i]) {
-      ++differ;
-      first = std::min(first, i);
-    }
+  const auto [differ, first] = differences(a, b);
   if (differ == 0) return "";
   const std::size_t each = per_pixel > 0 ? std::size_t(per_pixel) : 1;
   const std::size_t pixel = first / each, w = width > 0 ? std::size_t(width) : a.size();
