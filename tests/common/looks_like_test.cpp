@@ -44,6 +44,11 @@ TEST_CASE("looks_like names an input's length before calling a ratio a constant"
   CHECK_THAT(looks_like(-2.75, 2.75, "t", lengths), test::contains("-1 times"));
   CHECK_THAT(looks_like(rt::vec3(2.5, -5, 7.5), rt::vec3(1, -2, 3), "p", lengths),
              test::contains("times |d| = 2.5"));
+  // A quantity whose square overflows names nothing: half the right t is a factor 1/2, not
+  // "the right one times (r = 1e200)^2" (an infinite candidate is near every answer).
+  const std::vector<rt::test::Quantity> huge = {{"r", 1e200}};
+  CHECK_THAT(looks_like(1.375, 2.75, "t", huge), test::contains("1/2 of the right one"));
+  CHECK_THAT(looks_like(1.375, 2.75, "t", huge), !test::contains("(r = "));
 }
 
 TEST_CASE("which_wrong says which outputs of a hit are wrong and which are right", "[common]") {

@@ -184,10 +184,16 @@ std::string looks_like(const vec3& got, const vec3& expected, const std::string&
 
 namespace {
 
+bool finite_value(real v) { return std::isfinite(v); }
+bool finite_value(const vec3& v) { return is_finite(v); }
+
 // The first input quantity q (or q^2) that turns the right value into the answer, in words.
+// A product or quotient that overflows names nothing (an infinite candidate is "near" every
+// answer: inf - x <= inf).
 template <class Value, class Near>
 std::string quantity_factor(const Value& expected, const std::string& yours,
-                            const std::vector<Quantity>& inputs, Near&& near) {
+                            const std::vector<Quantity>& inputs, Near&& near_value) {
+  const auto near = [&](const Value& v) { return finite_value(v) && near_value(v); };
   for (const Quantity& q : inputs) {
     if (!std::isfinite(q.value) || q.value == 0 ||
         std::abs(std::abs(q.value) - 1) <= k_factor_match)
