@@ -116,6 +116,15 @@ class DevTools:
             self.process.kill()
 
 
+def save_screenshot(tools, session, path, x, y, width, height):
+    """Writes the page's rectangle (x, y, width, height), in CSS pixels, as a PNG file."""
+    shot = tools.call("Page.captureScreenshot", session, format="png",
+                      captureBeyondViewport=True,
+                      clip={"x": x, "y": y, "width": width, "height": height, "scale": 1})
+    with open(path, "wb") as f:
+        f.write(base64.b64decode(shot["data"]))
+
+
 def expected_chapters(junit_path):
     """Per chapter: (tests, passed) as ctest reported them."""
     if not os.path.exists(junit_path):
@@ -185,35 +194,23 @@ def main():
             tools.wait_for("Page.loadEventFired")
             facts = json.loads(tools.call("Runtime.evaluate", session, expression=PAGE_FACTS,
                                           returnByValue=True)["result"]["value"])
-            shot = tools.call("Page.captureScreenshot", session, format="png",
-                              captureBeyondViewport=True,
-                              clip={"x": 0, "y": 0, "width": DESKTOP_WIDTH,
-                                    "height": min(facts["height"], 16000), "scale": 1})
-            with open(os.path.join(args.page_dir, "screenshot.png"), "wb") as f:
-                f.write(base64.b64decode(shot["data"]))
+            save_screenshot(tools, session, os.path.join(args.page_dir, "screenshot.png"),
+                            0, 0, DESKTOP_WIDTH, min(facts["height"], 16000))
             for section in facts["sections"] if args.section_screenshots else []:
                 box = json.loads(tools.call(
                     "Runtime.evaluate", session, returnByValue=True,
                     expression="(r => JSON.stringify([r.x, r.y + scrollY, r.width, r.height]))"
                                "(document.getElementById('%s').getBoundingClientRect())"
                                % section["id"])["result"]["value"])
-                shot = tools.call("Page.captureScreenshot", session, format="png",
-                                  captureBeyondViewport=True,
-                                  clip={"x": box[0], "y": box[1], "width": box[2],
-                                        "height": min(box[3], 8000), "scale": 1})
-                with open(os.path.join(args.page_dir, "screenshot-%s.png" % section["id"]),
-                          "wb") as f:
-                    f.write(base64.b64decode(shot["data"]))
+                save_screenshot(tools, session,
+                                os.path.join(args.page_dir, "screenshot-%s.png" % section["id"]),
+                                box[0], box[1], box[2], min(box[3], 8000))
             tools.call("Emulation.setDeviceMetricsOverride", session, width=PHONE_WIDTH,
                        height=844, deviceScaleFactor=1, mobile=True)
             phone = json.loads(tools.call("Runtime.evaluate", session, expression=PAGE_FACTS,
                                           returnByValue=True)["result"]["value"])
-            shot = tools.call("Page.captureScreenshot", session, format="png",
-                              captureBeyondViewport=True,
-                              clip={"x": 0, "y": 0, "width": PHONE_WIDTH,
-                                    "height": min(phone["height"], 3000), "scale": 1})
-            with open(os.path.join(args.page_dir, "screenshot-phone.png"), "wb") as f:
-                f.write(base64.b64decode(shot["data"]))
+            save_screenshot(tools, session, os.path.join(args.page_dir, "screenshot-phone.png"),
+                            0, 0, PHONE_WIDTH, min(phone["height"], 3000))
             errors = []
             for event in tools.events:
                 method, params = event.get("method"), event.get("params", {})

@@ -413,35 +413,37 @@ template <class T>
 constexpr double k_filtered_agreement =
     4.0 * filter::k_root_tolerance* double(std::numeric_limits<T>::epsilon());
 
-// Origins within 1e-9 to 1e-3 radii of the surface, inside and out, rays anywhere: c cancels
-// (chapter 02's hard case), and the careful path must take them.
-std::vector<SphereInput<double>> near_surface_inputs(int count, std::uint64_t seed) {
+// `count` seeded spheres near the origin (radius 0.5 to 1.5), each with a ray in any direction
+// from an origin `distance(i, random)` radii from its centre.
+template <class Distance>
+std::vector<SphereInput<double>> sphere_inputs(int count, std::uint64_t seed, Distance&& distance) {
   Random random(seed);
   std::vector<SphereInput<double>> inputs;
   for (int i = 0; i < count; ++i) {
     const vec3 centre = random.in_cube(2);
     const double radius = random.uniform(0.5, 1.5);
-    const double off = std::pow(10.0, random.uniform(-9, -3)) * (i % 2 ? 1 : -1);
-    const vec3 origin = centre + radius * (1 + off) * random.unit_vector();
+    const double from_centre = distance(i, random);  // drawn before the origin's direction
+    const vec3 origin = centre + radius * from_centre * random.unit_vector();
     inputs.push_back({origin, random.unit_vector(), centre, radius});
   }
   return inputs;
+}
+
+// Origins within 1e-9 to 1e-3 radii of the surface, inside and out, rays anywhere: c cancels
+// (chapter 02's hard case), and the careful path must take them.
+std::vector<SphereInput<double>> near_surface_inputs(int count, std::uint64_t seed) {
+  return sphere_inputs(count, seed, [](int i, Random& random) {
+    return 1 + std::pow(10.0, random.uniform(-9, -3)) * (i % 2 ? 1 : -1);
+  });
 }
 
 // Origins inside (0 to 0.9 radii from the centre) and outside (1.1 to 4 radii), rays in any
 // direction: the inside path, and outside rays moving away, which the regular set (rays aimed
 // at the sphere) does not have.
 std::vector<SphereInput<double>> any_direction_inputs(int count, std::uint64_t seed) {
-  Random random(seed);
-  std::vector<SphereInput<double>> inputs;
-  for (int i = 0; i < count; ++i) {
-    const vec3 centre = random.in_cube(2);
-    const double radius = random.uniform(0.5, 1.5);
-    const double distance = i % 2 ? random.uniform(0, 0.9) : random.uniform(1.1, 4);
-    const vec3 origin = centre + radius * distance * random.unit_vector();
-    inputs.push_back({origin, random.unit_vector(), centre, radius});
-  }
-  return inputs;
+  return sphere_inputs(count, seed, [](int i, Random& random) {
+    return i % 2 ? random.uniform(0, 0.9) : random.uniform(1.1, 4);
+  });
 }
 
 // Compares sphere_filtered with sphere_stable on the inputs, in T, with t_min (0, or a fraction
